@@ -1,0 +1,114 @@
+"""The ``lalight`` command."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from sumo_runtime.interlock import InterlockConfig
+from sumo_runtime.network_model import NetworkError
+from sumo_runtime.scenarios import bundled_names
+from sumo_runtime.simulation import SimulationError
+
+from .controllers import controller_names
+
+
+class CliError(Exception):
+    pass
+
+
+def _positive(kind: str):
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
+        if value <= 0:
+            raise argparse.ArgumentTypeError(f"{kind} must be positive, got {text}")
+        return value
+
+    return parse
+
+
+def _add_simulation_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--network", required=True,
+        help=f"{', '.join(bundled_names())}, a .sumocfg file, or a .net.xml file with --routes",
+    )
+    p.add_argument("--routes", default="", help="route files (comma separated) for a .net.xml")
+    p.add_argument("--scenario", default="normal", help="normal, emv, rbi, so, or e.g. emv+so")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--horizon", type=_positive("horizon"), default=3600.0, help="seconds")
+    p.add_argument("--interval", type=_positive("interval"), default=5.0,
+                   help="decision interval in seconds")
+    p.add_argument("--yellow", type=_positive("yellow"), default=3.0)
+    p.add_argument("--all-red", type=float, default=0.0)
+    p.add_argument("--min-green", type=_positive("min green"), default=5.0)
+    p.add_argument("--max-green", type=_positive("max green"), default=None)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """Usage mistakes end in one error line naming what was wrong, not a usage dump."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = OneLineParser(prog="lalight", description="LA-Light over SUMO")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
+    run = sub.add_parser("run", help="run one controller on one scenario")
+    _add_simulation_args(run)
+    run.add_argument("--controller", default="static", help=", ".join(controller_names()))
+    run.add_argument("--out", default="runs/latest", help="output folder")
+    return parser
+
+
+def _interlock(args: argparse.Namespace) -> InterlockConfig:
+    try:
+        return InterlockConfig(
+            yellow=args.yellow, all_red=args.all_red, min_green=args.min_green,
+            max_green=args.max_green,
+        )
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .run_command import RunRequest, human_summary, run
+
+    if args.controller not in controller_names():
+        raise CliError(
+            f"unknown controller {args.controller!r}; valid: {', '.join(controller_names())}"
+        )
+    req = RunRequest(
+        network=args.network,
+        scenario=args.scenario,
+        controller=args.controller,
+        seed=args.seed,
+        horizon=args.horizon,
+        out=Path(args.out),
+        routes=tuple(r for r in args.routes.split(",") if r),
+        interval=args.interval,
+        interlock=_interlock(args),
+    )
+    summary = run(req)
+    print(human_summary(summary))
+    print(f"  wrote {req.out}/summary.json, tripinfo.xml, events.json "
+          f"({summary['wall_seconds']:.1f} s wall)")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return {"run": _cmd_run}[args.command](args)
+    except (CliError, NetworkError, SimulationError, ValueError) as exc:
+        print(f"lalight: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

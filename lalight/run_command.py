@@ -1,0 +1,66 @@
+"""``lalight run``: one controller, one network, one scenario, one seed."""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from sumo_runtime.episode import run_episode
+from sumo_runtime.interlock import InterlockConfig
+from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.simulation import SimulationConfig
+
+from .controllers import DECISION_INTERVAL, make_controller
+
+
+@dataclass(frozen=True)
+class RunRequest:
+    network: str
+    scenario: str = "normal"
+    controller: str = "static"
+    seed: int = 1
+    horizon: float = 3600.0
+    out: Path = Path("runs/latest")
+    routes: tuple[str, ...] = ()
+    interval: float = DECISION_INTERVAL
+    interlock: InterlockConfig = InterlockConfig()
+
+
+def run(req: RunRequest) -> dict:
+    config = SimulationConfig(horizon=req.horizon, seed=req.seed, interlock=req.interlock)
+    prepared = prepare_run(req.network, req.scenario, req.seed, req.out, config, list(req.routes))
+    controller = make_controller(req.controller, prepared.network, req.interval)
+    started = time.perf_counter()
+    metrics = run_episode(prepared.simulation(), controller)
+    wall = time.perf_counter() - started
+    approaches = sum(len(j.incoming_edges) for j in prepared.network.junctions.values())
+    summary = {
+        "network": prepared.source.label,
+        "scenario": req.scenario,
+        "controller": req.controller,
+        "seed": req.seed,
+        "horizon": req.horizon,
+        **metrics.as_dict(),
+        "junctions": len(prepared.network.junctions),
+        "incidents": len(prepared.schedule.incidents),
+        "sensor_outage_share": round(prepared.schedule.outage_share(approaches), 4),
+        "synthetic_network": bool(prepared.source.bundled and prepared.source.bundled.synthetic),
+    }
+    (req.out / "summary.json").write_text(json.dumps(summary, indent=1, sort_keys=True))
+    summary["wall_seconds"] = round(wall, 2)
+    return summary
+
+
+def human_summary(s: dict) -> str:
+    lines = [
+        f"{s['network']} / {s['scenario']} / {s['controller']} / seed {s['seed']}: "
+        f"{s['vehicles']} vehicles ({s['emergency_vehicles']} emergency), "
+        f"{s['unfinished']} unfinished at t={s['horizon']:g} s",
+        f"  ATT {s['att']:.1f} s   AWT {s['awt']:.1f} s   "
+        f"AETT {s['aett']:.1f} s   AEWT {s['aewt']:.1f} s",
+    ]
+    if s.get("synthetic_network"):
+        lines.append("  (shanghai is a synthetic reconstruction of the paper's network)")
+    return "\n".join(lines)

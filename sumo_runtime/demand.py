@@ -1,0 +1,116 @@
+"""Seeded, time-varying demand: per-minute Poisson counts with a peak inside the hour.
+
+Pure: builds a list of trips from a demand spec and a seed. SUMO routes each trip
+(origin edge to destination edge) itself when the vehicle departs.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+# Desired speed ~ N(10, sqrt(3)) m/s on 13.9 m/s roads, expressed as SUMO's speedFactor.
+SPEED_LIMIT = 13.9
+PASSENGER_SPEED_FACTOR = f"normc({10 / SPEED_LIMIT:.4f},{math.sqrt(3) / SPEED_LIMIT:.4f},0.2,2.0)"
+EMERGENCY_SHARE = 0.01
+INCIDENT_TYPE = "incident"
+
+
+@dataclass(frozen=True)
+class Trip:
+    id: str
+    depart: int
+    origin: str
+    destination: str
+    vtype: str = "passenger"
+
+
+@dataclass(frozen=True)
+class DemandSpec:
+    """Demand of one network. ``rates`` are mean veh/h per origin edge over the hour."""
+
+    rates: dict[str, float]
+    destinations: dict[str, tuple[tuple[str, float], ...]]  # origin -> (destination, weight)
+    duration: int = 3600
+    peak_minute: float = 35.0
+    peak_width: float = 9.0  # minutes
+    peak_gain: float = 0.6  # the peak minute carries (1 + gain) times the off-peak rate
+    scale: float = 1.0
+
+    def profile(self) -> list[float]:
+        """Per-minute multipliers, normalised so the hour's mean equals 1."""
+        minutes = max(1, math.ceil(self.duration / 60))
+        raw = [
+            1.0 + self.peak_gain * math.exp(-(((m + 0.5 - self.peak_minute) / self.peak_width) ** 2))
+            for m in range(minutes)
+        ]
+        mean = sum(raw) / len(raw)
+        return [r / mean for r in raw]
+
+
+def _rng(seed: int, stream: int) -> np.random.Generator:
+    # independent streams: adding emergency vehicles never changes the base demand
+    return np.random.default_rng([seed, stream])
+
+
+def generate_trips(spec: DemandSpec, seed: int) -> list[Trip]:
+    rng = _rng(seed, 0)
+    trips: list[Trip] = []
+    profile = spec.profile()
+    for origin in sorted(spec.rates):
+        dests = spec.destinations[origin]
+        names = [d for d, _ in dests]
+        weights = np.array([w for _, w in dests], dtype=float)
+        weights /= weights.sum()
+        for minute, mult in enumerate(profile):
+            lam = spec.rates[origin] * spec.scale * mult / 60.0
+            start = minute * 60
+            width = min(60, spec.duration - start)
+            for _ in range(int(rng.poisson(lam * width / 60))):
+                depart = start + int(rng.integers(0, width))
+                dest = names[int(rng.choice(len(names), p=weights))]
+                trips.append(Trip("", depart, origin, dest))
+    trips.sort(key=lambda t: (t.depart, t.origin, t.destination))
+    return [Trip(f"veh{i}", t.depart, t.origin, t.destination) for i, t in enumerate(trips)]
+
+
+def emergency_trips(spec: DemandSpec, base_count: int, seed: int) -> list[Trip]:
+    """Emergency vehicles making up 1% of all vehicles, random origin and destination."""
+    rng = _rng(seed, 1)
+    count = round(base_count * EMERGENCY_SHARE / (1 - EMERGENCY_SHARE))
+    origins = sorted(o for o in spec.rates if spec.destinations.get(o))
+    out = []
+    for i in range(count):
+        origin = origins[int(rng.integers(0, len(origins)))]
+        dests = [d for d, w in spec.destinations[origin] if w > 0]
+        dest = dests[int(rng.integers(0, len(dests)))]
+        out.append(Trip(f"emv{i}", int(rng.integers(0, spec.duration)), origin, dest, "emergency"))
+    out.sort(key=lambda t: t.depart)
+    return out
+
+
+def write_routes(path: Path, trips: Sequence[Trip]) -> None:
+    root = ET.Element("routes")
+    ET.SubElement(
+        root, "vType", id="passenger", vClass="passenger", minGap="2.5",
+        speedFactor=PASSENGER_SPEED_FACTOR, color="yellow",
+    )
+    # Emergency vehicles obey signals here (no blue-light device): the signal must serve them.
+    ET.SubElement(
+        root, "vType", id="emergency", vClass="emergency", minGap="2.5",
+        speedFactor="normc(1.0,0.05,0.8,1.2)", guiShape="emergency", color="red",
+    )
+    ET.SubElement(root, "vType", id=INCIDENT_TYPE, vClass="passenger", length="5", color="magenta")
+    for t in sorted(trips, key=lambda t: (t.depart, t.id)):
+        ET.SubElement(
+            root, "trip", id=t.id, type=t.vtype, depart=str(t.depart),
+            attrib={"from": t.origin, "to": t.destination},
+            departLane="best", departSpeed="max",
+        )
+    ET.indent(root)
+    ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)

@@ -1,0 +1,25 @@
+"""Runs a simulation to its horizon under a controller."""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from .metrics import Metrics
+from .simulation import Simulation
+
+
+class Controller(Protocol):
+    name: str
+    interval: float  # seconds between calls of act
+
+    def act(self, sim: Simulation) -> None: ...
+
+
+def run_episode(sim: Simulation, controller: Controller) -> Metrics:
+    """Call the controller every ``interval`` seconds until the horizon, then close."""
+    step = max(1, int(round(controller.interval)))
+    with sim:
+        while not sim.done:
+            controller.act(sim)
+            sim.step(step)
+        return sim.close()

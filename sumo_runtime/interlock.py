@@ -1,0 +1,184 @@
+"""The safety interlock: the only component that decides what a signal shows.
+
+Pure state machine, no SUMO calls. Callers request a green phase; the interlock runs
+yellow (and optional all-red) for the links losing green, enforces minimum green and
+optional maximum green, and defers early requests instead of executing them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+
+@dataclass(frozen=True)
+class InterlockConfig:
+    yellow: float = 3.0
+    all_red: float = 0.0
+    min_green: float = 5.0
+    max_green: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.yellow < 1 or self.all_red < 0 or self.min_green < 1:
+            raise ValueError("yellow and min_green must be >= 1 s and all_red >= 0 s")
+        if self.max_green is not None and self.max_green < self.min_green:
+            raise ValueError("max_green must be at least min_green")
+
+
+class Stage(Enum):
+    GREEN = "green"
+    YELLOW = "yellow"
+    ALL_RED = "all_red"
+
+
+@dataclass(frozen=True)
+class RequestResult:
+    status: str  # "applied", "kept", "deferred"
+    phase: int
+    green_at: float  # when the requested green starts (or started)
+    reason: str
+
+    @property
+    def accepted(self) -> bool:
+        return self.status in ("applied", "kept")
+
+
+def transition_states(current: str, target: str) -> tuple[str, str]:
+    """Yellow and all-red states between two green states.
+
+    Links green in both states stay green; links losing green turn yellow, then red.
+    """
+    yellow = []
+    red = []
+    for a, b in zip(current, target, strict=True):
+        if a in "Gg" and b in "Gg":
+            yellow.append(a)
+            red.append(a)
+        elif a in "Gg":
+            yellow.append("y")
+            red.append("r")
+        else:
+            yellow.append(a)
+            red.append(a)
+    return "".join(yellow), "".join(red)
+
+
+class SignalInterlock:
+    """Phase transitions of one traffic light."""
+
+    def __init__(self, green_states: list[str], config: InterlockConfig, now: float = 0.0):
+        if not green_states:
+            raise ValueError("a signal needs at least one green phase")
+        self.green_states = list(green_states)
+        self.config = config
+        self.stage = Stage.GREEN
+        self.phase = 0  # current green, or the target while transitioning
+        self.previous = 0
+        self.stage_since = now
+        self.green_since = now
+        self.pending: int | None = None
+        self.state = self.green_states[0]
+        self.forced_switches = 0
+
+    @property
+    def num_phases(self) -> int:
+        return len(self.green_states)
+
+    def phase_age(self, now: float) -> float:
+        return now - self.green_since if self.stage is Stage.GREEN else 0.0
+
+    def earliest_switch(self, now: float) -> float:
+        """First time a new transition may start."""
+        if self.stage is Stage.GREEN:
+            return max(now, self.green_since + self.config.min_green)
+        return self._green_start() + self.config.min_green
+
+    def _green_start(self) -> float:
+        if self.stage is Stage.GREEN:
+            return self.green_since
+        if self.stage is Stage.YELLOW:
+            return self.stage_since + self.config.yellow + self.config.all_red
+        return self.stage_since + self.config.all_red
+
+    def request(self, phase: int, now: float) -> RequestResult:
+        if not 0 <= phase < self.num_phases:
+            raise ValueError(
+                f"phase {phase} does not exist; valid phases are 0..{self.num_phases - 1}"
+            )
+        if self.stage is not Stage.GREEN:
+            if phase == self.phase:
+                self.pending = None
+                return RequestResult("kept", phase, self._green_start(), "already switching to it")
+            self.pending = phase
+            at = self.earliest_switch(now)
+            return RequestResult(
+                "deferred", phase, at + self._clearance(self.phase, phase),
+                f"a transition to phase {self.phase} is running and that green must last "
+                f"{self.config.min_green:g} s; switch queued for t={at:g}",
+            )
+        if phase == self.phase:
+            self.pending = None
+            return RequestResult("kept", phase, self.green_since, "phase is already green")
+        age = now - self.green_since
+        if age < self.config.min_green:
+            self.pending = phase
+            at = self.green_since + self.config.min_green
+            return RequestResult(
+                "deferred", phase, at + self._clearance(self.phase, phase),
+                f"minimum green {self.config.min_green:g} s: current phase green for "
+                f"{age:g} s; switch queued for t={at:g}",
+            )
+        self.pending = None
+        self._start_transition(phase, now)
+        return RequestResult(
+            "applied", phase, self._green_start(), "transition started (yellow first)"
+        )
+
+    def _clearance(self, current: int, target: int) -> float:
+        if current == target:
+            return 0.0
+        return self.config.yellow + self.config.all_red
+
+    def _start_transition(self, target: int, now: float) -> None:
+        self.previous = self.phase
+        self.phase = target
+        self.stage = Stage.YELLOW
+        self.stage_since = now
+        yellow, _ = transition_states(self.green_states[self.previous], self.green_states[target])
+        self.state = yellow
+
+    def advance(self, now: float) -> str | None:
+        """Move the clock to ``now``; return the new state when the display changes."""
+        before = self.state
+        if self.stage is Stage.YELLOW and now - self.stage_since >= self.config.yellow:
+            if self.config.all_red > 0:
+                self.stage = Stage.ALL_RED
+                self.stage_since = self.stage_since + self.config.yellow
+                _, self.state = transition_states(
+                    self.green_states[self.previous], self.green_states[self.phase]
+                )
+            else:
+                self._begin_green(self.stage_since + self.config.yellow)
+        if self.stage is Stage.ALL_RED and now - self.stage_since >= self.config.all_red:
+            self._begin_green(self.stage_since + self.config.all_red)
+        if self.stage is Stage.GREEN:
+            age = now - self.green_since
+            if self.pending is not None and age >= self.config.min_green:
+                target, self.pending = self.pending, None
+                if target != self.phase:
+                    self._start_transition(target, now)
+            elif (
+                self.config.max_green is not None
+                and self.pending is None
+                and age >= self.config.max_green
+                and self.num_phases > 1
+            ):
+                self.forced_switches += 1
+                self._start_transition((self.phase + 1) % self.num_phases, now)
+        return self.state if self.state != before else None
+
+    def _begin_green(self, at: float) -> None:
+        self.stage = Stage.GREEN
+        self.stage_since = at
+        self.green_since = at
+        self.state = self.green_states[self.phase]

@@ -1,0 +1,79 @@
+"""Trip metrics from SUMO's tripinfo output, unfinished and undeparted trips included.
+
+Travel time of a trip = its time on the network + its insertion delay (a vehicle that
+could not enter because the approach is jammed is waiting too). Waiting time = time at
+speed < 0.1 m/s (SUMO's waitingTime) + insertion delay. Trips still running at the
+horizon count with the time they had spent so far, so a gridlock shows as a large ATT
+and a large unfinished count rather than disappearing.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from .demand import INCIDENT_TYPE
+
+
+@dataclass(frozen=True)
+class TripRecord:
+    id: str
+    vtype: str
+    travel_time: float
+    waiting_time: float
+    finished: bool
+
+
+@dataclass(frozen=True)
+class Metrics:
+    att: float
+    awt: float
+    aett: float
+    aewt: float
+    vehicles: int
+    emergency_vehicles: int
+    finished: int
+    unfinished: int
+
+    def as_dict(self) -> dict[str, float | int]:
+        return asdict(self)
+
+
+def _mean(values: list[float]) -> float:
+    return round(sum(values) / len(values), 3) if values else 0.0
+
+
+def compute_metrics(trips: list[TripRecord]) -> Metrics:
+    trips = [t for t in trips if t.vtype != INCIDENT_TYPE]
+    emv = [t for t in trips if t.vtype == "emergency"]
+    return Metrics(
+        att=_mean([t.travel_time for t in trips]),
+        awt=_mean([t.waiting_time for t in trips]),
+        aett=_mean([t.travel_time for t in emv]),
+        aewt=_mean([t.waiting_time for t in emv]),
+        vehicles=len(trips),
+        emergency_vehicles=len(emv),
+        finished=sum(t.finished for t in trips),
+        unfinished=sum(not t.finished for t in trips),
+    )
+
+
+def read_tripinfo(path: Path) -> list[TripRecord]:
+    records = []
+    for _, el in ET.iterparse(path):
+        if el.tag != "tripinfo":
+            continue
+        delay = max(0.0, float(el.get("departDelay", "0")))
+        duration = max(0.0, float(el.get("duration", "0")))
+        records.append(
+            TripRecord(
+                id=el.get("id", ""),
+                vtype=el.get("vType", ""),
+                travel_time=duration + delay,
+                waiting_time=max(0.0, float(el.get("waitingTime", "0"))) + delay,
+                finished=float(el.get("arrival", "-1")) >= 0,
+            )
+        )
+        el.clear()
+    return records

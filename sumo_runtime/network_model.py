@@ -1,0 +1,248 @@
+"""Junction structure derived from a SUMO network file, for any network with traffic lights.
+
+Pure parsing (ElementTree), no simulation: a movement is an incoming edge plus the
+direction of its connections (``E1-s``), a phase is a green state of the junction's own
+signal program. Links that are green in every state of the program (typically permissive
+right turns) are kept as permissive movements and do not define phases.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+DIRECTION_NAMES = {"s": "s", "l": "l", "L": "l", "r": "r", "R": "r", "t": "t"}
+GREEN = "Gg"
+DIRECTION_WORDS = {"s": "through", "l": "left", "r": "right", "t": "u-turn"}
+
+
+class NetworkError(ValueError):
+    """The network file cannot be used (unreadable, malformed, no traffic lights)."""
+
+
+@dataclass(frozen=True)
+class Link:
+    index: int
+    from_lane: str
+    to_lane: str
+    direction: str
+
+
+@dataclass(frozen=True)
+class Movement:
+    id: str  # "<incoming edge>-<direction>", e.g. "E1-s"
+    edge: str
+    direction: str
+    lanes: tuple[str, ...]
+    out_lanes: tuple[str, ...]
+    out_edges: tuple[str, ...]
+    links: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Phase:
+    index: int  # 0-based; shown to LLMs as P<index+1>
+    state: str
+    duration: float  # green time in the network's own program
+    movements: tuple[str, ...]  # movements given green (permissive ones excluded)
+    protected: tuple[str, ...]  # of those, the ones with priority green (G) on every link
+
+    @property
+    def label(self) -> str:
+        return f"P{self.index + 1}"
+
+
+@dataclass(frozen=True)
+class Junction:
+    id: str  # the traffic-light id, which is what phases are set on
+    movements: tuple[Movement, ...]
+    phases: tuple[Phase, ...]
+    permissive: tuple[str, ...]  # movements green in every program state
+    num_links: int
+    program: tuple[tuple[str, float], ...]  # the full original program (state, duration)
+
+    @property
+    def incoming_edges(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(m.edge for m in self.movements))
+
+    @property
+    def incoming_lanes(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(lane for m in self.movements for lane in m.lanes))
+
+    def movement(self, movement_id: str) -> Movement:
+        for m in self.movements:
+            if m.id == movement_id:
+                return m
+        raise KeyError(movement_id)
+
+
+@dataclass(frozen=True)
+class LaneInfo:
+    id: str
+    edge: str
+    index: int
+    length: float
+    speed: float
+
+
+@dataclass
+class NetworkModel:
+    path: Path
+    junctions: dict[str, Junction]
+    lanes: dict[str, LaneInfo]
+    edge_lanes: dict[str, tuple[str, ...]]
+    edge_from: dict[str, str]  # edge -> from node
+    edge_to: dict[str, str]
+    node_types: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def junction_ids(self) -> list[str]:
+        return list(self.junctions)
+
+    def fringe_origins(self) -> list[str]:
+        """Edges entering the network from a node that is not a junction of its interior."""
+        return [e for e, n in self.edge_from.items() if self._is_fringe(n)]
+
+    def fringe_destinations(self) -> list[str]:
+        return [e for e, n in self.edge_to.items() if self._is_fringe(n)]
+
+    def _is_fringe(self, node: str) -> bool:
+        incident = sum(1 for n in self.edge_from.values() if n == node)
+        incident += sum(1 for n in self.edge_to.values() if n == node)
+        return self.node_types.get(node) != "traffic_light" and incident <= 2
+
+
+def _allows_cars(lane: ET.Element) -> bool:
+    allow = lane.get("allow")
+    if allow is not None:
+        return "passenger" in allow.split() or "all" in allow.split()
+    disallow = (lane.get("disallow") or "").split()
+    return "passenger" not in disallow and "all" not in disallow
+
+
+def load_network(path: str | Path) -> NetworkModel:
+    path = Path(path)
+    try:
+        root = ET.parse(path).getroot()
+    except FileNotFoundError:
+        raise NetworkError(f"network file not found: {path}") from None
+    except (ET.ParseError, IsADirectoryError, PermissionError) as exc:
+        raise NetworkError(f"network file {path} is not readable SUMO XML: {exc}") from None
+    if root.tag != "net":
+        raise NetworkError(f"{path} is not a SUMO network (root element <{root.tag}>, need <net>)")
+
+    lanes: dict[str, LaneInfo] = {}
+    edge_lanes: dict[str, tuple[str, ...]] = {}
+    edge_from: dict[str, str] = {}
+    edge_to: dict[str, str] = {}
+    car_lanes: set[str] = set()
+    for edge in root.iter("edge"):
+        if edge.get("function") == "internal":
+            continue
+        eid = edge.get("id", "")
+        edge_from[eid] = edge.get("from", "")
+        edge_to[eid] = edge.get("to", "")
+        ids = []
+        for lane in edge.iter("lane"):
+            info = LaneInfo(
+                id=lane.get("id", ""),
+                edge=eid,
+                index=int(lane.get("index", "0")),
+                length=float(lane.get("length", "0")),
+                speed=float(lane.get("speed", "13.9")),
+            )
+            lanes[info.id] = info
+            ids.append(info.id)
+            if _allows_cars(lane):
+                car_lanes.add(info.id)
+        edge_lanes[eid] = tuple(ids)
+    node_types = {j.get("id", ""): j.get("type", "") for j in root.iter("junction")}
+
+    links_by_tl: dict[str, dict[int, Link]] = {}
+    for c in root.iter("connection"):
+        tl = c.get("tl")
+        frm = c.get("from", "")
+        if tl is None or frm.startswith(":") or c.get("linkIndex") is None:
+            continue
+        from_lane = f"{frm}_{c.get('fromLane')}"
+        if from_lane not in car_lanes:
+            continue
+        direction = DIRECTION_NAMES.get(c.get("dir", "s"), "s")
+        index = int(c.get("linkIndex", "-1"))
+        if index >= 0:
+            to_lane = f"{c.get('to')}_{c.get('toLane')}"
+            links_by_tl.setdefault(tl, {})[index] = Link(index, from_lane, to_lane, direction)
+
+    junctions: dict[str, Junction] = {}
+    programs: dict[str, ET.Element] = {}
+    for tl in root.iter("tlLogic"):
+        programs.setdefault(tl.get("id", ""), tl)  # the first program of each light is used
+    for tl_id, logic in programs.items():
+        links = links_by_tl.get(tl_id)
+        if not links:
+            continue
+        junctions[tl_id] = _derive_junction(tl_id, logic, links, lanes)
+    if not junctions:
+        raise NetworkError(
+            f"{path} has no signalised junction (no <tlLogic> controlling car lanes); "
+            "LA-Light needs a network with traffic lights"
+        )
+    return NetworkModel(path, junctions, lanes, edge_lanes, edge_from, edge_to, node_types)
+
+
+def _derive_junction(
+    tl_id: str, logic: ET.Element, links: dict[int, Link], lanes: dict[str, LaneInfo]
+) -> Junction:
+    program = tuple(
+        (p.get("state", ""), float(p.get("duration", "0"))) for p in logic.iter("phase")
+    )
+    num_links = max(len(s) for s, _ in program) if program else 0
+    if not program or num_links <= max(links):
+        raise NetworkError(f"traffic light {tl_id}: program states are shorter than its links")
+
+    grouped: dict[tuple[str, str], list[Link]] = {}
+    for link in sorted(links.values(), key=lambda x: x.index):
+        edge = lanes[link.from_lane].edge
+        grouped.setdefault((edge, link.direction), []).append(link)
+    movements = []
+    for (edge, direction), group in grouped.items():
+        movements.append(
+            Movement(
+                id=f"{edge}-{direction}",
+                edge=edge,
+                direction=direction,
+                lanes=tuple(sorted({x.from_lane for x in group}, key=lambda s: lanes[s].index)),
+                out_lanes=tuple(dict.fromkeys(x.to_lane for x in group)),
+                out_edges=tuple(dict.fromkeys(lanes[x.to_lane].edge for x in group)),
+                links=tuple(x.index for x in group),
+            )
+        )
+
+    def green_links(state: str) -> set[int]:
+        return {i for i in links if state[i] in GREEN}
+
+    always = set.intersection(*(green_links(s) for s, _ in program))
+    permissive = tuple(m.id for m in movements if set(m.links) <= always)
+    phases: list[Phase] = []
+    seen: set[str] = set()
+    for state, duration in program:
+        if any(ch in "yYu" for ch in state) or state in seen:
+            continue
+        served = green_links(state) - always
+        if not served:
+            continue
+        seen.add(state)
+        given = [m for m in movements if m.id not in permissive and set(m.links) & served]
+        phases.append(
+            Phase(
+                index=len(phases),
+                state=state,
+                duration=duration,
+                movements=tuple(m.id for m in given),
+                protected=tuple(m.id for m in given if all(state[i] == "G" for i in m.links)),
+            )
+        )
+    if not phases:
+        raise NetworkError(f"traffic light {tl_id}: its program has no green phase")
+    return Junction(tl_id, tuple(movements), tuple(phases), permissive, num_links, program)

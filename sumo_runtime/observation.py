@@ -1,0 +1,51 @@
+"""Plain observation types handed from the runtime to advisors and servers.
+
+They carry no SUMO handles, so advisors can be tested on hand-made values.
+A reading of -1 means the sensor behind it has failed (sensor outage).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+FAILED = -1.0
+
+
+@dataclass(frozen=True)
+class MovementObservation:
+    """Dynamic state of one movement (incoming edge + direction), e.g. ``E1-s``."""
+
+    movement_id: str
+    direction: str  # s, l, r or t (u-turn)
+    lanes: tuple[str, ...]
+    occupancy: float  # percent of the detected length occupied, mean over lanes; -1 if failed
+    queue: float  # halting vehicles on the detected lanes; -1 if failed
+    flow: float  # arrivals in veh/h over the rolling window; -1 if failed
+    downstream_queue: float  # halting vehicles on the lanes it feeds; 0 where they leave the network
+    sensor_ok: bool = True
+
+
+@dataclass(frozen=True)
+class JunctionObservation:
+    """What an advisor sees of one signalised junction at one decision time."""
+
+    junction_id: str
+    time: float
+    movements: tuple[MovementObservation, ...]
+    phases: tuple[tuple[str, ...], ...]  # movement ids given green by each phase, index = phase id
+    current_phase: int  # green phase being shown, or the target while a transition runs
+    phase_age: float  # seconds the current green has been shown (0 during a transition)
+    in_transition: bool  # yellow or all-red running towards current_phase
+    min_green: float = 5.0
+    yellow: float = 3.0
+    all_red: float = 0.0
+
+    def movement(self, movement_id: str) -> MovementObservation:
+        for m in self.movements:
+            if m.movement_id == movement_id:
+                return m
+        raise KeyError(movement_id)
+
+    @property
+    def num_phases(self) -> int:
+        return len(self.phases)

@@ -1,0 +1,378 @@
+"""The one owner of libsumo in a process.
+
+libsumo is a process-global singleton and not thread-safe: every call into it goes
+through ``SUMO_LOCK`` and only one ``Simulation`` may be open at a time. Signal states
+are written only by the interlocks held here.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import libsumo
+
+from .events import EventSchedule, Incident
+from .interlock import InterlockConfig, RequestResult, SignalInterlock, Stage
+from .metrics import Metrics, compute_metrics, read_tripinfo
+from .network_model import Junction, NetworkModel
+from .observation import FAILED, JunctionObservation, MovementObservation
+
+SUMO_LOCK = threading.RLock()
+_open: list[Simulation] = []
+FLOW_SAMPLE = 60.0  # s between snapshots of the cumulative arrival counters
+
+
+class SimulationError(RuntimeError):
+    """SUMO refused to start or failed while running."""
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    horizon: float = 3600.0
+    seed: int = 1
+    interlock: InterlockConfig = field(default_factory=InterlockConfig)
+    detector_length: float = 150.0
+    flow_window: float = 300.0
+    teleport_after: float = -1.0  # disabled: a gridlock must stay visible in the metrics
+
+    def __post_init__(self) -> None:
+        if self.horizon <= 0:
+            raise ValueError(f"horizon must be a positive number of seconds, got {self.horizon:g}")
+        if self.detector_length <= 0:
+            raise ValueError("detector length must be positive")
+
+
+def _det_id(kind: str, lane: str) -> str:
+    return f"{kind}_{lane}"
+
+
+def write_detectors(network: NetworkModel, path: Path, length: float) -> None:
+    """Lane-area detectors over the last ``length`` m of every incoming lane, plus a loop
+    at the upstream end of each to count arrivals."""
+    root = ET.Element("additional")
+    lanes = dict.fromkeys(lane for j in network.junctions.values() for lane in j.incoming_lanes)
+    for lane in lanes:
+        lane_len = network.lanes[lane].length
+        start = max(0.0, lane_len - length)
+        ET.SubElement(
+            root, "laneAreaDetector", id=_det_id("e2", lane), lane=lane,
+            pos=f"{start:.2f}", endPos=f"{lane_len:.2f}", period="86400", file="NUL",
+        )
+        ET.SubElement(
+            root, "inductionLoop", id=_det_id("e1", lane), lane=lane,
+            pos=f"{min(start + 0.5, lane_len - 0.1):.2f}", period="1000000", file="NUL",
+        )
+    ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
+
+
+@dataclass
+class StepReport:
+    time: float
+    arrived: int
+    departed: int
+    started_incidents: list[str]
+    ended_incidents: list[str]
+
+
+class Simulation:
+    """One SUMO run with its interlocks, detectors and event schedule."""
+
+    def __init__(
+        self,
+        network: NetworkModel,
+        schedule: EventSchedule,
+        config: SimulationConfig,
+        route_files: Iterable[Path],
+        out_dir: Path,
+        additional_files: Iterable[Path] = (),
+        begin: float = 0.0,
+    ):
+        self.network = network
+        self.schedule = schedule
+        self.config = config
+        self.out_dir = Path(out_dir)
+        self.begin = begin
+        self.route_files = [Path(p) for p in route_files]
+        self.additional_files = [Path(p) for p in additional_files]
+        self.tripinfo = self.out_dir / "tripinfo.xml"
+        self.interlocks = {
+            jid: SignalInterlock([p.state for p in j.phases], config.interlock)
+            for jid, j in network.junctions.items()
+        }
+        self.time = 0.0  # seconds since begin
+        self.arrived = 0
+        self.departed = 0
+        self.emergency_active: set[str] = set()
+        self._incidents = sorted(schedule.incidents, key=lambda i: i.start)
+        self._next_incident = 0
+        self._running_incidents: list[Incident] = []
+        self._lane_cache_time = -1.0
+        self._lane_cache: dict[str, tuple[float, float, float]] = {}
+        self._detected = {lane for j in network.junctions.values() for lane in j.incoming_lanes}
+        self._lane_edge = {lane: network.lanes[lane].edge for lane in self._detected}
+        self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
+        self._started = False
+        self._closed = False
+
+    # lifecycle -----------------------------------------------------------------
+    def start(self) -> None:
+        with SUMO_LOCK:
+            if _open:
+                raise SimulationError("a simulation is already running in this process")
+            self.out_dir.mkdir(parents=True, exist_ok=True)
+            detectors = self.out_dir / "detectors.add.xml"
+            write_detectors(self.network, detectors, self.config.detector_length)
+            additional = [*self.additional_files, detectors]
+            cmd = [
+                "sumo", "-n", str(self.network.path),
+                "-r", ",".join(str(p) for p in self.route_files),
+                "-a", ",".join(str(p) for p in additional),
+                "--begin", f"{self.begin:g}",
+                "--seed", str(self.config.seed),
+                "--tripinfo-output", str(self.tripinfo),
+                "--tripinfo-output.write-unfinished", "true",
+                "--tripinfo-output.write-undeparted", "true",
+                "--time-to-teleport", f"{self.config.teleport_after:g}",
+                "--ignore-route-errors", "true",
+                "--no-step-log", "true", "--no-warnings", "true",
+                "--duration-log.disable", "true",
+                "--log", str(self.out_dir / "sumo.log"),
+            ]
+            try:
+                libsumo.start(cmd)
+            except Exception as exc:  # libsumo raises its own exception types
+                raise SimulationError(
+                    f"SUMO could not load the scenario: {exc}; see {self.out_dir / 'sumo.log'}"
+                ) from None
+            _open.append(self)
+            self._started = True
+            for jid, il in self.interlocks.items():
+                libsumo.trafficlight.setRedYellowGreenState(jid, il.state)
+            self._snapshot_flows()
+
+    def close(self) -> Metrics:
+        with SUMO_LOCK:
+            if self._started and not self._closed:
+                libsumo.close()
+                self._closed = True
+                _open.remove(self)
+            return compute_metrics(read_tripinfo(self.tripinfo))
+
+    def __enter__(self) -> Simulation:
+        self.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._started and not self._closed:
+            self.close()
+
+    @property
+    def done(self) -> bool:
+        return self.time >= self.config.horizon
+
+    # stepping ------------------------------------------------------------------
+    def step(self, seconds: int = 1) -> StepReport:
+        """Advance ``seconds`` simulated seconds (1 s steps), never past the horizon."""
+        report = StepReport(self.time, 0, 0, [], [])
+        with SUMO_LOCK:
+            self._require_running()
+            for _ in range(int(seconds)):
+                if self.done:
+                    break
+                self._one_second(report)
+            report.time = self.time
+        return report
+
+    def _one_second(self, report: StepReport) -> None:
+        self._apply_incidents(report)
+        for jid, il in self.interlocks.items():
+            new_state = il.advance(self.time)
+            if new_state is not None:
+                libsumo.trafficlight.setRedYellowGreenState(jid, new_state)
+        libsumo.simulationStep()
+        self.time += 1.0
+        arrived = libsumo.simulation.getArrivedNumber()
+        departed = libsumo.simulation.getDepartedNumber()
+        self.arrived += arrived
+        self.departed += departed
+        report.arrived += arrived
+        report.departed += departed
+        if self.schedule.emergency_vehicles:
+            self.emergency_active.update(
+                v for v in libsumo.simulation.getDepartedIDList() if v.startswith("emv")
+            )
+            self.emergency_active.difference_update(libsumo.simulation.getArrivedIDList())
+        if self.time - self._flow_snapshots[-1][0] >= FLOW_SAMPLE:
+            self._snapshot_flows()
+
+    def _apply_incidents(self, report: StepReport) -> None:
+        while (
+            self._next_incident < len(self._incidents)
+            and self._incidents[self._next_incident].start <= self.time
+        ):
+            inc = self._incidents[self._next_incident]
+            self._next_incident += 1
+            self._start_incident(inc)
+            self._running_incidents.append(inc)
+            report.started_incidents.append(inc.id)
+        for inc in [i for i in self._running_incidents if i.end <= self.time]:
+            self._running_incidents.remove(inc)
+            present = set(libsumo.vehicle.getIDList())
+            for vid in self._incident_vehicles(inc):
+                if vid in present:
+                    libsumo.vehicle.remove(vid)
+                else:  # still waiting for insertion
+                    try:
+                        libsumo.vehicle.remove(vid)
+                    except libsumo.TraCIException:
+                        pass
+            report.ended_incidents.append(inc.id)
+
+    @staticmethod
+    def _incident_vehicles(inc: Incident) -> list[str]:
+        return [f"{inc.id}_{lane.rsplit('_', 1)[1]}" for lane in inc.lanes]
+
+    def _start_incident(self, inc: Incident) -> None:
+        route = f"route_{inc.id}"
+        libsumo.route.add(route, [inc.edge])
+        for vid, lane in zip(self._incident_vehicles(inc), inc.lanes, strict=True):
+            index = int(lane.rsplit("_", 1)[1])
+            libsumo.vehicle.add(
+                vid, route, typeID="incident", depart="now", departLane=str(index),
+                departPos=f"{inc.position:.2f}", departSpeed="0",
+            )
+            libsumo.vehicle.setLaneChangeMode(vid, 0)
+            libsumo.vehicle.setStop(
+                vid, inc.edge, pos=inc.position, laneIndex=index, duration=inc.end - inc.start + 5
+            )
+
+    def _require_running(self) -> None:
+        if not self._started or self._closed:
+            raise SimulationError("the simulation is not running")
+
+    # sensing -------------------------------------------------------------------
+    def _snapshot_flows(self) -> None:
+        counts = {
+            lane: libsumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
+            for lane in self._detected
+        }
+        self._flow_snapshots.append((self.time, counts))
+        horizon = self.time - self.config.flow_window - FLOW_SAMPLE
+        while len(self._flow_snapshots) > 2 and self._flow_snapshots[1][0] <= horizon:
+            self._flow_snapshots.pop(0)
+
+    def _lane_readings(self) -> dict[str, tuple[float, float, float]]:
+        """(occupancy %, halting vehicles, jam metres) per detected lane, read once per step."""
+        if self._lane_cache_time != self.time:
+            area = libsumo.lanearea
+            self._lane_cache = {
+                lane: (
+                    area.getLastStepOccupancy(_det_id("e2", lane)),
+                    float(area.getLastStepHaltingNumber(_det_id("e2", lane))),
+                    area.getJamLengthMeters(_det_id("e2", lane)),
+                )
+                for lane in self._detected
+            }
+            self._lane_cache_time = self.time
+        return self._lane_cache
+
+    def _lane_flows(self, lanes: Iterable[str]) -> dict[str, float]:
+        target = self.time - self.config.flow_window
+        base_time, base = self._flow_snapshots[0]
+        for t, counts in self._flow_snapshots:
+            if t <= target:
+                base_time, base = t, counts
+        elapsed = self.time - base_time
+        flows = {}
+        for lane in lanes:
+            now = libsumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
+            flows[lane] = (now - base[lane]) * 3600.0 / elapsed if elapsed > 0 else 0.0
+        return flows
+
+    def sensor_failed(self, edge: str) -> bool:
+        return self.schedule.sensor_failed(edge, self.time)
+
+    def lane_readings(self, junction_id: str) -> dict[str, tuple[float, float, float]]:
+        """Raw per-lane readings of a junction's incoming lanes; failed lanes read -1."""
+        with SUMO_LOCK:
+            self._require_running()
+            readings = self._lane_readings()
+            out = {}
+            for lane in self.network.junctions[junction_id].incoming_lanes:
+                failed = self.sensor_failed(self._lane_edge[lane])
+                out[lane] = (FAILED, FAILED, FAILED) if failed else readings[lane]
+            return out
+
+    def observe(self, junction_id: str) -> JunctionObservation:
+        with SUMO_LOCK:
+            self._require_running()
+            junction = self.network.junctions[junction_id]
+            readings = self._lane_readings()
+            flows = self._lane_flows(junction.incoming_lanes)
+            movements = tuple(self._movement(junction, m, readings, flows) for m in junction.movements)
+            il = self.interlocks[junction_id]
+            cfg = self.config.interlock
+            return JunctionObservation(
+                junction_id=junction_id,
+                time=self.time,
+                movements=movements,
+                phases=tuple(p.movements for p in junction.phases),
+                current_phase=il.phase,
+                phase_age=il.phase_age(self.time),
+                in_transition=il.stage is not Stage.GREEN,
+                min_green=cfg.min_green,
+                yellow=cfg.yellow,
+                all_red=cfg.all_red,
+            )
+
+    def _movement(self, junction: Junction, m, readings, flows) -> MovementObservation:
+        if self.sensor_failed(m.edge):
+            occ = queue = flow = FAILED
+            ok = False
+        else:
+            occ = sum(readings[lane][0] for lane in m.lanes) / len(m.lanes)
+            queue = sum(readings[lane][1] for lane in m.lanes)
+            flow = sum(flows[lane] for lane in m.lanes)
+            ok = True
+        downstream = 0.0
+        for lane in m.out_lanes:
+            if lane in self._detected:
+                if self.sensor_failed(self._lane_edge[lane]):
+                    downstream = FAILED
+                    break
+                downstream += readings[lane][1]
+        return MovementObservation(
+            movement_id=m.id,
+            direction=m.direction,
+            lanes=m.lanes,
+            occupancy=round(occ, 2),
+            queue=queue,
+            flow=round(flow, 1),
+            downstream_queue=downstream,
+            sensor_ok=ok,
+        )
+
+    # control -------------------------------------------------------------------
+    def request_phase(self, junction_id: str, phase: int) -> RequestResult:
+        with SUMO_LOCK:
+            self._require_running()
+            il = self.interlocks[junction_id]
+            result = il.request(phase, self.time)
+            # an applied request changes the display now, before the next step
+            libsumo.trafficlight.setRedYellowGreenState(junction_id, il.state)
+            return result
+
+    def displayed_state(self, junction_id: str) -> str:
+        with SUMO_LOCK:
+            self._require_running()
+            return libsumo.trafficlight.getRedYellowGreenState(junction_id)
+
+
+def sumo_output_quiet() -> None:
+    """Keep SUMO's C++ console output off stdout (used by the MCP server)."""
+    os.environ.setdefault("SUMO_HOME", os.environ.get("SUMO_HOME", ""))

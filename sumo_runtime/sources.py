@@ -1,0 +1,78 @@
+"""Resolving what the user names as a network into files: a bundled name, a .sumocfg,
+or a .net.xml plus route files."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from .network_model import NetworkError
+from .scenarios import BUNDLED, BundledNetwork, bundled_names
+
+
+@dataclass(frozen=True)
+class NetworkSource:
+    label: str  # bundled name or the file's stem
+    net_file: Path
+    route_files: tuple[Path, ...] = ()  # the network's own demand (not for bundled ones)
+    additional_files: tuple[Path, ...] = ()
+    begin: float = 0.0
+    bundled: BundledNetwork | None = None
+
+
+def _valid() -> str:
+    return f"a bundled network ({', '.join(bundled_names())}), a .sumocfg file, or a .net.xml file"
+
+
+def resolve_network(network: str, routes: list[str] | None = None) -> NetworkSource:
+    routes = routes or []
+    if network in BUNDLED:
+        if routes:
+            raise NetworkError(f"--routes is only for a .net.xml network, not for {network!r}")
+        spec = BUNDLED[network]
+        return NetworkSource(network, spec.net_file, bundled=spec)
+    path = Path(network)
+    if path.suffix == ".sumocfg":
+        if routes:
+            raise NetworkError("--routes is only for a .net.xml network; a .sumocfg names its own")
+        return _from_sumocfg(path)
+    if path.name.endswith(".net.xml"):
+        if not path.is_file():
+            raise NetworkError(f"network file not found: {path}")
+        if not routes:
+            raise NetworkError(f"{path} needs demand: pass --routes FILE[,FILE...] with it")
+        files = tuple(Path(r) for r in routes)
+        for f in files:
+            if not f.is_file():
+                raise NetworkError(f"route file not found: {f}")
+        return NetworkSource(path.name.removesuffix(".net.xml"), path, files)
+    raise NetworkError(f"unknown network {network!r}; valid: {_valid()}")
+
+
+def _from_sumocfg(path: Path) -> NetworkSource:
+    if not path.is_file():
+        raise NetworkError(f"configuration file not found: {path}")
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise NetworkError(f"{path} is not readable XML: {exc}") from None
+
+    def values(key: str) -> list[str]:
+        out = []
+        for el in root.iter(key):
+            out.extend(v for v in el.get("value", "").replace(",", " ").split() if v)
+        return out
+
+    base = path.parent
+    nets = values("net-file")
+    if not nets:
+        raise NetworkError(f"{path} names no <net-file>")
+    begin = values("begin")
+    return NetworkSource(
+        label=path.stem,
+        net_file=base / nets[0],
+        route_files=tuple(base / r for r in values("route-files")),
+        additional_files=tuple(base / a for a in values("additional-files")),
+        begin=float(begin[0]) if begin else 0.0,
+    )
