@@ -33,15 +33,17 @@ def _positive(kind: str):
 
 def _add_simulation_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--network", required=True,
+        "--network",
+        required=True,
         help=f"{', '.join(bundled_names())}, a .sumocfg file, or a .net.xml file with --routes",
     )
     p.add_argument("--routes", default="", help="route files (comma separated) for a .net.xml")
     p.add_argument("--scenario", default="normal", help="normal, emv, rbi, so, or e.g. emv+so")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--horizon", type=_positive("horizon"), default=3600.0, help="seconds")
-    p.add_argument("--interval", type=_positive("interval"), default=5.0,
-                   help="decision interval in seconds")
+    p.add_argument(
+        "--interval", type=_positive("interval"), default=5.0, help="decision interval in seconds"
+    )
     p.add_argument("--yellow", type=_positive("yellow"), default=3.0)
     p.add_argument("--all-red", type=float, default=0.0)
     p.add_argument("--min-green", type=_positive("min green"), default=5.0)
@@ -68,7 +70,9 @@ def build_parser() -> argparse.ArgumentParser:
 def _interlock(args: argparse.Namespace) -> InterlockConfig:
     try:
         return InterlockConfig(
-            yellow=args.yellow, all_red=args.all_red, min_green=args.min_green,
+            yellow=args.yellow,
+            all_red=args.all_red,
+            min_green=args.min_green,
             max_green=args.max_green,
         )
     except ValueError as exc:
@@ -95,8 +99,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     )
     summary = run(req)
     print(human_summary(summary))
-    print(f"  wrote {req.out}/summary.json, tripinfo.xml, events.json "
-          f"({summary['wall_seconds']:.1f} s wall)")
+    print(
+        f"  wrote {req.out}/summary.json, tripinfo.xml, events.json "
+        f"({summary['wall_seconds']:.1f} s wall)"
+    )
     return 0
 
 

@@ -46,7 +46,8 @@ class DemandSpec:
         """Per-minute multipliers, normalised so the hour's mean equals 1."""
         minutes = max(1, math.ceil(self.duration / 60))
         raw = [
-            1.0 + self.peak_gain * math.exp(-(((m + 0.5 - self.peak_minute) / self.peak_width) ** 2))
+            1.0
+            + self.peak_gain * math.exp(-(((m + 0.5 - self.peak_minute) / self.peak_width) ** 2))
             for m in range(minutes)
         ]
         mean = sum(raw) / len(raw)
@@ -97,20 +98,36 @@ def emergency_trips(spec: DemandSpec, base_count: int, seed: int) -> list[Trip]:
 def write_routes(path: Path, trips: Sequence[Trip]) -> None:
     root = ET.Element("routes")
     ET.SubElement(
-        root, "vType", id="passenger", vClass="passenger", minGap="2.5",
-        speedFactor=PASSENGER_SPEED_FACTOR, color="yellow",
+        root,
+        "vType",
+        id="passenger",
+        vClass="passenger",
+        minGap="2.5",
+        speedFactor=PASSENGER_SPEED_FACTOR,
+        color="yellow",
     )
     # Emergency vehicles obey signals here (no blue-light device): the signal must serve them.
     ET.SubElement(
-        root, "vType", id="emergency", vClass="emergency", minGap="2.5",
-        speedFactor="normc(1.0,0.05,0.8,1.2)", guiShape="emergency", color="red",
+        root,
+        "vType",
+        id="emergency",
+        vClass="emergency",
+        minGap="2.5",
+        speedFactor="normc(1.0,0.05,0.8,1.2)",
+        guiShape="emergency",
+        color="red",
     )
     ET.SubElement(root, "vType", id=INCIDENT_TYPE, vClass="passenger", length="5", color="magenta")
     for t in sorted(trips, key=lambda t: (t.depart, t.id)):
         ET.SubElement(
-            root, "trip", id=t.id, type=t.vtype, depart=str(t.depart),
+            root,
+            "trip",
+            id=t.id,
+            type=t.vtype,
+            depart=str(t.depart),
             attrib={"from": t.origin, "to": t.destination},
-            departLane="best", departSpeed="max",
+            departLane="best",
+            departSpeed="max",
         )
     ET.indent(root)
     ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)

@@ -166,7 +166,7 @@ def sensor_outages(network: NetworkModel, seed: int, horizon: float) -> list[Sen
         for edge in network.junctions[jid].incoming_edges:
             failed = rng.random() < SO_PROBABILITY
             # start inside a spell: a uniform fraction of a spell is the stationary residual
-            t = (rng.uniform(*SO_OUTAGE) if failed else rng.gamma(SO_UP_SHAPE, mean_up / SO_UP_SHAPE))
+            t = rng.uniform(*SO_OUTAGE) if failed else rng.gamma(SO_UP_SHAPE, mean_up / SO_UP_SHAPE)
             t *= rng.random()
             if failed:
                 outages.append(SensorOutage(jid, edge, 0.0, float(round(t))))

@@ -112,7 +112,9 @@ class SignalInterlock:
             self.pending = phase
             at = self.earliest_switch(now)
             return RequestResult(
-                "deferred", phase, at + self._clearance(self.phase, phase),
+                "deferred",
+                phase,
+                at + self._clearance(self.phase, phase),
                 f"a transition to phase {self.phase} is running and that green must last "
                 f"{self.config.min_green:g} s; switch queued for t={at:g}",
             )
@@ -124,7 +126,9 @@ class SignalInterlock:
             self.pending = phase
             at = self.green_since + self.config.min_green
             return RequestResult(
-                "deferred", phase, at + self._clearance(self.phase, phase),
+                "deferred",
+                phase,
+                at + self._clearance(self.phase, phase),
                 f"minimum green {self.config.min_green:g} s: current phase green for "
                 f"{age:g} s; switch queued for t={at:g}",
             )

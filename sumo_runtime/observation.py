@@ -21,7 +21,9 @@ class MovementObservation:
     occupancy: float  # percent of the detected length occupied, mean over lanes; -1 if failed
     queue: float  # halting vehicles on the detected lanes; -1 if failed
     flow: float  # arrivals in veh/h over the rolling window; -1 if failed
-    downstream_queue: float  # halting vehicles on the lanes it feeds; 0 where they leave the network
+    downstream_queue: (
+        float  # halting vehicles on the lanes it feeds; 0 where they leave the network
+    )
     sensor_ok: bool = True
 
 

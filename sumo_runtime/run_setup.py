@@ -25,8 +25,13 @@ class PreparedRun:
 
     def simulation(self) -> Simulation:
         return Simulation(
-            self.network, self.schedule, self.config, self.route_files, self.out_dir,
-            self.source.additional_files, self.source.begin,
+            self.network,
+            self.schedule,
+            self.config,
+            self.route_files,
+            self.out_dir,
+            self.source.additional_files,
+            self.source.begin,
         )
 
 

@@ -4,7 +4,7 @@ It knows only the program's green states and the timing rules, not how the inter
 works, so it can catch the interlock's own mistakes. Violations:
 - ``conflict``: links showing green or yellow together that no program green phase allows;
 - ``skipped_yellow``: a link went from green to red without its full yellow time;
-- ``short_green``: a link's green ended (turned yellow) before the minimum green;
+- ``short_green``: a link's green ended before the minimum green;
 - ``no_all_red``: a link turned green before the all-red clearance had passed.
 """
 
@@ -30,7 +30,9 @@ class SafetyMonitor:
     observations: int = 0
 
     def __post_init__(self) -> None:
-        self._allowed = [frozenset(i for i, c in enumerate(s) if c in "Gg") for s in self.green_states]
+        self._allowed = [
+            frozenset(i for i, c in enumerate(s) if c in "Gg") for s in self.green_states
+        ]
         self._last: str | None = None
         self._since: list[float] = []
         self._last_yellow_end = -1e9
@@ -48,7 +50,7 @@ class SafetyMonitor:
             if old == new or (old in "Gg" and new in "Gg"):
                 continue
             held = time - self._since[i]
-            if old in "Gg" and new in "yY" and held < self.min_green:
+            if old in "Gg" and held < self.min_green:
                 self._flag(time, "short_green", f"link {i} green for {held:g} s")
             if old in "Gg" and new in "rs":
                 self._flag(time, "skipped_yellow", f"link {i} went green to red")
@@ -56,9 +58,8 @@ class SafetyMonitor:
                 if held < self.yellow:
                     self._flag(time, "skipped_yellow", f"link {i} yellow for {held:g} s")
                 self._last_yellow_end = time
-            if old not in "Gg" and new in "Gg" and self.all_red > 0:
-                if time - self._last_yellow_end < self.all_red and old not in "yY":
-                    self._flag(time, "no_all_red", f"link {i} green too soon after yellow")
+            if old not in "GgyY" and new in "Gg" and time - self._last_yellow_end < self.all_red:
+                self._flag(time, "no_all_red", f"link {i} green too soon after yellow")
             self._since[i] = time
         self._last = state
 

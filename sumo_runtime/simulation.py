@@ -7,7 +7,7 @@ are written only by the interlocks held here.
 
 from __future__ import annotations
 
-import os
+import contextlib
 import threading
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
@@ -60,12 +60,23 @@ def write_detectors(network: NetworkModel, path: Path, length: float) -> None:
         lane_len = network.lanes[lane].length
         start = max(0.0, lane_len - length)
         ET.SubElement(
-            root, "laneAreaDetector", id=_det_id("e2", lane), lane=lane,
-            pos=f"{start:.2f}", endPos=f"{lane_len:.2f}", period="86400", file="NUL",
+            root,
+            "laneAreaDetector",
+            id=_det_id("e2", lane),
+            lane=lane,
+            pos=f"{start:.2f}",
+            endPos=f"{lane_len:.2f}",
+            period="86400",
+            file="NUL",
         )
         ET.SubElement(
-            root, "inductionLoop", id=_det_id("e1", lane), lane=lane,
-            pos=f"{min(start + 0.5, lane_len - 0.1):.2f}", period="1000000", file="NUL",
+            root,
+            "inductionLoop",
+            id=_det_id("e1", lane),
+            lane=lane,
+            pos=f"{min(start + 0.5, lane_len - 0.1):.2f}",
+            period="1000000",
+            file="NUL",
         )
     ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
 
@@ -129,19 +140,35 @@ class Simulation:
             write_detectors(self.network, detectors, self.config.detector_length)
             additional = [*self.additional_files, detectors]
             cmd = [
-                "sumo", "-n", str(self.network.path),
-                "-r", ",".join(str(p) for p in self.route_files),
-                "-a", ",".join(str(p) for p in additional),
-                "--begin", f"{self.begin:g}",
-                "--seed", str(self.config.seed),
-                "--tripinfo-output", str(self.tripinfo),
-                "--tripinfo-output.write-unfinished", "true",
-                "--tripinfo-output.write-undeparted", "true",
-                "--time-to-teleport", f"{self.config.teleport_after:g}",
-                "--ignore-route-errors", "true",
-                "--no-step-log", "true", "--no-warnings", "true",
-                "--duration-log.disable", "true",
-                "--log", str(self.out_dir / "sumo.log"),
+                "sumo",
+                "-n",
+                str(self.network.path),
+                "-r",
+                ",".join(str(p) for p in self.route_files),
+                "-a",
+                ",".join(str(p) for p in additional),
+                "--begin",
+                f"{self.begin:g}",
+                "--seed",
+                str(self.config.seed),
+                "--tripinfo-output",
+                str(self.tripinfo),
+                "--tripinfo-output.write-unfinished",
+                "true",
+                "--tripinfo-output.write-undeparted",
+                "true",
+                "--time-to-teleport",
+                f"{self.config.teleport_after:g}",
+                "--ignore-route-errors",
+                "true",
+                "--no-step-log",
+                "true",
+                "--no-warnings",
+                "true",
+                "--duration-log.disable",
+                "true",
+                "--log",
+                str(self.out_dir / "sumo.log"),
             ]
             try:
                 libsumo.start(cmd)
@@ -222,15 +249,10 @@ class Simulation:
             report.started_incidents.append(inc.id)
         for inc in [i for i in self._running_incidents if i.end <= self.time]:
             self._running_incidents.remove(inc)
-            present = set(libsumo.vehicle.getIDList())
             for vid in self._incident_vehicles(inc):
-                if vid in present:
+                # a blocker still waiting for insertion is gone already or removed from the queue
+                with contextlib.suppress(libsumo.TraCIException):
                     libsumo.vehicle.remove(vid)
-                else:  # still waiting for insertion
-                    try:
-                        libsumo.vehicle.remove(vid)
-                    except libsumo.TraCIException:
-                        pass
             report.ended_incidents.append(inc.id)
 
     @staticmethod
@@ -243,8 +265,13 @@ class Simulation:
         for vid, lane in zip(self._incident_vehicles(inc), inc.lanes, strict=True):
             index = int(lane.rsplit("_", 1)[1])
             libsumo.vehicle.add(
-                vid, route, typeID="incident", depart="now", departLane=str(index),
-                departPos=f"{inc.position:.2f}", departSpeed="0",
+                vid,
+                route,
+                typeID="incident",
+                depart="now",
+                departLane=str(index),
+                departPos=f"{inc.position:.2f}",
+                departSpeed="0",
             )
             libsumo.vehicle.setLaneChangeMode(vid, 0)
             libsumo.vehicle.setStop(
@@ -314,7 +341,9 @@ class Simulation:
             junction = self.network.junctions[junction_id]
             readings = self._lane_readings()
             flows = self._lane_flows(junction.incoming_lanes)
-            movements = tuple(self._movement(junction, m, readings, flows) for m in junction.movements)
+            movements = tuple(
+                self._movement(junction, m, readings, flows) for m in junction.movements
+            )
             il = self.interlocks[junction_id]
             cfg = self.config.interlock
             return JunctionObservation(
@@ -371,8 +400,3 @@ class Simulation:
         with SUMO_LOCK:
             self._require_running()
             return libsumo.trafficlight.getRedYellowGreenState(junction_id)
-
-
-def sumo_output_quiet() -> None:
-    """Keep SUMO's C++ console output off stdout (used by the MCP server)."""
-    os.environ.setdefault("SUMO_HOME", os.environ.get("SUMO_HOME", ""))

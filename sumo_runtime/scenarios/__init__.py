@@ -72,11 +72,16 @@ def bundled_demand(network: NetworkModel, spec: BundledNetwork) -> DemandSpec:
     dests = network.fringe_destinations()
     junction_movements = [m for j in network.junctions.values() for m in j.movements]
     for origin in network.fringe_origins():
-        rates[origin] = spec.major_rate if _is_major(network, spec.name, origin) else spec.minor_rate
+        rates[origin] = (
+            spec.major_rate if _is_major(network, spec.name, origin) else spec.minor_rate
+        )
         if len(network.junctions) == 1:
             # isolated junction: destinations follow the turning ratios of the movements
-            out = [(m.out_edges[0], TURN_RATIOS[m.direction]) for m in junction_movements
-                   if m.edge == origin and m.direction in TURN_RATIOS]
+            out = [
+                (m.out_edges[0], TURN_RATIOS[m.direction])
+                for m in junction_movements
+                if m.edge == origin and m.direction in TURN_RATIOS
+            ]
             destinations[origin] = tuple(out)
         else:
             destinations[origin] = _not_back(network, origin, dests)
@@ -91,7 +96,9 @@ def generic_demand(network: NetworkModel) -> DemandSpec:
     return DemandSpec(rates=rates, destinations={o: d for o, d in destinations.items() if d})
 
 
-def _not_back(network: NetworkModel, origin: str, dests: list[str]) -> tuple[tuple[str, float], ...]:
+def _not_back(
+    network: NetworkModel, origin: str, dests: list[str]
+) -> tuple[tuple[str, float], ...]:
     """Every fringe destination except the way back to where the trip came from."""
     home = network.edge_from[origin]
     return tuple((d, 1.0) for d in dests if network.edge_to[d] != home)

@@ -81,7 +81,9 @@ def phase_plan(j: JunctionSpec) -> list[list[tuple[str, str]]]:
 def plain_xml(junctions: list[JunctionSpec], fringe: dict[str, tuple[float, float]]):
     nodes = ET.Element("nodes")
     for j in junctions:
-        ET.SubElement(nodes, "node", id=j.node, x=f"{j.x:.2f}", y=f"{j.y:.2f}", type="traffic_light")
+        ET.SubElement(
+            nodes, "node", id=j.node, x=f"{j.x:.2f}", y=f"{j.y:.2f}", type="traffic_light"
+        )
     for nid, (x, y) in fringe.items():
         ET.SubElement(nodes, "node", id=nid, x=f"{x:.2f}", y=f"{y:.2f}", type="priority")
     edges = ET.Element("edges")
@@ -93,8 +95,12 @@ def plain_xml(junctions: list[JunctionSpec], fringe: dict[str, tuple[float, floa
                 if eid not in seen:
                     seen.add(eid)
                     ET.SubElement(
-                        edges, "edge", id=eid, attrib={"from": frm, "to": to},
-                        numLanes=str(lanes), speed=f"{SPEED}",
+                        edges,
+                        "edge",
+                        id=eid,
+                        attrib={"from": frm, "to": to},
+                        numLanes=str(lanes),
+                        speed=f"{SPEED}",
                     )
             available = {t for t in "lsr" if turn_target(arm, t) in j.arms}
             per_lane = lane_turns(available, lanes)
@@ -110,8 +116,11 @@ def plain_xml(junctions: list[JunctionSpec], fringe: dict[str, tuple[float, floa
                         rank = sum(t in x for x in per_lane[:lane])
                         to_lane = min(rank, out_lanes - 1)
                     ET.SubElement(
-                        cons, "connection", attrib={"from": inc, "to": target[2]},
-                        fromLane=str(lane), toLane=str(to_lane),
+                        cons,
+                        "connection",
+                        attrib={"from": inc, "to": target[2]},
+                        fromLane=str(lane),
+                        toLane=str(to_lane),
                     )
     return nodes, edges, cons
 
@@ -166,20 +175,48 @@ def build(
         for tag, element in zip(("nod", "edg", "con"), plain_xml(junctions, fringe), strict=True):
             ET.indent(element)
             ET.ElementTree(element).write(t / f"x.{tag}.xml", encoding="utf-8")
-        common = ["--no-turnarounds", "true", "--offset.disable-normalization", "true",
-                  "--output.street-names", "false", "--no-warnings", "true"]
+        common = [
+            "--no-turnarounds",
+            "true",
+            "--offset.disable-normalization",
+            "true",
+            "--output.street-names",
+            "false",
+            "--no-warnings",
+            "true",
+        ]
         subprocess.run(
-            [netconvert(), "-n", str(t / "x.nod.xml"), "-e", str(t / "x.edg.xml"),
-             "-x", str(t / "x.con.xml"), "-o", str(t / "first.net.xml"), *common],
-            check=True, capture_output=True,
+            [
+                netconvert(),
+                "-n",
+                str(t / "x.nod.xml"),
+                "-e",
+                str(t / "x.edg.xml"),
+                "-x",
+                str(t / "x.con.xml"),
+                "-o",
+                str(t / "first.net.xml"),
+                *common,
+            ],
+            check=True,
+            capture_output=True,
         )
         add = tl_programs(t / "first.net.xml", junctions)
         ET.indent(add)
         ET.ElementTree(add).write(t / "tls.add.xml", encoding="utf-8")
         subprocess.run(
-            [netconvert(), "-s", str(t / "first.net.xml"), "--tllogic-files",
-             str(t / "tls.add.xml"), "-o", str(t / "final.net.xml"), *common],
-            check=True, capture_output=True,
+            [
+                netconvert(),
+                "-s",
+                str(t / "first.net.xml"),
+                "--tllogic-files",
+                str(t / "tls.add.xml"),
+                "-o",
+                str(t / "final.net.xml"),
+                *common,
+            ],
+            check=True,
+            capture_output=True,
         )
         text = (t / "final.net.xml").read_text()
         # netconvert's header comment holds temp paths and a date: drop it so reruns are identical

@@ -1,0 +1,156 @@
+"""Markdown result tables in the paper's layout. Pure: rows in, text out, no SUMO.
+
+One table per scenario. Columns: for each network the four metrics ATT, AWT, AETT, AEWT;
+rows: controllers. A cell is ``mean ± std`` over seeds, one decimal, where std is the
+*sample* standard deviation (divisor n - 1; 0 when there is a single seed), because the
+seeds are a small sample of the demand randomness, not the whole population.
+
+Per column the lowest mean is **bold** and the second lowest <u>underlined</u>. Ranking
+uses the means as displayed (rounded to one decimal), so two cells that read the same
+get the same mark. AETT/AEWT columns show "–" when no run of that scenario on that
+network had an emergency vehicle (the metrics are then all zero and meaningless).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+METRICS: tuple[str, ...] = ("att", "awt", "aett", "aewt")
+EMERGENCY_METRICS: frozenset[str] = frozenset({"aett", "aewt"})
+DASH = "–"
+MISSING = "n/a"
+
+
+@dataclass(frozen=True)
+class Stat:
+    mean: float
+    std: float
+    n: int
+
+    def cell(self) -> str:
+        return f"{self.mean:.1f} ± {self.std:.1f}"
+
+
+def mean_std(values: Sequence[float]) -> Stat:
+    """Mean and sample standard deviation (n - 1); std is 0 for a single value."""
+    if not values:
+        raise ValueError("mean_std needs at least one value")
+    n = len(values)
+    mean = math.fsum(values) / n
+    if n == 1:
+        return Stat(mean, 0.0, 1)
+    var = math.fsum((v - mean) ** 2 for v in values) / (n - 1)
+    return Stat(mean, math.sqrt(var), n)
+
+
+def ok_rows(rows: Iterable[dict]) -> list[dict]:
+    """Rows of runs that produced metrics (a failed run has status 'failed')."""
+    return [r for r in rows if r.get("status", "ok") != "failed"]
+
+
+def has_emergency(rows: Iterable[dict]) -> bool:
+    return any(
+        float(r.get("emergency_vehicles") or 0) > 0
+        or float(r.get("aett") or 0) != 0
+        or float(r.get("aewt") or 0) != 0
+        for r in rows
+    )
+
+
+def _unique(values: Iterable[str]) -> list[str]:
+    return list(dict.fromkeys(values))
+
+
+def _marks(stats: list[Stat | None]) -> list[str]:
+    """'bold', 'under' or '' per cell: lowest and second-lowest displayed mean."""
+    shown = sorted({round(s.mean, 1) for s in stats if s is not None})
+    best = shown[0] if shown else None
+    second = shown[1] if len(shown) > 1 else None
+    out = []
+    for s in stats:
+        value = None if s is None else round(s.mean, 1)
+        out.append("" if value is None else "bold" if value == best else
+                   "under" if value == second else "")
+    return out
+
+
+def _fmt(stat: Stat | None, mark: str, full_n: int) -> str:
+    if stat is None:
+        return MISSING
+    text = stat.cell()
+    if mark == "bold":
+        text = f"**{text}**"
+    elif mark == "under":
+        text = f"<u>{text}</u>"
+    if stat.n != full_n:
+        text += f" (n={stat.n})"  # some seeds failed: say so instead of hiding it
+    return text
+
+
+def _column(
+    rows: list[dict], network: str, metric: str, controllers: list[str], full_n: int
+) -> list[str]:
+    here = [r for r in rows if r["network"] == network]
+    if metric in EMERGENCY_METRICS and not has_emergency(here):
+        return [DASH] * len(controllers)
+    stats: list[Stat | None] = []
+    for c in controllers:
+        values = [float(r[metric]) for r in here if r["controller"] == c]
+        stats.append(mean_std(values) if values else None)
+    return [_fmt(s, m, full_n) for s, m in zip(stats, _marks(stats), strict=True)]
+
+
+def scenario_table(
+    rows: Iterable[dict],
+    scenario: str,
+    networks: Sequence[str] | None = None,
+    controllers: Sequence[str] | None = None,
+) -> str:
+    """The markdown table (header, separator, one line per controller) of one scenario."""
+    rows = [r for r in ok_rows(rows) if r["scenario"] == scenario]
+    networks = list(networks) if networks else _unique(r["network"] for r in rows)
+    controllers = list(controllers) if controllers else _unique(r["controller"] for r in rows)
+    full_n = max(Counter((r["network"], r["controller"]) for r in rows).values(), default=0)
+    header = ["Controller"] + [f"{n} {m.upper()}" for n in networks for m in METRICS]
+    columns = [_column(rows, n, m, controllers, full_n) for n in networks for m in METRICS]
+    lines = [_line(header), _line(["---"] + ["---:"] * (len(header) - 1))]
+    for i, c in enumerate(controllers):
+        lines.append(_line([c] + [col[i] for col in columns]))
+    return "\n".join(lines)
+
+
+def _line(cells: list[str]) -> str:
+    return "| " + " | ".join(cells) + " |"
+
+
+def header_line(seeds: Sequence[int], horizon: float) -> str:
+    seed_text = ", ".join(str(s) for s in seeds)
+    return (
+        f"Seeds {seed_text} (n = {len(seeds)}), horizon {horizon:g} s. "
+        "Cells: mean ± sample std (n − 1; 0 for one seed) over seeds, seconds. "
+        "Per column **best** (lowest) and <u>second best</u>; "
+        f"{DASH} = no emergency vehicles in this scenario."
+    )
+
+
+def render_tables(
+    rows: Iterable[dict],
+    seeds: Sequence[int],
+    horizon: float,
+    networks: Sequence[str] | None = None,
+    scenarios: Sequence[str] | None = None,
+    controllers: Sequence[str] | None = None,
+) -> str:
+    """The whole tables.md: a header line, then one titled table per scenario."""
+    rows = list(rows)
+    scenarios = list(scenarios) if scenarios else _unique(r["scenario"] for r in rows)
+    parts = ["# Benchmark results", "", header_line(seeds, horizon)]
+    failed = len(rows) - len(ok_rows(rows))
+    if failed:
+        parts += ["", f"{failed} run(s) failed and are left out; see results.csv."]
+    for s in scenarios:
+        parts += ["", f"## Scenario: {s}", "", scenario_table(rows, s, networks, controllers)]
+    return "\n".join(parts) + "\n"

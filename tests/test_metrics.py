@@ -1,0 +1,29 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+from sumo_runtime.metrics import compute_metrics, read_tripinfo
+
+TRIPINFO = """<tripinfos>
+  <tripinfo id="a" depart="0" departDelay="0" arrival="100" duration="100" waitingTime="20"
+            vType="passenger"/>
+  <tripinfo id="b" depart="10" departDelay="5" arrival="-1" duration="200" waitingTime="150"
+            vType="passenger"/>
+  <tripinfo id="e" depart="3" departDelay="1" arrival="63" duration="60" waitingTime="4"
+            vType="emergency"/>
+  <tripinfo id="u" depart="-1" departDelay="300" arrival="-1" duration="0" waitingTime="0"
+            vType="passenger"/>
+  <tripinfo id="rbi0_1" depart="50" departDelay="0" arrival="-1" duration="300"
+            waitingTime="300" vType="incident"/>
+</tripinfos>"""
+
+
+def test_unfinished_and_undeparted_trips_count(tmp_path: Path) -> None:
+    path = tmp_path / "tripinfo.xml"
+    path.write_text(TRIPINFO)
+    m = compute_metrics(read_tripinfo(path))
+    assert m.vehicles == 4  # the roadblock vehicle is not a trip
+    assert m.unfinished == 2 and m.finished == 2
+    assert m.att == (100 + 205 + 61 + 300) / 4
+    assert m.awt == (20 + 155 + 5 + 300) / 4
+    assert (m.aett, m.aewt, m.emergency_vehicles) == (61.0, 5.0, 1)

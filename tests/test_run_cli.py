@@ -1,0 +1,130 @@
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from lalight.cli import main
+
+from .conftest import COLOGNE1, ROOT, needs_cologne1
+
+
+def run_cli(tmp: Path, *args: str) -> dict:
+    assert main(["run", *args, "--out", str(tmp)]) == 0
+    return json.loads((tmp / "summary.json").read_text())
+
+
+def test_emv_run_reports_emergency_vehicles(tmp_path: Path) -> None:
+    s = run_cli(tmp_path, "--network", "four_way", "--scenario", "emv", "--seed", "1")
+    assert s["emergency_vehicles"] >= 5
+    assert s["aett"] > 0 and s["aewt"] > 0
+    for key in (
+        "network",
+        "scenario",
+        "controller",
+        "seed",
+        "horizon",
+        "att",
+        "awt",
+        "vehicles",
+        "unfinished",
+    ):
+        assert key in s
+    events = json.loads((tmp_path / "events.json").read_text())
+    assert len(events["emergency_vehicles"]) == s["emergency_vehicles"]
+    assert (tmp_path / "tripinfo.xml").stat().st_size > 0
+    # the static program gives ATT in the paper's range on four_way
+    assert 90 <= s["att"] <= 150
+
+
+def test_same_seed_same_summary_other_seed_differs(tmp_path: Path) -> None:
+    args = (
+        "--network",
+        "four_way",
+        "--scenario",
+        "emv+rbi+so",
+        "--controller",
+        "max_pressure",
+        "--horizon",
+        "1200",
+    )
+    a = run_cli(tmp_path / "a", *args, "--seed", "5")
+    b = run_cli(tmp_path / "b", *args, "--seed", "5")
+    c = run_cli(tmp_path / "c", *args, "--seed", "6")
+    assert (tmp_path / "a" / "summary.json").read_bytes() == (
+        tmp_path / "b" / "summary.json"
+    ).read_bytes()
+    assert a == b and a != c
+    ev_a = (tmp_path / "a" / "events.json").read_text()
+    assert ev_a == (tmp_path / "b" / "events.json").read_text()
+    assert ev_a != (tmp_path / "c" / "events.json").read_text()
+
+
+def test_roadblocks_cost_travel_time_and_outages_cover_a_tenth(tmp_path: Path) -> None:
+    normal = run_cli(tmp_path / "n", "--network", "four_way", "--scenario", "normal")
+    rbi = run_cli(tmp_path / "r", "--network", "four_way", "--scenario", "rbi")
+    assert rbi["att"] > normal["att"] + 2.0
+    assert rbi["incidents"] >= 1
+    so = run_cli(
+        tmp_path / "s", "--network", "four_way", "--scenario", "so", "--controller", "max_pressure"
+    )
+    assert 0.07 <= so["sensor_outage_share"] <= 0.13
+
+
+@needs_cologne1
+def test_cologne1_runs_its_hour(tmp_path: Path) -> None:
+    s = run_cli(tmp_path, "--network", str(COLOGNE1 / "cologne1.sumocfg"), "--scenario", "emv")
+    assert s["network"] == "cologne1" and s["junctions"] == 1
+    assert s["vehicles"] >= 2000 and s["finished"] > 0.95 * s["vehicles"]
+    assert 30 < s["att"] < 120
+    assert s["emergency_vehicles"] >= 5
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "lalight.cli", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+@pytest.mark.parametrize(
+    "args, expected",
+    [
+        (["--network", "atlantis"], "valid: a bundled network (three_way, four_way, shanghai)"),
+        (["--network", "four_way", "--scenario", "fog"], "valid: normal, emv, rbi, so"),
+        (["--network", "four_way", "--controller", "magic"], "valid: static, fixed_time"),
+        (["--network", "four_way", "--horizon", "-10"], "horizon must be positive"),
+        (["--network", "four_way", "--horizon", "abc"], "horizon must be a number"),
+        (["--network", "missing.sumocfg"], "configuration file not found"),
+    ],
+)
+def test_bad_input_gives_one_clear_line(args: list[str], expected: str, tmp_path: Path) -> None:
+    proc = _cli("run", *args, "--out", str(tmp_path))
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and expected in lines[0], proc.stderr
+
+
+def test_bad_files_give_one_clear_line(tmp_path: Path) -> None:
+    broken = tmp_path / "broken.net.xml"
+    broken.write_text("<net><edge")
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text("<routes/>")
+    plain = tmp_path / "plain.net.xml"
+    plain.write_text('<net><edge id="a" from="x" to="y"><lane id="a_0" length="9"/></edge></net>')
+    cases = [
+        ([str(broken), "--routes", str(routes)], "not readable SUMO XML"),
+        ([str(plain), "--routes", str(routes)], "no signalised junction"),
+        ([str(plain)], "needs demand: pass --routes"),
+    ]
+    for network, expected in cases:
+        proc = _cli("run", "--network", *network, "--out", str(tmp_path / "out"))
+        assert proc.returncode == 2 and "Traceback" not in proc.stderr
+        assert len(proc.stderr.strip().splitlines()) == 1 and expected in proc.stderr
