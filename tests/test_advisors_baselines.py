@@ -107,22 +107,22 @@ def test_in_transition_returns_current_phase(name: str) -> None:
 
 def test_max_pressure_picks_highest_pressure_phase() -> None:
     obs = make_obs(queue={"E1-s": 3, "E2-s": 4, "E4-s": 3, "E1-l": 1})
-    decision = MaxPressure().decide(obs)
+    decision = MaxPressure(slot=0.0).decide(obs)
     assert decision == Decision(2, "P3 has the highest pressure 7 (P1 3, P2 1, P3 7, P4 0)")
 
 
 def test_max_pressure_subtracts_downstream_queue() -> None:
     # By queue alone P1 (6) would win; its exits are blocked, so P4 (3) has the higher pressure.
     obs = make_obs(queue={"E1-s": 6, "E2-l": 3}, downstream={"E1-s": 5})
-    decision = MaxPressure().decide(obs)
+    decision = MaxPressure(slot=0.0).decide(obs)
     assert decision.phase == 3
     assert "(P1 1, P2 0, P3 0, P4 3)" in decision.rationale
 
 
 def test_max_pressure_tie_keeps_current_phase_else_lowest_index() -> None:
     queue = {"E1-s": 4, "E2-s": 4}
-    assert MaxPressure().decide(make_obs(queue=queue, current_phase=2)).phase == 2
-    assert MaxPressure().decide(make_obs(queue=queue, current_phase=3)).phase == 0
+    assert MaxPressure(slot=0.0).decide(make_obs(queue=queue, current_phase=2)).phase == 2
+    assert MaxPressure(slot=0.0).decide(make_obs(queue=queue, current_phase=3)).phase == 0
 
 
 def test_max_pressure_reads_failed_sensors_as_zero() -> None:
@@ -131,9 +131,17 @@ def test_max_pressure_reads_failed_sensors_as_zero() -> None:
         queue={"E1-s": FAILED, "E3-s": 3, "E2-s": 5},
         downstream={"E2-s": FAILED},
     )
-    decision = MaxPressure().decide(obs)
+    decision = MaxPressure(slot=0.0).decide(obs)
     assert decision.phase == 2
     assert "(P1 3, P2 0, P3 5, P4 0)" in decision.rationale
+
+
+def test_max_pressure_holds_a_phase_for_its_slot() -> None:
+    queue = {"E2-s": 9}
+    advisor = MaxPressure(slot=10.0)
+    held = advisor.decide(make_obs(queue=queue, current_phase=0, phase_age=9.0))
+    assert held.phase == 0 and "slot" in held.rationale
+    assert advisor.decide(make_obs(queue=queue, current_phase=0, phase_age=10.0)).phase == 2
 
 
 # --- fixed time -------------------------------------------------------------------------------
