@@ -47,6 +47,10 @@ class SimulationConfig:
             raise ValueError("detector length must be positive")
 
 
+def _mean(total: float, count: int) -> float:
+    return round(total / count, 3) if count else 0.0
+
+
 def _det_id(kind: str, lane: str) -> str:
     return f"{kind}_{lane}"
 
@@ -119,6 +123,9 @@ class Simulation:
         self.arrived = 0
         self.departed = 0
         self.emergency_active: set[str] = set()
+        self._emv_start: dict[str, float] = {}
+        self._emv_wait: dict[str, float] = {}
+        self._emv_done: list[tuple[float, float]] = []
         self._incidents = sorted(schedule.incidents, key=lambda i: i.start)
         self._next_incident = 0
         self._running_incidents: list[Incident] = []
@@ -159,6 +166,9 @@ class Simulation:
                 "true",
                 "--time-to-teleport",
                 f"{self.config.teleport_after:g}",
+                # remember all waiting so live metrics can read each vehicle's total
+                "--waiting-time-memory",
+                f"{self.config.horizon + 1:g}",
                 "--ignore-route-errors",
                 "true",
                 "--no-step-log",
@@ -230,12 +240,58 @@ class Simulation:
         report.arrived += arrived
         report.departed += departed
         if self.schedule.emergency_vehicles:
-            self.emergency_active.update(
-                v for v in libsumo.simulation.getDepartedIDList() if v.startswith("emv")
-            )
-            self.emergency_active.difference_update(libsumo.simulation.getArrivedIDList())
+            self._track_emergency()
         if self.time - self._flow_snapshots[-1][0] >= FLOW_SAMPLE:
             self._snapshot_flows()
+
+    def _track_emergency(self) -> None:
+        for v in libsumo.simulation.getDepartedIDList():
+            if v.startswith("emv"):
+                self.emergency_active.add(v)
+                depart = libsumo.vehicle.getDeparture(v) - libsumo.vehicle.getDepartDelay(v)
+                self._emv_start[v] = depart
+        for v in libsumo.simulation.getArrivedIDList():
+            if v in self.emergency_active:
+                self.emergency_active.discard(v)
+                start = self._emv_start.pop(v)
+                self._emv_done.append((self.begin + self.time - start, self._emv_wait.pop(v, 0.0)))
+        for v in self.emergency_active:
+            self._emv_wait[v] = libsumo.vehicle.getAccumulatedWaitingTime(v)
+
+    def live_metrics(self) -> Metrics:
+        """Metrics so far: finished trips plus running ones with the time spent until now.
+
+        Vehicles still waiting for insertion are not included until they enter.
+        """
+        with SUMO_LOCK:
+            self._require_running()
+            param = libsumo.simulation.getParameter
+            count = int(float(param("", "device.tripinfo.count")))
+            delay = count * float(param("", "device.tripinfo.departDelay"))
+            travel = count * float(param("", "device.tripinfo.duration")) + delay
+            waiting = count * float(param("", "device.tripinfo.waitingTime")) + delay
+            now = self.begin + self.time
+            running = [v for v in libsumo.vehicle.getIDList() if not v.startswith("rbi")]
+            for v in running:
+                v_delay = libsumo.vehicle.getDepartDelay(v)
+                travel += now - libsumo.vehicle.getDeparture(v) + v_delay
+                waiting += libsumo.vehicle.getAccumulatedWaitingTime(v) + v_delay
+            emv = list(self._emv_done)
+            emv += [
+                (now - self._emv_start[v], self._emv_wait.get(v, 0.0))
+                for v in self.emergency_active
+            ]
+            total = count + len(running)
+            return Metrics(
+                att=_mean(travel, total),
+                awt=_mean(waiting, total),
+                aett=_mean(sum(t for t, _ in emv), len(emv)),
+                aewt=_mean(sum(w for _, w in emv), len(emv)),
+                vehicles=total,
+                emergency_vehicles=len(emv),
+                finished=count,
+                unfinished=len(running),
+            )
 
     def _apply_incidents(self, report: StepReport) -> None:
         while (
@@ -325,15 +381,19 @@ class Simulation:
         return self.schedule.sensor_failed(edge, self.time)
 
     def lane_readings(self, junction_id: str) -> dict[str, tuple[float, float, float]]:
-        """Raw per-lane readings of a junction's incoming lanes; failed lanes read -1."""
+        """Readings of a junction's incoming lanes; failed lanes read -1."""
+        readings = self.lane_readings_all()
+        return {lane: readings[lane] for lane in self.network.junctions[junction_id].incoming_lanes}
+
+    def lane_readings_all(self) -> dict[str, tuple[float, float, float]]:
+        """Readings of every detected lane, failed ones as -1 (the sensors' view)."""
         with SUMO_LOCK:
             self._require_running()
             readings = self._lane_readings()
-            out = {}
-            for lane in self.network.junctions[junction_id].incoming_lanes:
-                failed = self.sensor_failed(self._lane_edge[lane])
-                out[lane] = (FAILED, FAILED, FAILED) if failed else readings[lane]
-            return out
+            return {
+                lane: (FAILED, FAILED, FAILED) if self.sensor_failed(self._lane_edge[lane]) else r
+                for lane, r in readings.items()
+            }
 
     def observe(self, junction_id: str) -> JunctionObservation:
         with SUMO_LOCK:

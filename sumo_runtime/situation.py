@@ -1,0 +1,87 @@
+"""What is unusual at a junction right now: emergency vehicles, roadblocks, failed sensors,
+spillback. Reads the running simulation; used by the server's situation tools."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import libsumo
+
+from .simulation import SUMO_LOCK, Simulation
+
+SPILLBACK_OCCUPANCY = 70.0  # % on a downstream detector: the exit is backing up
+
+
+@dataclass(frozen=True)
+class ApproachingEmergency:
+    vehicle: str
+    movement: str | None  # None when its next edge is not a movement of this junction
+    distance: float  # metres to the stop line
+    speed: float
+    eta: float  # seconds to the stop line at the current speed (capped for stopped vehicles)
+
+
+@dataclass(frozen=True)
+class BlockedMovement:
+    movement: str
+    incident: str
+    since: float
+    until: float
+    fully_blocked: bool
+
+
+@dataclass(frozen=True)
+class JunctionSituation:
+    time: float
+    emergency: list[ApproachingEmergency]
+    blocked: list[BlockedMovement]
+    failed_sensors: list[str]  # movements whose detectors read -1
+    spillback: list[str]  # movements whose exit lanes are backing up
+
+    @property
+    def anomalous(self) -> bool:
+        return bool(self.emergency or self.blocked or self.failed_sensors)
+
+
+def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
+    junction = sim.network.junctions[junction_id]
+    with SUMO_LOCK:
+        emergency = []
+        movement_by = {(m.edge, out): m.id for m in junction.movements for out in m.out_edges}
+        incoming = set(junction.incoming_edges)
+        for vid in sorted(sim.emergency_active):
+            road = libsumo.vehicle.getRoadID(vid)
+            if road not in incoming:
+                continue
+            route = libsumo.vehicle.getRoute(vid)
+            index = libsumo.vehicle.getRouteIndex(vid)
+            nxt = route[index + 1] if index + 1 < len(route) else None
+            lane_length = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid))
+            distance = max(0.0, lane_length - libsumo.vehicle.getLanePosition(vid))
+            speed = libsumo.vehicle.getSpeed(vid)
+            emergency.append(
+                ApproachingEmergency(
+                    vehicle=vid,
+                    movement=movement_by.get((road, nxt)) if nxt else None,
+                    distance=round(distance, 1),
+                    speed=round(speed, 2),
+                    eta=round(min(distance / max(speed, 0.1), 999.0), 1),
+                )
+            )
+        emergency.sort(key=lambda e: e.distance)
+        blocked = []
+        for inc in sim.schedule.active_incidents(sim.time):
+            if inc.junction != junction_id:
+                continue
+            for mid in inc.affected_movements:
+                blocked.append(
+                    BlockedMovement(mid, inc.id, inc.start, inc.end, mid in inc.blocked_movements)
+                )
+        failed = [m.id for m in junction.movements if sim.sensor_failed(m.edge)]
+        readings = sim.lane_readings_all()
+        spill = []
+        for m in junction.movements:
+            occ = [readings[lane][0] for lane in m.out_lanes if lane in readings]
+            if occ and max(occ) >= SPILLBACK_OCCUPANCY:
+                spill.append(m.id)
+    return JunctionSituation(sim.time, emergency, blocked, failed, spill)
