@@ -42,9 +42,7 @@ def bar_chart(
     for i, c in enumerate(controllers):
         xs, means, stds = [], [], []
         for g, n in enumerate(networks):
-            values = [
-                float(r[metric]) for r in rows if r["network"] == n and r["controller"] == c
-            ]
+            values = [float(r[metric]) for r in rows if r["network"] == n and r["controller"] == c]
             if values:
                 stat = mean_std(values)
                 xs.append(g - 0.4 + width * (i + 0.5))
@@ -53,7 +51,7 @@ def bar_chart(
         ax.bar(xs, means, width, yerr=stds, capsize=3, label=c)
     ax.set_xticks(range(len(networks)), list(networks))
     ax.set_ylabel(LABELS.get(metric, metric))
-    ax.set_title(f"{metric.upper()}, scenario {scenario}")
+    ax.set_title(f"{metric.upper()}, scenario {scenario}: mean ± sample std over seeds")
     ax.legend(fontsize="small")
     fig.tight_layout()
     fig.savefig(path, dpi=100)

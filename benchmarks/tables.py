@@ -67,14 +67,8 @@ def _unique(values: Iterable[str]) -> list[str]:
 def _marks(stats: list[Stat | None]) -> list[str]:
     """'bold', 'under' or '' per cell: lowest and second-lowest displayed mean."""
     shown = sorted({round(s.mean, 1) for s in stats if s is not None})
-    best = shown[0] if shown else None
-    second = shown[1] if len(shown) > 1 else None
-    out = []
-    for s in stats:
-        value = None if s is None else round(s.mean, 1)
-        out.append("" if value is None else "bold" if value == best else
-                   "under" if value == second else "")
-    return out
+    marks = dict(zip(shown[:2], ("bold", "under"), strict=False))
+    return ["" if s is None else marks.get(round(s.mean, 1), "") for s in stats]
 
 
 def _fmt(stat: Stat | None, mark: str, full_n: int) -> str:

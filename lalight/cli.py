@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from benchmarks.cli_bench import add_parser as add_bench_parser
+from benchmarks.cli_bench import cmd_bench
 from sumo_runtime.interlock import InterlockConfig
 from sumo_runtime.network_model import NetworkError
 from sumo_runtime.scenarios import bundled_names
@@ -64,6 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_simulation_args(run)
     run.add_argument("--controller", default="static", help=", ".join(controller_names()))
     run.add_argument("--out", default="runs/latest", help="output folder")
+    add_bench_parser(sub)
     return parser
 
 
@@ -101,7 +104,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     print(human_summary(summary))
     print(
         f"  wrote {req.out}/summary.json, tripinfo.xml, events.json "
-        f"({summary['wall_seconds']:.1f} s wall)"
+        f"({summary['wall_seconds']:.2f} s wall)"
     )
     return 0
 
@@ -110,7 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return {"run": _cmd_run}[args.command](args)
+        return {"run": _cmd_run, "bench": cmd_bench}[args.command](args)
     except (CliError, NetworkError, SimulationError, ValueError) as exc:
         print(f"lalight: error: {exc}", file=sys.stderr)
         return 2

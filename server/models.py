@@ -28,8 +28,10 @@ class JunctionList(BaseModel):
     junctions: list[JunctionSummary]
 
     def to_text(self) -> str:
-        rows = [f"{j.junction_id}: {j.approaches} approaches, phases {', '.join(j.phases)}"
-                for j in self.junctions]
+        rows = [
+            f"{j.junction_id}: {j.approaches} approaches, phases {', '.join(j.phases)}"
+            for j in self.junctions
+        ]
         return f"{self.network} / {self.scenario} at t={self.time:g} s\n" + "\n".join(rows)
 
 
@@ -206,8 +208,9 @@ class AvailableActions(BaseModel):
         for a in self.actions:
             flags = " CURRENT" if a.current else ""
             flags += " ALL BLOCKED" if a.fully_blocked else ""
-            rows.append(f"{a.phase_id} ({' + '.join(a.movements)}) from t={a.earliest_green:g}"
-                        f"{flags}")
+            rows.append(
+                f"{a.phase_id} ({' + '.join(a.movements)}) from t={a.earliest_green:g}{flags}"
+            )
         return "\n".join(rows)
 
 
@@ -216,7 +219,8 @@ class Feasibility(BaseModel):
     feasible: bool
     phase_id: str | None
     explanation: str | None
-    problems: list[str]
+    problems: list[str] = Field(description="why the decision cannot be executed as given")
+    warnings: list[str] = Field(default_factory=list, description="executable, but note this")
 
     def to_text(self) -> str:
         if self.feasible:
@@ -262,8 +266,9 @@ class StepResult(BaseModel):
     def to_text(self) -> str:
         ev = f"; events: {', '.join(self.new_events)}" if self.new_events else ""
         end = " (horizon reached)" if self.done else ""
-        return (f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} "
-                f"running{ev}")
+        return (
+            f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running{ev}"
+        )
 
 
 class MetricsReport(BaseModel):
@@ -279,8 +284,10 @@ class MetricsReport(BaseModel):
     unfinished: int
 
     def to_text(self) -> str:
-        return (f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
-                f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles")
+        return (
+            f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
+            f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles"
+        )
 
 
 class JunctionSnapshot(BaseModel):
@@ -294,7 +301,11 @@ class JunctionSnapshot(BaseModel):
 
     def to_text(self) -> str:
         occ = ", ".join(f"{m}: {pct(v)}" for m, v in self.occupancy.items())
-        q = ", ".join(f"{m}: {'failed' if v.vehicles < 0 else f'{v.vehicles:.0f}'}"
-                      for m, v in self.queues.items())
-        return (f"{self.phase.to_text()}\noccupancy: {occ}\nqueues (veh): {q}\n"
-                f"situation: {self.situation.to_text()}")
+        q = ", ".join(
+            f"{m}: {'failed' if v.vehicles < 0 else f'{v.vehicles:.0f}'}"
+            for m, v in self.queues.items()
+        )
+        return (
+            f"{self.phase.to_text()}\noccupancy: {occ}\nqueues (veh): {q}\n"
+            f"situation: {self.situation.to_text()}"
+        )

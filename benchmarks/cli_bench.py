@@ -1,0 +1,154 @@
+"""``lalight bench``: the controller sweep from the command line.
+
+``add_parser(subparsers)`` registers the sub-command on ``lalight``'s parser and
+``cmd_bench(args)`` runs it. ``python -m benchmarks.cli_bench ...`` runs the same
+sub-command standalone.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+DEFAULT_NETWORKS = "three_way,four_way,shanghai"
+DEFAULT_SCENARIOS = "normal,emv,rbi,so"
+DEFAULT_SEEDS = "1,2,3"
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    networks: list[str]
+    scenarios: list[str]
+    controllers: list[str]
+    seeds: list[int]
+    horizon: float
+    jobs: int
+    out: Path
+    progress: bool
+
+
+def _default_controllers() -> str:
+    from lalight.controllers import controller_names
+
+    return ",".join(controller_names())
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    p = subparsers.add_parser(
+        "bench", help="run every network x scenario x controller x seed; tables and charts"
+    )
+    p.add_argument(
+        "--networks",
+        default=DEFAULT_NETWORKS,
+        help="comma separated: bundled names or .sumocfg files",
+    )
+    p.add_argument(
+        "--scenarios",
+        default=DEFAULT_SCENARIOS,
+        help="comma separated, e.g. normal,emv,rbi,so,emv+so",
+    )
+    p.add_argument("--controllers", default=None, help="comma separated (default: all controllers)")
+    p.add_argument("--seeds", default=DEFAULT_SEEDS, help="comma separated integers")
+    p.add_argument("--horizon", default="3600", help="seconds per run")
+    p.add_argument(
+        "--jobs",
+        default=str(os.cpu_count() or 1),
+        help="runs in parallel, one process each (default: CPU count)",
+    )
+    p.add_argument("--out", default="runs/bench", help="sweep folder (resumed if it exists)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    return p
+
+
+def split_list(text: str) -> list[str]:
+    """Comma separated, blanks dropped, duplicates dropped keeping the first."""
+    return list(dict.fromkeys(p.strip() for p in text.split(",") if p.strip()))
+
+
+def _number(kind: str, text: str, cast: type) -> float | int:
+    try:
+        return cast(text)
+    except ValueError:
+        what = "an integer" if cast is int else "a number"
+        raise ValueError(f"{kind} must be {what}, got {text!r}") from None
+
+
+def parse_config(args: argparse.Namespace) -> BenchConfig:
+    """Turn the parsed arguments into a validated config; ValueError says what is wrong."""
+    from .harness import validate_names
+
+    networks = split_list(args.networks)
+    scenarios = split_list(args.scenarios)
+    controllers = split_list(args.controllers or _default_controllers())
+    seeds = [int(_number("seed", s, int)) for s in split_list(args.seeds)]
+    if not seeds:
+        raise ValueError("no seed given; e.g. --seeds 1,2,3")
+    horizon = float(_number("horizon", str(args.horizon), float))
+    if horizon <= 0:
+        raise ValueError(f"horizon must be positive, got {args.horizon}")
+    jobs = int(_number("jobs", str(args.jobs), int))
+    if jobs < 1:
+        raise ValueError(f"jobs must be at least 1, got {jobs}")
+    validate_names(networks, scenarios, controllers)
+    return BenchConfig(
+        networks,
+        scenarios,
+        controllers,
+        seeds,
+        horizon,
+        jobs,
+        Path(args.out),
+        not args.no_progress,
+    )
+
+
+def cmd_bench(args: argparse.Namespace, argv: Sequence[str] | None = None) -> int:
+    """Run the sweep; 0 when every run succeeded, 1 when any failed."""
+    from .harness import failed_rows, run_sweep
+
+    cfg = parse_config(args)
+    rows = run_sweep(
+        cfg.networks,
+        cfg.scenarios,
+        cfg.controllers,
+        cfg.seeds,
+        cfg.horizon,
+        cfg.jobs,
+        cfg.out,
+        progress=cfg.progress,
+        command=list(argv if argv is not None else sys.argv),
+    )
+    ran = sum(r["status"] == "ran" for r in rows)
+    resumed = sum(r["status"] == "resumed" for r in rows)
+    failed = failed_rows(rows)
+    print(f"{len(rows)} runs: {ran} ran, {resumed} resumed, {len(failed)} failed")
+    print(f"  wrote {cfg.out}/results.csv, tables.md, sweep.json and the charts")
+    for r in failed:
+        print(
+            f"  FAILED {r['network']}/{r['scenario']}/{r['controller']}/seed{r['seed']}: "
+            f"{r['error']}",
+            file=sys.stderr,
+        )
+    return 1 if failed else 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Standalone entry: ``python -m benchmarks.cli_bench --networks four_way ...``."""
+    parser = argparse.ArgumentParser(prog="lalight")
+    sub = parser.add_subparsers(dest="command", required=True)
+    add_parser(sub)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(["bench", *argv])
+    try:
+        return cmd_bench(args, ["lalight", "bench", *argv])
+    except ValueError as exc:
+        print(f"lalight: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

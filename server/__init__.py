@@ -1,0 +1,1 @@
+"""MCP server exposing the LA-Light toolkit over a SUMO simulation."""

@@ -1,0 +1,294 @@
+"""Benchmark harness: the result tables on hand-made rows, and one small real sweep."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import pytest
+
+from benchmarks import cli_bench
+from benchmarks.harness import read_csv, run_sweep
+from benchmarks.sim_speed import METHODS, Sample, schedule, summarise
+from benchmarks.tables import DASH, mean_std, render_tables, scenario_table
+
+# --- tables on hand-made rows ---------------------------------------------------------------
+
+
+def row(
+    controller: str,
+    seed: int,
+    att: float,
+    awt: float = 1.0,
+    aett: float = 0.0,
+    aewt: float = 0.0,
+    network: str = "four_way",
+    scenario: str = "normal",
+    emv: int = 0,
+    status: str = "ran",
+) -> dict:
+    return {
+        "network": network,
+        "scenario": scenario,
+        "controller": controller,
+        "seed": seed,
+        "att": att,
+        "awt": awt,
+        "aett": aett,
+        "aewt": aewt,
+        "emergency_vehicles": emv,
+        "status": status,
+    }
+
+
+def parse(table: str) -> tuple[list[str], dict[str, list[str]]]:
+    """Header cells and {controller: cells} of a markdown table."""
+    lines = [ln.strip().strip("|").split("|") for ln in table.strip().splitlines()]
+    cells = [[c.strip() for c in ln] for ln in lines]
+    return cells[0], {r[0]: r[1:] for r in cells[2:]}
+
+
+def test_cells_are_mean_and_sample_std() -> None:
+    rows = [row("static", k, att) for k, att in ((1, 10.0), (2, 12.0), (3, 14.0))]
+    _, body = parse(scenario_table(rows, "normal"))
+    # sample std of 10, 12, 14 is 2.0 (the population std would be 1.6)
+    assert body["static"][0] == "**12.0 ± 2.0**"
+    stat = mean_std([10.0, 12.0, 14.0])
+    assert (stat.mean, stat.std, stat.n) == (12.0, 2.0, 3)
+
+
+def test_single_seed_has_zero_std() -> None:
+    assert mean_std([7.25]).std == 0.0
+    _, body = parse(scenario_table([row("static", 1, 7.25)], "normal"))
+    assert body["static"][0] == "**7.2 ± 0.0**"
+
+
+def test_best_bold_second_underlined_per_column() -> None:
+    rows = []
+    for k in (1, 2):
+        rows += [
+            row("a", k, att=10.0 + k, awt=30.0),
+            row("b", k, att=20.0, awt=20.0),
+            row("c", k, att=30.0, awt=10.0 + k),
+        ]
+    header, body = parse(scenario_table(rows, "normal", controllers=["a", "b", "c"]))
+    assert header[:3] == ["Controller", "four_way ATT", "four_way AWT"]
+    assert [body[c][0] for c in "abc"] == ["**11.5 ± 0.7**", "<u>20.0 ± 0.0</u>", "30.0 ± 0.0"]
+    assert [body[c][1] for c in "abc"] == ["30.0 ± 0.0", "<u>20.0 ± 0.0</u>", "**11.5 ± 0.7**"]
+
+
+def test_ties_share_the_mark() -> None:
+    rows = [row("a", 1, 10.0), row("b", 1, 10.0), row("c", 1, 12.0)]
+    _, body = parse(scenario_table(rows, "normal"))
+    assert [body[c][0] for c in "abc"] == ["**10.0 ± 0.0**", "**10.0 ± 0.0**", "<u>12.0 ± 0.0</u>"]
+
+
+def test_emergency_columns_dash_without_emergency_vehicles() -> None:
+    rows = [row("a", 1, 10.0), row("b", 1, 11.0)]
+    rows += [
+        row("a", 1, 10.0, aett=50.0, aewt=5.0, scenario="emv", emv=2),
+        row("b", 1, 11.0, aett=40.0, aewt=6.0, scenario="emv", emv=2),
+    ]
+    _, normal = parse(scenario_table(rows, "normal"))
+    assert normal["a"][2:] == [DASH, DASH] and normal["b"][2:] == [DASH, DASH]
+    _, emv = parse(scenario_table(rows, "emv"))
+    assert emv["a"][2:] == ["<u>50.0 ± 0.0</u>", "**5.0 ± 0.0**"]
+    assert emv["b"][2:] == ["**40.0 ± 0.0**", "<u>6.0 ± 0.0</u>"]
+
+
+def test_networks_give_four_columns_each_and_failed_runs_are_left_out() -> None:
+    rows = [
+        row("a", 1, 10.0),
+        row("a", 2, 12.0),
+        row("a", 1, 99.0, network="shanghai"),
+        row("a", 2, 0.0, network="shanghai", status="failed"),
+    ]
+    header, body = parse(scenario_table(rows, "normal", networks=["four_way", "shanghai"]))
+    assert header[1:] == [
+        f"{n} {m}" for n in ("four_way", "shanghai") for m in ("ATT", "AWT", "AETT", "AEWT")
+    ]
+    assert body["a"][0] == "**11.0 ± 1.4**"
+    assert body["a"][4] == "**99.0 ± 0.0** (n=1)"  # the failed seed is not averaged in
+
+
+def test_render_tables_header_names_seeds_and_horizon() -> None:
+    text = render_tables([row("a", 1, 10.0), row("a", 3, 10.0)], [1, 3], 1800.0)
+    assert "Seeds 1, 3 (n = 2), horizon 1800 s" in text
+    assert "## Scenario: normal" in text
+
+
+# --- command line ---------------------------------------------------------------------------
+
+
+def bench_args(**over: str) -> argparse.Namespace:
+    parser = argparse.ArgumentParser()
+    sub = parser.add_subparsers(dest="command")
+    cli_bench.add_parser(sub)
+    argv = ["bench"]
+    for k, v in over.items():
+        argv += [f"--{k}", v]
+    return parser.parse_args(argv)
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "named"),
+    [
+        ("networks", "four_way,atlantis", "shanghai"),
+        ("scenarios", "normal,flood", "emv"),
+        ("controllers", "static,magic", "max_pressure"),
+    ],
+)
+def test_unknown_names_name_the_valid_ones(option: str, value: str, named: str) -> None:
+    with pytest.raises(ValueError, match=named) as err:
+        cli_bench.parse_config(bench_args(**{option: value}))
+    assert value.split(",")[1] in str(err.value)
+
+
+def test_jobs_must_be_positive() -> None:
+    with pytest.raises(ValueError, match="jobs"):
+        cli_bench.parse_config(bench_args(jobs="0"))
+
+
+def test_config_parses_lists() -> None:
+    cfg = cli_bench.parse_config(
+        bench_args(networks="four_way, three_way,four_way", seeds="3,1", horizon="600", jobs="2")
+    )
+    assert cfg.networks == ["four_way", "three_way"]
+    assert (cfg.seeds, cfg.horizon, cfg.jobs) == ([3, 1], 600.0, 2)
+    assert cfg.controllers[0] == "static" and "max_pressure" in cfg.controllers
+
+
+# --- sim_speed helpers ----------------------------------------------------------------------
+
+
+def test_speed_schedule_interleaves_and_rotates() -> None:
+    order = schedule(3)
+    assert len(order) == 9
+    firsts = [order[i][1].name for i in (0, 3, 6)]
+    assert firsts == [m.name for m in METHODS]
+    assert all(
+        {m.name for _, m in order[i : i + 3]} == {m.name for m in METHODS} for i in (0, 3, 6)
+    )
+
+
+def test_speed_ratio_of_medians() -> None:
+    samples = [
+        Sample(m.name, r, wall, wall + 1.0, "summary")
+        for m, walls in zip(
+            METHODS, ((1.0, 2.0, 9.0), (3.0, 4.0, 4.0), (5.0, 5.0, 5.0)), strict=True
+        )
+        for r, wall in enumerate(walls)
+    ]
+    result = summarise(samples)
+    assert result["medians"]["four_way/static"]["run_wall_s"] == 2.0
+    assert result["ratio_of_medians"]["run_wall_s"] == pytest.approx(2.0)
+    assert result["ratio_of_medians"]["process_wall_s"] == pytest.approx(5.0 / 3.0)
+
+
+# --- one real sweep -------------------------------------------------------------------------
+
+SWEEP = dict(
+    networks=["four_way"],
+    scenarios=["normal"],
+    controllers=["static", "max_pressure"],
+    seeds=[1, 2],
+    horizon=300,
+    jobs=2,
+)
+
+
+def mtimes(out: Path) -> dict[str, int]:
+    return {str(p): p.stat().st_mtime_ns for p in sorted(out.glob("runs/**/summary.json"))}
+
+
+def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
+    out = tmp_path / "sweep"
+    rows = run_sweep(**SWEEP, out_dir=out, progress=False)
+    assert [r["status"] for r in rows] == ["ran"] * 4
+
+    csv_rows = read_csv(out / "results.csv")
+    keys = [(r["controller"], int(r["seed"])) for r in csv_rows]
+    assert keys == [("max_pressure", 1), ("max_pressure", 2), ("static", 1), ("static", 2)]
+    assert all(float(r["att"]) > 0 and float(r["horizon"]) == 300 for r in csv_rows)
+    for r in csv_rows:
+        summary = out / "runs/four_way/normal" / r["controller"] / f"seed{r['seed']}"
+        assert json.loads((summary / "summary.json").read_text())["att"] == float(r["att"])
+
+    tables = (out / "tables.md").read_text()
+    assert "Seeds 1, 2 (n = 2), horizon 300 s" in tables
+    table = tables.split("## Scenario: normal", 1)[1].strip()
+    header, body = parse(table)
+    assert header == [
+        "Controller",
+        "four_way ATT",
+        "four_way AWT",
+        "four_way AETT",
+        "four_way AEWT",
+    ]
+    assert list(body) == ["static", "max_pressure"]
+    for col, metric in ((0, "att"), (1, "awt")):
+        cells = {}
+        for c in body:
+            stat = mean_std([float(r[metric]) for r in csv_rows if r["controller"] == c])
+            cells[c] = stat
+            assert stat.cell() in body[c][col]
+        best = min(cells, key=lambda c: cells[c].mean)
+        second = max(cells, key=lambda c: cells[c].mean)
+        if round(cells[best].mean, 1) != round(cells[second].mean, 1):
+            assert body[best][col].startswith("**") and body[second][col].startswith("<u>")
+    assert all(body[c][2:] == [DASH, DASH] for c in body)  # normal: no emergency vehicles
+
+    for metric in ("att", "awt"):
+        png = out / f"normal_{metric}.png"
+        assert png.stat().st_size > 1000 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not (out / "normal_aett.png").exists()
+    sweep = json.loads((out / "sweep.json").read_text())
+    assert sweep["arguments"]["jobs"] == 2 and sweep["ran"] == 4 and sweep["wall_seconds"] > 0
+
+    before = mtimes(out)
+    assert len(before) == 4
+    again = run_sweep(**SWEEP, out_dir=out, progress=False)
+    assert [r["status"] for r in again] == ["resumed"] * 4
+    assert mtimes(out) == before
+    assert [r["att"] for r in again] == [r["att"] for r in rows]
+    assert json.loads((out / "sweep.json").read_text())["ran"] == 0
+
+    # a stored run of another horizon does not count as done: only that one is redone
+    stale = out / "runs/four_way/normal/static/seed1/summary.json"
+    data = json.loads(stale.read_text())
+    stale.write_text(json.dumps({**data, "horizon": 120}))
+    third = run_sweep(**SWEEP, out_dir=out, progress=False)
+    assert [(r["controller"], r["seed"]) for r in third if r["status"] == "ran"] == [("static", 1)]
+    assert json.loads(stale.read_text())["horizon"] == 300
+
+
+def test_failed_run_is_recorded_and_sweep_exits_nonzero(tmp_path: Path, capsys) -> None:
+    broken = tmp_path / "broken.sumocfg"
+    broken.write_text(
+        '<configuration><input><net-file value="missing.net.xml"/></input></configuration>'
+    )
+    out = tmp_path / "sweep"
+    argv = [
+        "--networks",
+        f"four_way,{broken}",
+        "--controllers",
+        "static",
+        "--seeds",
+        "1",
+        "--scenarios",
+        "normal",
+        "--horizon",
+        "60",
+        "--jobs",
+        "1",
+        "--out",
+        str(out),
+        "--no-progress",
+    ]
+    assert cli_bench.main(argv) == 1
+    rows = {r["network"]: r for r in read_csv(out / "results.csv")}
+    assert rows["four_way"]["status"] == "ran"
+    assert rows["broken"]["status"] == "failed" and "missing.net.xml" in rows["broken"]["error"]
+    assert "FAILED broken/normal/static/seed1" in capsys.readouterr().err
+    assert json.loads((out / "sweep.json").read_text())["failed"] == 1
