@@ -8,6 +8,9 @@ from pathlib import Path
 
 from benchmarks.cli_bench import add_parser as add_bench_parser
 from benchmarks.cli_bench import cmd_bench
+from server.cli_serve import add_arguments as add_serve_arguments
+from server.cli_serve import serve
+from server.live_run import UserError
 from sumo_runtime.interlock import InterlockConfig
 from sumo_runtime.network_model import NetworkError
 from sumo_runtime.scenarios import bundled_names
@@ -67,6 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default="static", help=", ".join(controller_names()))
     run.add_argument("--out", default="runs/latest", help="output folder")
     add_bench_parser(sub)
+    serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
+    add_serve_arguments(serve)
     return parser
 
 
@@ -113,8 +118,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return {"run": _cmd_run, "bench": cmd_bench}[args.command](args)
-    except (CliError, NetworkError, SimulationError, ValueError) as exc:
+        return {"run": _cmd_run, "bench": cmd_bench, "serve": serve}[args.command](args)
+    except (CliError, NetworkError, SimulationError, UserError, ValueError) as exc:
         print(f"lalight: error: {exc}", file=sys.stderr)
         return 2
 

@@ -52,8 +52,9 @@ def _result(model: BaseModel) -> CallToolResult:
     )
 
 
-def build_server(options: LoadOptions) -> MCPServer:
-    session = Session(options)
+def build_server(options: LoadOptions, session: Session | None = None) -> MCPServer:
+    """The server over ``session`` (a new one from ``options`` unless given)."""
+    session = session or Session(options)
 
     @asynccontextmanager
     async def lifespan(_: MCPServer) -> AsyncIterator[Session]:

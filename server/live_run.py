@@ -22,8 +22,8 @@ from sumo_runtime.network_model import Junction, NetworkError, load_network
 from sumo_runtime.run_setup import PreparedRun, prepare_run
 from sumo_runtime.scenarios import BUNDLED
 from sumo_runtime.simulation import Simulation, SimulationConfig, SimulationError
-from sumo_runtime.sources import resolve_network
 from sumo_runtime.situation import junction_situation
+from sumo_runtime.sources import resolve_network
 
 from . import models as m
 

@@ -24,6 +24,8 @@ class Session:
     def __init__(self, options: LoadOptions):
         self.options = options
         self.run: LiveRun | None = None
+        # called with each new run before any tool sees it (tests attach safety monitors)
+        self.on_load: list[Callable[[LiveRun], None]] = []
         self._limiter = anyio.CapacityLimiter(1)
 
     async def call(self, fn: Callable[..., T], *args: object) -> T:
@@ -46,6 +48,8 @@ class Session:
             self.run = None
         self.run = LiveRun(options)
         self.options = options
+        for hook in self.on_load:
+            hook(self.run)
         log.info("loaded %s/%s seed %s", options.network, options.scenario, options.seed)
         return self.run
 

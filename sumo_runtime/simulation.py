@@ -10,7 +10,7 @@ from __future__ import annotations
 import contextlib
 import threading
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -136,6 +136,8 @@ class Simulation:
         self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
         self._started = False
         self._closed = False
+        # called after every simulated second, inside the lock (e.g. an independent safety check)
+        self.on_second: list[Callable[[Simulation], None]] = []
 
     # lifecycle -----------------------------------------------------------------
     def start(self) -> None:
@@ -243,6 +245,8 @@ class Simulation:
             self._track_emergency()
         if self.time - self._flow_snapshots[-1][0] >= FLOW_SAMPLE:
             self._snapshot_flows()
+        for hook in self.on_second:
+            hook(self)
 
     def _track_emergency(self) -> None:
         for v in libsumo.simulation.getDepartedIDList():

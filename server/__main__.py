@@ -1,0 +1,3 @@
+from server.cli_serve import main
+
+raise SystemExit(main())

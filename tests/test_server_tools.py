@@ -1,0 +1,215 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import anyio
+import pytest
+from mcp import Client
+
+from lalight.controllers import AdvisorController
+from server.live_run import LoadOptions
+from sumo_runtime.episode import run_episode
+from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.simulation import SimulationConfig
+
+from .server_helpers import MonitoredServer
+
+TOOLS = {
+    "list_junctions",
+    "load_scenario",
+    "get_intersection_layout",
+    "get_signal_phase_structure",
+    "get_occupancy",
+    "get_queue_length",
+    "get_phase_id",
+    "get_junction_situation",
+    "get_junction_snapshot",
+    "get_auxiliary_decision",
+    "get_available_actions",
+    "evaluate_action_feasibility",
+    "justify_decision_logic",
+    "set_phase",
+    "step",
+    "get_metrics",
+}
+READ_ONLY = {
+    "list_junctions",
+    "get_intersection_layout",
+    "get_signal_phase_structure",
+    "get_occupancy",
+    "get_queue_length",
+    "get_phase_id",
+    "get_junction_situation",
+    "get_junction_snapshot",
+    "get_available_actions",
+    "evaluate_action_feasibility",
+    "get_metrics",
+}
+
+
+def run_async(fn):
+    return anyio.run(fn)
+
+
+def test_tool_list_is_complete_and_described(tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(horizon=60, out_dir=tmp_path))
+
+    async def go():
+        async with Client(srv.server) as c:
+            return (await c.list_tools()).tools
+
+    tools = run_async(go)
+    assert {t.name for t in tools} == TOOLS
+    for t in tools:
+        for part in ("Description:", "Input:", "Output:", "Example:"):
+            assert part in t.description, (t.name, part)
+        assert t.output_schema and t.output_schema.get("properties"), t.name
+        assert t.annotations is not None
+        assert t.annotations.read_only_hint is (t.name in READ_ONLY), t.name
+    by_name = {t.name: t for t in tools}
+    step_schema = by_name["step"].input_schema["properties"]["seconds"]
+    assert '"maximum": 3600' in str(step_schema).replace("'", '"')
+    junction = by_name["get_occupancy"].input_schema["properties"]["junction_id"]
+    assert junction["maxLength"] == 200
+
+
+def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(scenario="emv+rbi+so", horizon=900, out_dir=tmp_path))
+
+    async def go():
+        out = {}
+        async with Client(srv.server) as c:
+
+            async def call(name, **args):
+                r = await c.call_tool(name, args)
+                assert not r.is_error, (name, r.content[0].text)
+                out[name] = r
+                return r.structured_content
+
+            layout = await call("get_intersection_layout", junction_id="J")
+            assert layout["movements"]["E1-s"] == {
+                "direction": "s",
+                "number_of_lanes": 2,
+                "lanes": ["E1_0", "E1_1"],
+                "feeds": ["-E3"],
+                "permissive": False,
+            }
+            phases = await call("get_signal_phase_structure", junction_id="J")
+            assert phases["phases"]["P2"] == ["E1-l", "E3-l"]
+            await call("step", seconds=700)
+            occ = await call("get_occupancy", junction_id="J")
+            assert set(occ["occupancy"]) == set(layout["movements"])
+            await call("get_queue_length", junction_id="J")
+            state = await call("get_phase_id", junction_id="J")
+            assert state["phase_id"] in phases["phases"]
+            sit = await call("get_junction_situation", junction_id="J")
+            assert sit["time"] == 700
+            aux = await call("get_auxiliary_decision", junction_id="J", advisor="webster")
+            assert aux["phase_id"] in phases["phases"] and aux["rationale"]
+            acts = await call("get_available_actions", junction_id="J")
+            assert [a["phase_id"] for a in acts["actions"]] == ["P1", "P2", "P3", "P4"]
+            ok = await call(
+                "evaluate_action_feasibility",
+                junction_id="J",
+                decision='Decision: {"phase_id": "P3", "explanation": "queue"}',
+            )
+            assert ok["feasible"] and ok["phase_id"] == "P3"
+            bad = await call(
+                "evaluate_action_feasibility", junction_id="J", decision='{"phase_id": "P7"}'
+            )
+            assert not bad["feasible"] and len(bad["problems"]) == 2
+            just = await call(
+                "justify_decision_logic",
+                junction_id="J",
+                phase_id="P3",
+                explanation="E2 through queue is longest",
+            )
+            assert just["serves"] == ["E2-s", "E4-s"] and just["recorded"]
+            res = await call("set_phase", junction_id="J", phase_id=3)
+            assert res["status"] in ("applied", "kept", "deferred") and res["phase_id"] == "P3"
+            snap = await call("get_junction_snapshot", junction_id="J")
+            assert snap["phase"]["phase_id"] == "P3"
+            await call("step")
+            live = await call("get_metrics")
+            assert not live["final"] and live["vehicles"] > 100
+            log = (await c.read_resource("lalight://decision-log")).contents[0].text
+            assert '"source": "justify"' in log and '"source": "set_phase"' in log
+            prompt = (await c.get_prompt("la_light", {"junction_id": "J"})).messages[0]
+            for part in (
+                "Task description",
+                "Tools synopsis",
+                "Observations",
+                "Attention points",
+                "Output format",
+                "P1: E1-s + E3-s",
+            ):
+                assert part in prompt.content.text
+            await call("step", seconds=195)
+            final = await call("get_metrics")
+            assert final["final"] and final["emergency_vehicles"] >= 1
+        return out
+
+    out = run_async(go)
+    # compact text renderings, not JSON dumps
+    assert out["get_occupancy"].content[0].text.startswith("E1-r: ")
+    assert "-100%" in out["get_occupancy"].content[0].text or "failed" not in str(out)
+    assert srv.violations == []
+
+
+@pytest.mark.parametrize(
+    "name, args, expected",
+    [
+        ("get_occupancy", {"junction_id": "nope"}, "valid junction ids: J"),
+        ("set_phase", {"junction_id": "J", "phase_id": "P9"}, "valid: P1, P2, P3, P4"),
+        ("set_phase", {"junction_id": "J", "phase_id": "left"}, "not of the form P<n>"),
+        ("step", {"seconds": 5000}, "less than or equal to 3600"),
+        ("step", {"seconds": 120}, "only 60 s remain"),
+        ("get_auxiliary_decision", {"junction_id": "J", "advisor": "oracle"}, "max_pressure"),
+        ("load_scenario", {"network": "/etc/passwd"}, "valid: four_way, shanghai, three_way"),
+        ("load_scenario", {"network": "four_way", "scenario": "fog"}, "valid: normal, emv"),
+    ],
+)
+def test_user_mistakes_are_clear_tool_errors(name, args, expected, tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(horizon=60, out_dir=tmp_path))
+
+    async def go():
+        async with Client(srv.server) as c:
+            r = await c.call_tool(name, args)
+            after = await c.call_tool("get_phase_id", {"junction_id": "J"})
+            return r, after
+
+    r, after = run_async(go)
+    assert r.is_error
+    assert expected in r.content[0].text
+    assert r.content[0].text != f"Error executing tool {name}"  # not the sanitized message
+    assert not after.is_error and after.structured_content["time"] == 0  # untouched
+
+
+def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
+    """Ten simulated minutes driven purely by MCP calls equal the in-process advisor run."""
+    horizon = 600
+    options = LoadOptions(
+        scenario="emv+so", seed=3, horizon=horizon, out_dir=tmp_path / "mcp", autopilot="fixed_time"
+    )
+    srv = MonitoredServer(options)
+
+    async def go():
+        async with Client(srv.server) as c:
+            done = False
+            while not done:
+                aux = await c.call_tool(
+                    "get_auxiliary_decision", {"junction_id": "J", "advisor": "max_pressure"}
+                )
+                phase = aux.structured_content["phase_id"]
+                await c.call_tool("set_phase", {"junction_id": "J", "phase_id": phase})
+                done = (await c.call_tool("step", {"seconds": 5})).structured_content["done"]
+            return (await c.call_tool("get_metrics", {})).structured_content
+
+    via_mcp = run_async(go)
+    prepared = prepare_run(
+        "four_way", "emv+so", 3, tmp_path / "direct", SimulationConfig(horizon=horizon, seed=3)
+    )
+    direct = run_episode(prepared.simulation(), AdvisorController("max_pressure", prepared.network))
+    assert via_mcp.pop("final") is True and via_mcp.pop("time") == horizon
+    assert via_mcp == direct.as_dict()
+    assert srv.violations == []
