@@ -1,0 +1,101 @@
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import anyio
+from mcp import Client
+
+from server.live_run import LoadOptions
+
+from .server_helpers import MonitoredServer
+
+JUNCTION_TOOLS = [
+    "get_intersection_layout", "get_signal_phase_structure", "get_occupancy",
+    "get_queue_length", "get_phase_id", "get_junction_situation", "get_junction_snapshot",
+    "get_auxiliary_decision", "get_available_actions", "evaluate_action_feasibility",
+    "justify_decision_logic", "set_phase",
+]
+GARBAGE = [None, "", "J", "J ", "j", "P1", "💥" * 50, "x" * 10_000, -1, 0, 3, 2**63, 1e308,
+           float("nan"), [], {}, {"a": 1}, True, "'; DROP TABLE", "../../etc/passwd", "\x00"]
+
+
+def random_value(rng: random.Random):
+    return rng.choice(GARBAGE + [rng.randint(-10**9, 10**9), rng.random() * 1e6,
+                                 "".join(chr(rng.randint(32, 0x2FFF)) for _ in range(20))])
+
+
+def random_call(rng: random.Random) -> tuple[str, dict]:
+    kind = rng.random()
+    if kind < 0.05:
+        return rng.choice(["nope", "", "step ", "get_metrics2"]), {}
+    if kind < 0.15:
+        return "step", {"seconds": rng.choice([-5, 0, 1, 10**9, "ten", 2.5, None, 4000])}
+    if kind < 0.2:
+        return "load_scenario", {"network": random_value(rng), "scenario": random_value(rng),
+                                 "horizon": random_value(rng)}
+    if kind < 0.25:
+        return rng.choice(["get_metrics", "list_junctions"]), {"junk": random_value(rng)}
+    name = rng.choice(JUNCTION_TOOLS)
+    args = {"junction_id": rng.choice(["J", "J", random_value(rng)])}
+    if rng.random() < 0.1:
+        args.pop("junction_id")
+    if name in ("set_phase", "justify_decision_logic"):
+        args["phase_id"] = rng.choice(["P1", "P4", 2, "P0", "P99", -3, random_value(rng)])
+    if name == "justify_decision_logic":
+        args["explanation"] = rng.choice(["because", random_value(rng)])
+    if name == "evaluate_action_feasibility":
+        args["decision"] = rng.choice([
+            '{"phase_id": "P2", "explanation": "x"}', '{"phase_id": ', "{}", "[1,2]",
+            '{"phase_id": {"nested": 1}, "explanation": 5}', random_value(rng),
+        ])
+    if name == "get_auxiliary_decision":
+        args["advisor"] = rng.choice(["sotl", "webster", "oracle", None, random_value(rng)])
+    return name, args
+
+
+def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
+    horizon = 1800
+    srv = MonitoredServer(LoadOptions(scenario="emv+rbi+so", horizon=horizon, out_dir=tmp_path))
+    rng = random.Random(2024)
+    calls = [random_call(rng) for _ in range(2400)]
+    answered = {"ok": 0, "error": 0}
+
+    async def go():
+        async with Client(srv.server) as c:
+            async def fire(batch):
+                for name, args in batch:
+                    with anyio.fail_after(60):  # a hang fails the test
+                        r = await c.call_tool(name, args)
+                    answered["error" if r.is_error else "ok"] += 1
+                    if r.is_error:  # a message that says what was wrong, never the bare
+                        # sanitized text an unexpected exception turns into
+                        assert r.content[0].text.strip() != f"Error executing tool {name}"
+
+            async def stepper():
+                for _ in range(20):
+                    r = await c.call_tool("step", {"seconds": 30})
+                    assert not r.is_error, r.content[0].text
+
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(stepper)
+                for k in range(4):  # concurrent callers, interleaving with the steps
+                    tg.start_soon(fire, calls[k::4])
+            # the simulation still runs to its horizon afterwards
+            while True:
+                t = (await c.call_tool("get_phase_id", {"junction_id": "J"}))
+                if t.is_error:
+                    break
+                now = t.structured_content["time"]
+                if now >= horizon:
+                    break
+                r = await c.call_tool("step", {"seconds": int(min(600, horizon - now))})
+                assert not r.is_error, r.content[0].text
+            return (await c.call_tool("get_metrics", {})).structured_content
+
+    final = anyio.run(go)
+    assert answered["ok"] + answered["error"] == len(calls) >= 2000
+    assert answered["ok"] > 200 and answered["error"] > 200
+    assert final["final"] is True and final["vehicles"] > 500
+    assert srv.monitors and all(m.observations >= horizon for m in srv.monitors.values())
+    assert srv.violations == []

@@ -1,0 +1,156 @@
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import anyio
+import httpx2
+import pytest
+from mcp import Client, StdioServerParameters
+from mcp.client.streamable_http import streamable_http_client
+
+from server.live_run import LoadOptions
+
+from .conftest import COLOGNE1, ROOT, needs_cologne1
+from .server_helpers import MonitoredServer
+
+
+def stdio_params(*args: str) -> StdioServerParameters:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return StdioServerParameters(
+        command=sys.executable, args=["-m", "server", *args], env=env, cwd=str(ROOT)
+    )
+
+
+async def _drive(params: StdioServerParameters) -> dict:
+    async with Client(params) as c:
+        tools = {t.name for t in (await c.list_tools()).tools}
+        junctions = (await c.call_tool("list_junctions", {})).structured_content["junctions"]
+        jid = junctions[0]["junction_id"]
+        layout = await c.call_tool("get_intersection_layout", {"junction_id": jid})
+        aux = await c.call_tool("get_auxiliary_decision", {"junction_id": jid})
+        await c.call_tool("set_phase", {"junction_id": jid, "phase_id": aux.structured_content[
+            "phase_id"]})
+        step = await c.call_tool("step", {"seconds": 60})
+        metrics = await c.call_tool("get_metrics", {})
+        return {
+            "tools": tools, "jid": jid, "layout": layout.structured_content,
+            "step": step.structured_content, "metrics": metrics.structured_content,
+        }
+
+
+def test_stdio_subprocess_four_way() -> None:
+    out = anyio.run(_drive, stdio_params("--network", "four_way", "--horizon", "600"))
+    assert len(out["tools"]) == 16 and out["jid"] == "J"
+    assert out["layout"]["movements"]["E2-l"]["number_of_lanes"] == 1
+    assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
+
+
+@needs_cologne1
+def test_stdio_subprocess_cologne1() -> None:
+    cfg = str(COLOGNE1 / "cologne1.sumocfg")
+    out = anyio.run(_drive, stdio_params("--network", cfg, "--scenario", "so", "--horizon", "900"))
+    assert out["jid"] == "GS_cluster_357187_359543"
+    assert len(out["layout"]["movements"]) == 16
+    assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
+
+
+def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(network="shanghai", horizon=1200, out_dir=tmp_path))
+
+    async def go():
+        async with Client(srv.server) as c:
+            with anyio.move_on_after(0.2):
+                await c.call_tool("step", {"seconds": 600})
+            # the next call waits for the shielded step, which completes whole
+            state = await c.call_tool("get_phase_id", {"junction_id": "J11"})
+            return state.structured_content["time"]
+
+    t = anyio.run(go)
+    assert t in (0, 600)
+    assert t == 600  # the step was already running when the caller gave up
+    assert srv.violations == []
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def http_server(tmp_path: Path):
+    port = _free_port()
+    token = "test-token-123"
+    token_file = tmp_path / "token"
+    token_file.write_text(token)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "server", "--transport", "http", "--port", str(port),
+         "--token-file", str(token_file), "--horizon", "900"],
+        cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+    )
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+                break
+        except OSError:
+            time.sleep(0.2)
+    yield f"http://127.0.0.1:{port}/mcp", token
+    proc.terminate()
+    proc.wait(timeout=20)
+
+
+def test_http_requires_token_and_checks_host(http_server) -> None:
+    url, token = http_server
+    body = {"jsonrpc": "2.0", "id": 1, "method": "tools/list", "params": {}}
+    headers = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
+    assert httpx2.post(url, json=body, headers=headers).status_code == 401
+    wrong = {**headers, "Authorization": "Bearer nope"}
+    assert httpx2.post(url, json=body, headers=wrong).status_code == 401
+    rebinding = {**headers, "Authorization": f"Bearer {token}", "Host": "evil.example:80"}
+    assert httpx2.post(url, json=body, headers=rebinding).status_code == 421
+
+
+def test_two_http_clients_interleave_safely(http_server) -> None:
+    url, token = http_server
+
+    async def client(name: str, steps: int, results: dict) -> None:
+        http = httpx2.AsyncClient(headers={"Authorization": f"Bearer {token}"}, timeout=60)
+        async with http, Client(streamable_http_client(url, http_client=http)) as c:
+            times = []
+            for k in range(steps):
+                await c.call_tool("get_occupancy", {"junction_id": "J"})
+                await c.call_tool("set_phase", {"junction_id": "J", "phase_id": f"P{k % 4 + 1}"})
+                r = await c.call_tool("step", {"seconds": 5})
+                assert not r.is_error
+                times.append(r.structured_content["time"])
+            results[name] = times
+
+    async def go() -> dict:
+        results: dict = {}
+        async with anyio.create_task_group() as tg:
+            tg.start_soon(client, "a", 20, results)
+            tg.start_soon(client, "b", 20, results)
+        return results
+
+    results = anyio.run(go)
+    every = sorted(results["a"] + results["b"])
+    # 40 steps of 5 s each, serialized: every step saw a distinct, whole-step time
+    assert every == [5.0 * k for k in range(1, 41)]
+
+
+def test_non_loopback_without_token_is_refused() -> None:
+    env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
+    env["PYTHONPATH"] = str(ROOT)
+    proc = subprocess.run(
+        [sys.executable, "-m", "server", "--transport", "http", "--host", "0.0.0.0"],
+        cwd=ROOT, env=env, capture_output=True, text=True, timeout=60,
+    )
+    assert proc.returncode == 2
+    assert "needs a bearer token" in proc.stderr and proc.stdout == ""
