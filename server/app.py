@@ -77,12 +77,13 @@ def build_server(options: LoadOptions, session: Session | None = None) -> MCPSer
         lifespan=lifespan,
     )
 
-    async def on_run(fn: Callable[[LiveRun], BaseModel]) -> CallToolResult:
+    async def on_run(fn: Callable[[LiveRun], BaseModel], slow: bool = False) -> CallToolResult:
         def work() -> BaseModel:
             return fn(session.current())
 
         try:
-            return _result(await session.call(work))
+            call = session.call if slow else session.call_inline
+            return _result(await call(work))
         except UserError as exc:
             raise ToolError(str(exc)) from None
         except SimulationError as exc:
@@ -201,11 +202,14 @@ def build_server(options: LoadOptions, session: Session | None = None) -> MCPSer
 
         def progress(done: float, total: float) -> None:
             # long steps report progress, at most every tenth of the way
-            if total >= 60 and (done - last[0] >= total / 10 or done == total):
+            if done - last[0] >= total / 10 or done == total:
                 last[0] = done
                 anyio.from_thread.run(_report, ctx.report_progress, done, total)
 
-        return await on_run(lambda r: r.step(seconds, progress))
+        # a few seconds of simulation take milliseconds: only long steps leave the loop thread
+        long_step = seconds is not None and seconds > 60
+        report = progress if long_step else None  # progress is sent from the worker thread
+        return await on_run(lambda r: r.step(seconds, report), slow=long_step)
 
     @tool("get_metrics", READ)
     async def get_metrics() -> Annotated[CallToolResult, m.MetricsReport]:
@@ -241,7 +245,7 @@ def build_server(options: LoadOptions, session: Session | None = None) -> MCPSer
         description="Every decision so far: time, junction, source, phase, reason",
     )
     async def decision_log() -> str:
-        return await session.call(lambda: session.current().decision_log_text())
+        return await session.call_inline(lambda: session.current().decision_log_text())
 
     @server.prompt(
         name="la_light",
@@ -256,7 +260,7 @@ def build_server(options: LoadOptions, session: Session | None = None) -> MCPSer
             return system_prompt(run.phase_structure(jid), run.layout(jid))
 
         try:
-            return await session.call(work)
+            return await session.call_inline(work)
         except UserError as exc:
             raise ValueError(str(exc)) from None
 

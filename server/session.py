@@ -18,21 +18,31 @@ log = logging.getLogger("lalight.server")
 
 
 class Session:
-    """Owns the current ``LiveRun``. Every call into it runs in a worker thread, one at a
-    time, shielded from cancellation so a cancelled request never leaves SUMO half-stepped."""
+    """Owns the current ``LiveRun``. Calls into it run one at a time (an async lock) and are
+    shielded from cancellation, so a cancelled request never leaves SUMO half-stepped.
+
+    Slow calls (stepping, loading) run in a worker thread so the event loop keeps serving
+    other requests; quick reads run inline, which saves a thread hop on every tool call.
+    """
 
     def __init__(self, options: LoadOptions):
         self.options = options
         self.run: LiveRun | None = None
         # called with each new run before any tool sees it (tests attach safety monitors)
         self.on_load: list[Callable[[LiveRun], None]] = []
-        self._limiter = anyio.CapacityLimiter(1)
+        self._lock = anyio.Lock()
 
     async def call(self, fn: Callable[..., T], *args: object) -> T:
+        """Run a slow call in a worker thread."""
         with anyio.CancelScope(shield=True):
-            return await anyio.to_thread.run_sync(
-                functools.partial(fn, *args), limiter=self._limiter
-            )
+            async with self._lock:
+                return await anyio.to_thread.run_sync(functools.partial(fn, *args))
+
+    async def call_inline(self, fn: Callable[..., T], *args: object) -> T:
+        """Run a quick call (microseconds of SUMO work) in the event loop thread."""
+        with anyio.CancelScope(shield=True):
+            async with self._lock:
+                return fn(*args)
 
     def current(self) -> LiveRun:
         if self.run is None:
