@@ -78,7 +78,9 @@ async def _driven_hour(target) -> tuple[float, dict]:
 def _in_process_hour(horizon: float, out: Path) -> tuple[float, dict]:
     prepared = prepare_run("four_way", "normal", 1, out, SimulationConfig(horizon=horizon, seed=1))
     started = time.perf_counter()
-    metrics = run_episode(prepared.simulation(), AdvisorController("max_pressure", prepared.network))
+    metrics = run_episode(
+        prepared.simulation(), AdvisorController("max_pressure", prepared.network)
+    )
     return time.perf_counter() - started, metrics.as_dict()
 
 

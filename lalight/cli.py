@@ -10,6 +10,7 @@ from benchmarks.cli_bench import add_parser as add_bench_parser
 from benchmarks.cli_bench import cmd_bench
 from server.cli_serve import add_arguments as add_serve_arguments
 from server.cli_serve import serve
+from server.host_config import HOSTS, host_config
 from server.live_run import UserError
 from sumo_runtime.interlock import InterlockConfig
 from sumo_runtime.network_model import NetworkError
@@ -72,7 +73,20 @@ def build_parser() -> argparse.ArgumentParser:
     add_bench_parser(sub)
     serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
     add_serve_arguments(serve)
+    config = sub.add_parser("mcp-config", help="print an MCP host configuration for this install")
+    config.add_argument("--host", default="claude-desktop", choices=HOSTS)
+    config.add_argument(
+        "serve_args",
+        nargs="*",
+        metavar="SERVE_ARG",
+        help="arguments for lalight serve, after --, e.g. -- --network shanghai",
+    )
     return parser
+
+
+def _cmd_mcp_config(args: argparse.Namespace) -> int:
+    print(host_config(args.host, args.serve_args or ["--network", "four_way"]))
+    return 0
 
 
 def _interlock(args: argparse.Namespace) -> InterlockConfig:
@@ -118,7 +132,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return {"run": _cmd_run, "bench": cmd_bench, "serve": serve}[args.command](args)
+        return {"run": _cmd_run, "bench": cmd_bench, "serve": serve, "mcp-config": _cmd_mcp_config}[
+            args.command
+        ](args)
     except (CliError, NetworkError, SimulationError, UserError, ValueError) as exc:
         print(f"lalight: error: {exc}", file=sys.stderr)
         return 2
