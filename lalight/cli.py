@@ -8,6 +8,8 @@ from pathlib import Path
 
 from benchmarks.cli_bench import add_parser as add_bench_parser
 from benchmarks.cli_bench import cmd_bench
+from client_examples.agent_loop import MODES
+from client_examples.llm_backends import LLM_HELP
 from server.cli_serve import add_arguments as add_serve_arguments
 from server.cli_serve import serve
 from server.host_config import HOSTS, host_config
@@ -71,6 +73,35 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default="static", help=", ".join(controller_names()))
     run.add_argument("--out", default="runs/latest", help="output folder")
     add_bench_parser(sub)
+    agent = sub.add_parser("agent", help="run the bundled LA-Light agent over MCP")
+    _add_simulation_args(agent)
+    agent.add_argument(
+        "--llm", default=None, help=f"{LLM_HELP} (default: $LALIGHT_LLM, else rule = no LLM)"
+    )
+    agent.add_argument("--mode", default="la-light", choices=MODES)
+    agent.add_argument(
+        "--url",
+        default=None,
+        help="an MCP server already running (Streamable HTTP); default: start one over stdio",
+    )
+    agent.add_argument("--base-url", default=None, help="OpenAI-compatible endpoint URL")
+    agent.add_argument(
+        "--deadline",
+        type=_positive("deadline"),
+        default=20.0,
+        help="seconds per decision before the fallback",
+    )
+    agent.add_argument("--concurrency", type=int, default=4, help="junctions decided at once")
+    agent.add_argument(
+        "--no-snapshot", action="store_true", help="hide get_junction_snapshot from the LLM"
+    )
+    agent.add_argument(
+        "--autopilot", default="max_pressure", help="advisor for junctions the agent leaves alone"
+    )
+    agent.add_argument("--out", default="runs/agent", help="output folder")
+    report = sub.add_parser("report", help="summarise a decision trace and plot it")
+    report.add_argument("trace", help="trace.jsonl written by lalight agent")
+    report.add_argument("--out", default=None, help="folder for the PNG plots")
     serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
     add_serve_arguments(serve)
     config = sub.add_parser("mcp-config", help="print an MCP host configuration for this install")
@@ -82,6 +113,43 @@ def build_parser() -> argparse.ArgumentParser:
         help="arguments for lalight serve, after --, e.g. -- --network shanghai",
     )
     return parser
+
+
+def _cmd_agent(args: argparse.Namespace) -> int:
+    from .agent_command import AgentRequest, default_llm, run_agent_request
+    from .run_command import human_summary
+
+    if args.concurrency < 1:
+        raise CliError("--concurrency must be at least 1")
+    req = AgentRequest(
+        network=args.network,
+        scenario=args.scenario,
+        seed=args.seed,
+        horizon=args.horizon,
+        mode=args.mode,
+        llm=args.llm or default_llm(),
+        out=Path(args.out),
+        url=args.url,
+        routes=tuple(r for r in args.routes.split(",") if r),
+        interval=args.interval,
+        interlock=_interlock(args),
+        deadline=args.deadline,
+        concurrency=args.concurrency,
+        use_snapshot=not args.no_snapshot,
+        base_url=args.base_url,
+        autopilot=args.autopilot,
+    )
+    summary = run_agent_request(req)
+    print(human_summary(summary))
+    print(f"  wrote {req.out}/summary.json, trace.jsonl ({summary['wall_seconds']:.2f} s wall)")
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from client_examples.trace_report import report
+
+    print(report(Path(args.trace), Path(args.out) if args.out else None))
+    return 0
 
 
 def _cmd_mcp_config(args: argparse.Namespace) -> int:
@@ -132,9 +200,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return {"run": _cmd_run, "bench": cmd_bench, "serve": serve, "mcp-config": _cmd_mcp_config}[
-            args.command
-        ](args)
+        return {
+            "run": _cmd_run,
+            "bench": cmd_bench,
+            "serve": serve,
+            "mcp-config": _cmd_mcp_config,
+            "agent": _cmd_agent,
+            "report": _cmd_report,
+        }[args.command](args)
     except (CliError, NetworkError, SimulationError, UserError, ValueError) as exc:
         print(f"lalight: error: {exc}", file=sys.stderr)
         return 2

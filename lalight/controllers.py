@@ -24,8 +24,11 @@ class AdvisorController:
             sim.request_phase(jid, decision.phase)
 
 
+AGENT_CONTROLLERS = ("la-light", "vanilla-llm", "event-triggered")  # the bundled MCP agent
+
+
 def controller_names() -> list[str]:
-    return ["static", *sorted(ADVISORS)]
+    return ["static", *sorted(ADVISORS), *AGENT_CONTROLLERS]
 
 
 def make_controller(name: str, network: NetworkModel, interval: float = DECISION_INTERVAL):

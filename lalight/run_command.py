@@ -12,7 +12,8 @@ from sumo_runtime.interlock import InterlockConfig
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.simulation import SimulationConfig
 
-from .controllers import DECISION_INTERVAL, make_controller
+from .agent_command import AgentRequest, default_llm, run_agent_request
+from .controllers import AGENT_CONTROLLERS, DECISION_INTERVAL, make_controller
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,8 @@ class RunRequest:
 
 
 def run(req: RunRequest) -> dict:
+    if req.controller in AGENT_CONTROLLERS:
+        return _run_agent(req)
     config = SimulationConfig(horizon=req.horizon, seed=req.seed, interlock=req.interlock)
     prepared = prepare_run(req.network, req.scenario, req.seed, req.out, config, list(req.routes))
     controller = make_controller(req.controller, prepared.network, req.interval)
@@ -53,6 +56,31 @@ def run(req: RunRequest) -> dict:
     return summary
 
 
+def _run_agent(req: RunRequest) -> dict:
+    """The agent controllers: the bundled LA-Light agent over an in-process MCP server."""
+    llm = default_llm()
+    if req.controller == "vanilla-llm" and llm == "rule":
+        raise ValueError(
+            "vanilla-llm needs an LLM: set LALIGHT_LLM=openai:MODEL or anthropic:MODEL "
+            "(with OPENAI_BASE_URL / OPENAI_API_KEY or ANTHROPIC_API_KEY)"
+        )
+    return run_agent_request(
+        AgentRequest(
+            network=req.network,
+            scenario=req.scenario,
+            seed=req.seed,
+            horizon=req.horizon,
+            mode=req.controller,
+            llm=llm,
+            out=req.out,
+            routes=req.routes,
+            interval=req.interval,
+            interlock=req.interlock,
+            transport="memory",
+        )
+    )
+
+
 def human_summary(s: dict) -> str:
     lines = [
         f"{s['network']} / {s['scenario']} / {s['controller']} / seed {s['seed']}: "
@@ -61,6 +89,11 @@ def human_summary(s: dict) -> str:
         f"  ATT {s['att']:.1f} s   AWT {s['awt']:.1f} s   "
         f"AETT {s['aett']:.1f} s   AEWT {s['aewt']:.1f} s",
     ]
+    if "llm" in s:
+        lines.append(
+            f"  decisions {s['decisions']} by {s['llm']}, fallbacks {s['fallbacks']}, "
+            f"LLM calls {s['llm_calls']}"
+        )
     if s.get("synthetic_network"):
         lines.append("  (shanghai is a synthetic reconstruction of the paper's network)")
     return "\n".join(lines)

@@ -158,7 +158,11 @@ class LiveRun:
                 "roadblocks": len(sched.incidents),
                 "sensor_outages": len(sched.outages),
             },
+            sensor_outage_share=round(sched.outage_share(self._approaches()), 4),
         )
+
+    def _approaches(self) -> int:
+        return sum(len(j.incoming_edges) for j in self.network.junctions.values())
 
     def list_junctions(self) -> m.JunctionList:
         return m.JunctionList(
@@ -273,6 +277,8 @@ class LiveRun:
                     incident=b.incident,
                     since=b.since,
                     fully_blocked=b.fully_blocked,
+                    lanes_blocked=b.lanes_blocked,
+                    lanes=b.lanes,
                 )
                 for b in s.blocked
             ],
@@ -421,12 +427,16 @@ class LiveRun:
                 self.sim.time, junction_id, "justify", phase.label, "recorded", explanation
             )
         )
+        fully = {b.movement for b in situation.blocked_movements if b.fully_blocked}
         return m.Justification(
             junction_id=junction_id,
             phase_id=phase.label,
             serves=list(phase.movements),
             supporting=supporting,
             contradicting=contradicting,
+            fully_blocked=bool(phase.movements) and set(phase.movements) <= fully,
+            queue_total=sum(max(v, 0.0) for v in queue.values()),
+            emergency_vehicles=[e.vehicle for e in situation.emergency_vehicles],
             recorded=True,
         )
 

@@ -44,6 +44,7 @@ class ScenarioLoaded(BaseModel):
     synthetic_network: bool
     description: str
     events: dict[str, int] = Field(description="number of scheduled events of each kind")
+    sensor_outage_share: float = Field(description="share of approach-time with failed sensors")
 
     def to_text(self) -> str:
         return (
@@ -149,6 +150,8 @@ class BlockedInfo(BaseModel):
     incident: str
     since: float
     fully_blocked: bool = Field(description="every lane of the movement is closed")
+    lanes_blocked: int
+    lanes: int
 
 
 class JunctionSituation(BaseModel):
@@ -234,6 +237,9 @@ class Justification(BaseModel):
     serves: list[str]
     supporting: list[str]
     contradicting: list[str]
+    fully_blocked: bool = Field(description="every movement the phase serves is blocked")
+    queue_total: float = Field(description="halting vehicles at the junction (known sensors)")
+    emergency_vehicles: list[str] = Field(description="emergency vehicles approaching")
     recorded: bool
 
     def to_text(self) -> str:

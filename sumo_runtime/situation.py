@@ -28,6 +28,8 @@ class BlockedMovement:
     since: float
     until: float
     fully_blocked: bool
+    lanes_blocked: int
+    lanes: int
 
 
 @dataclass(frozen=True)
@@ -74,8 +76,11 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
             if inc.junction != junction_id:
                 continue
             for mid in inc.affected_movements:
+                lanes = junction.movement(mid).lanes
+                closed = sum(lane in inc.lanes for lane in lanes)
+                full = mid in inc.blocked_movements
                 blocked.append(
-                    BlockedMovement(mid, inc.id, inc.start, inc.end, mid in inc.blocked_movements)
+                    BlockedMovement(mid, inc.id, inc.start, inc.end, full, closed, len(lanes))
                 )
         failed = [m.id for m in junction.movements if sim.sensor_failed(m.edge)]
         readings = sim.lane_readings_all()

@@ -13,7 +13,8 @@ def test_host_configs_point_at_this_installation() -> None:
     assert Path(cmd).exists()
     desktop = json.loads(host_config("claude-desktop", ["--network", "shanghai"]))
     assert desktop["mcpServers"]["lalight"] == {
-        "command": cmd, "args": ["serve", "--network", "shanghai"],
+        "command": cmd,
+        "args": ["serve", "--network", "shanghai"],
     }
     vscode = json.loads(host_config("vscode", []))
     assert vscode["servers"]["lalight"]["type"] == "stdio"

@@ -11,18 +11,53 @@ from server.live_run import LoadOptions
 from .server_helpers import MonitoredServer
 
 JUNCTION_TOOLS = [
-    "get_intersection_layout", "get_signal_phase_structure", "get_occupancy",
-    "get_queue_length", "get_phase_id", "get_junction_situation", "get_junction_snapshot",
-    "get_auxiliary_decision", "get_available_actions", "evaluate_action_feasibility",
-    "justify_decision_logic", "set_phase",
+    "get_intersection_layout",
+    "get_signal_phase_structure",
+    "get_occupancy",
+    "get_queue_length",
+    "get_phase_id",
+    "get_junction_situation",
+    "get_junction_snapshot",
+    "get_auxiliary_decision",
+    "get_available_actions",
+    "evaluate_action_feasibility",
+    "justify_decision_logic",
+    "set_phase",
 ]
-GARBAGE = [None, "", "J", "J ", "j", "P1", "💥" * 50, "x" * 10_000, -1, 0, 3, 2**63, 1e308,
-           float("nan"), [], {}, {"a": 1}, True, "'; DROP TABLE", "../../etc/passwd", "\x00"]
+GARBAGE = [
+    None,
+    "",
+    "J",
+    "J ",
+    "j",
+    "P1",
+    "💥" * 50,
+    "x" * 10_000,
+    -1,
+    0,
+    3,
+    2**63,
+    1e308,
+    float("nan"),
+    [],
+    {},
+    {"a": 1},
+    True,
+    "'; DROP TABLE",
+    "../../etc/passwd",
+    "\x00",
+]
 
 
 def random_value(rng: random.Random):
-    return rng.choice(GARBAGE + [rng.randint(-10**9, 10**9), rng.random() * 1e6,
-                                 "".join(chr(rng.randint(32, 0x2FFF)) for _ in range(20))])
+    return rng.choice(
+        GARBAGE
+        + [
+            rng.randint(-(10**9), 10**9),
+            rng.random() * 1e6,
+            "".join(chr(rng.randint(32, 0x2FFF)) for _ in range(20)),
+        ]
+    )
 
 
 def random_call(rng: random.Random) -> tuple[str, dict]:
@@ -32,8 +67,11 @@ def random_call(rng: random.Random) -> tuple[str, dict]:
     if kind < 0.15:
         return "step", {"seconds": rng.choice([-5, 0, 1, 10**9, "ten", 2.5, None, 4000])}
     if kind < 0.2:
-        return "load_scenario", {"network": random_value(rng), "scenario": random_value(rng),
-                                 "horizon": random_value(rng)}
+        return "load_scenario", {
+            "network": random_value(rng),
+            "scenario": random_value(rng),
+            "horizon": random_value(rng),
+        }
     if kind < 0.25:
         return rng.choice(["get_metrics", "list_junctions"]), {"junk": random_value(rng)}
     name = rng.choice(JUNCTION_TOOLS)
@@ -45,10 +83,16 @@ def random_call(rng: random.Random) -> tuple[str, dict]:
     if name == "justify_decision_logic":
         args["explanation"] = rng.choice(["because", random_value(rng)])
     if name == "evaluate_action_feasibility":
-        args["decision"] = rng.choice([
-            '{"phase_id": "P2", "explanation": "x"}', '{"phase_id": ', "{}", "[1,2]",
-            '{"phase_id": {"nested": 1}, "explanation": 5}', random_value(rng),
-        ])
+        args["decision"] = rng.choice(
+            [
+                '{"phase_id": "P2", "explanation": "x"}',
+                '{"phase_id": ',
+                "{}",
+                "[1,2]",
+                '{"phase_id": {"nested": 1}, "explanation": 5}',
+                random_value(rng),
+            ]
+        )
     if name == "get_auxiliary_decision":
         args["advisor"] = rng.choice(["sotl", "webster", "oracle", None, random_value(rng)])
     return name, args
@@ -63,6 +107,7 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
 
     async def go():
         async with Client(srv.server) as c:
+
             async def fire(batch):
                 for name, args in batch:
                     with anyio.fail_after(60):  # a hang fails the test
@@ -83,7 +128,7 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
                     tg.start_soon(fire, calls[k::4])
             # the simulation still runs to its horizon afterwards
             while True:
-                t = (await c.call_tool("get_phase_id", {"junction_id": "J"}))
+                t = await c.call_tool("get_phase_id", {"junction_id": "J"})
                 if t.is_error:
                     break
                 now = t.structured_content["time"]

@@ -33,13 +33,17 @@ async def _drive(params: StdioServerParameters) -> dict:
         jid = junctions[0]["junction_id"]
         layout = await c.call_tool("get_intersection_layout", {"junction_id": jid})
         aux = await c.call_tool("get_auxiliary_decision", {"junction_id": jid})
-        await c.call_tool("set_phase", {"junction_id": jid, "phase_id": aux.structured_content[
-            "phase_id"]})
+        await c.call_tool(
+            "set_phase", {"junction_id": jid, "phase_id": aux.structured_content["phase_id"]}
+        )
         step = await c.call_tool("step", {"seconds": 60})
         metrics = await c.call_tool("get_metrics", {})
         return {
-            "tools": tools, "jid": jid, "layout": layout.structured_content,
-            "step": step.structured_content, "metrics": metrics.structured_content,
+            "tools": tools,
+            "jid": jid,
+            "layout": layout.structured_content,
+            "step": step.structured_content,
+            "metrics": metrics.structured_content,
         }
 
 
@@ -89,10 +93,23 @@ def http_server(tmp_path: Path):
     token_file = tmp_path / "token"
     token_file.write_text(token)
     proc = subprocess.Popen(
-        [sys.executable, "-m", "server", "--transport", "http", "--port", str(port),
-         "--token-file", str(token_file), "--horizon", "900"],
-        cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        [
+            sys.executable,
+            "-m",
+            "server",
+            "--transport",
+            "http",
+            "--port",
+            str(port),
+            "--token-file",
+            str(token_file),
+            "--horizon",
+            "900",
+        ],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
     )
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
@@ -150,7 +167,11 @@ def test_non_loopback_without_token_is_refused() -> None:
     env["PYTHONPATH"] = str(ROOT)
     proc = subprocess.run(
         [sys.executable, "-m", "server", "--transport", "http", "--host", "0.0.0.0"],
-        cwd=ROOT, env=env, capture_output=True, text=True, timeout=60,
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
     )
     assert proc.returncode == 2
     assert "needs a bearer token" in proc.stderr and proc.stdout == ""

@@ -1,0 +1,261 @@
+"""LLM backends through their official SDKs, behind one small interface.
+
+Messages are kept in a neutral form (role user / assistant / tool) and converted to each
+provider's format here; MCP tool schemas become OpenAI functions or Anthropic tools.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+DEFAULT_TIMEOUT = 30.0
+DEFAULT_RETRIES = 2
+
+
+@dataclass(frozen=True)
+class ToolSpec:
+    name: str
+    description: str
+    input_schema: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class ToolCall:
+    id: str
+    name: str
+    arguments: dict[str, Any]
+    raw_arguments: str = ""  # as the model sent it, when it was not valid JSON
+
+
+@dataclass
+class Message:
+    role: str  # user | assistant | tool
+    content: str = ""
+    tool_calls: list[ToolCall] = field(default_factory=list)
+    tool_call_id: str = ""
+
+
+@dataclass(frozen=True)
+class LLMReply:
+    text: str
+    tool_calls: list[ToolCall]
+    tokens_in: int
+    tokens_out: int
+    latency: float
+
+
+class LLMBackend(Protocol):
+    label: str
+
+    async def complete(
+        self, system: str, messages: list[Message], tools: list[ToolSpec] | None
+    ) -> LLMReply: ...
+
+
+def _parse_arguments(raw: str | None) -> tuple[dict[str, Any], str]:
+    try:
+        value = json.loads(raw or "{}")
+    except json.JSONDecodeError:
+        return {}, raw or ""
+    return (value, "") if isinstance(value, dict) else ({}, raw or "")
+
+
+class OpenAIBackend:
+    """Any OpenAI-compatible chat-completions endpoint: OpenAI, vLLM, Ollama, llama.cpp
+    server, LM Studio. Retries with exponential backoff are the SDK's (``max_retries``)."""
+
+    def __init__(
+        self,
+        model: str,
+        base_url: str | None = None,
+        api_key: str | None = None,
+        timeout: float = DEFAULT_TIMEOUT,
+        retries: int = DEFAULT_RETRIES,
+        temperature: float = 0.0,
+    ):
+        from openai import AsyncOpenAI
+
+        self.model = model
+        self.label = f"openai:{model}"
+        self.temperature = temperature
+        self.client = AsyncOpenAI(
+            base_url=base_url or os.environ.get("OPENAI_BASE_URL"),
+            # local servers (vLLM, Ollama, llama.cpp) accept any key
+            api_key=api_key or os.environ.get("OPENAI_API_KEY") or "not-needed",
+            timeout=timeout,
+            max_retries=retries,
+        )
+
+    @staticmethod
+    def convert(system: str, messages: list[Message]) -> list[dict[str, Any]]:
+        out: list[dict[str, Any]] = [{"role": "system", "content": system}]
+        for m in messages:
+            if m.role == "tool":
+                out.append({"role": "tool", "tool_call_id": m.tool_call_id, "content": m.content})
+            elif m.role == "assistant" and m.tool_calls:
+                out.append(
+                    {
+                        "role": "assistant",
+                        "content": m.content or None,
+                        "tool_calls": [
+                            {
+                                "id": c.id,
+                                "type": "function",
+                                "function": {
+                                    "name": c.name,
+                                    "arguments": c.raw_arguments or json.dumps(c.arguments),
+                                },
+                            }
+                            for c in m.tool_calls
+                        ],
+                    }
+                )
+            else:
+                out.append({"role": m.role, "content": m.content})
+        return out
+
+    @staticmethod
+    def tool_format(tools: list[ToolSpec]) -> list[dict[str, Any]]:
+        return [
+            {
+                "type": "function",
+                "function": {
+                    "name": t.name,
+                    "description": t.description,
+                    "parameters": t.input_schema,
+                },
+            }
+            for t in tools
+        ]
+
+    async def complete(
+        self, system: str, messages: list[Message], tools: list[ToolSpec] | None
+    ) -> LLMReply:
+        kwargs: dict[str, Any] = {
+            "model": self.model,
+            "messages": self.convert(system, messages),
+            "temperature": self.temperature,
+        }
+        if tools:
+            kwargs["tools"] = self.tool_format(tools)
+        started = time.perf_counter()
+        response = await self.client.chat.completions.create(**kwargs)
+        latency = time.perf_counter() - started
+        choice = response.choices[0].message
+        calls = []
+        for c in choice.tool_calls or []:
+            args, raw = _parse_arguments(c.function.arguments)
+            calls.append(ToolCall(c.id, c.function.name, args, raw))
+        usage = response.usage
+        return LLMReply(
+            text=choice.content or "",
+            tool_calls=calls,
+            tokens_in=usage.prompt_tokens if usage else 0,
+            tokens_out=usage.completion_tokens if usage else 0,
+            latency=latency,
+        )
+
+
+class AnthropicBackend:
+    """Anthropic's Messages API with native tool use."""
+
+    def __init__(
+        self,
+        model: str,
+        api_key: str | None = None,
+        base_url: str | None = None,
+        timeout: float = DEFAULT_TIMEOUT,
+        retries: int = DEFAULT_RETRIES,
+        max_tokens: int = 1024,
+    ):
+        from anthropic import AsyncAnthropic
+
+        self.model = model
+        self.label = f"anthropic:{model}"
+        self.max_tokens = max_tokens
+        self.client = AsyncAnthropic(
+            api_key=api_key or os.environ.get("ANTHROPIC_API_KEY"),
+            base_url=base_url or os.environ.get("ANTHROPIC_BASE_URL"),
+            timeout=timeout,
+            max_retries=retries,
+        )
+
+    @staticmethod
+    def convert(messages: list[Message]) -> list[dict[str, Any]]:
+        out: list[dict[str, Any]] = []
+        for m in messages:
+            if m.role == "tool":
+                block = {"type": "tool_result", "tool_use_id": m.tool_call_id, "content": m.content}
+                # consecutive tool results travel in one user turn
+                if out and out[-1]["role"] == "user" and isinstance(out[-1]["content"], list):
+                    out[-1]["content"].append(block)
+                else:
+                    out.append({"role": "user", "content": [block]})
+            elif m.role == "assistant" and m.tool_calls:
+                content: list[dict[str, Any]] = []
+                if m.content:
+                    content.append({"type": "text", "text": m.content})
+                content += [
+                    {"type": "tool_use", "id": c.id, "name": c.name, "input": c.arguments}
+                    for c in m.tool_calls
+                ]
+                out.append({"role": "assistant", "content": content})
+            else:
+                out.append({"role": m.role, "content": m.content})
+        return out
+
+    @staticmethod
+    def tool_format(tools: list[ToolSpec]) -> list[dict[str, Any]]:
+        return [
+            {"name": t.name, "description": t.description, "input_schema": t.input_schema}
+            for t in tools
+        ]
+
+    async def complete(
+        self, system: str, messages: list[Message], tools: list[ToolSpec] | None
+    ) -> LLMReply:
+        kwargs: dict[str, Any] = {
+            "model": self.model,
+            "system": system,
+            "messages": self.convert(messages),
+            "max_tokens": self.max_tokens,
+        }
+        if tools:
+            kwargs["tools"] = self.tool_format(tools)
+        started = time.perf_counter()
+        response = await self.client.messages.create(**kwargs)
+        latency = time.perf_counter() - started
+        text = "".join(b.text for b in response.content if b.type == "text")
+        calls = [
+            ToolCall(b.id, b.name, dict(b.input)) for b in response.content if b.type == "tool_use"
+        ]
+        return LLMReply(
+            text=text,
+            tool_calls=calls,
+            tokens_in=response.usage.input_tokens,
+            tokens_out=response.usage.output_tokens,
+            latency=latency,
+        )
+
+
+LLM_HELP = "rule, openai:MODEL or anthropic:MODEL"
+
+
+def make_backend(
+    spec: str, base_url: str | None = None, timeout: float = DEFAULT_TIMEOUT
+) -> LLMBackend | None:
+    """``None`` for the rule-based reasoner; else the backend named by ``spec``."""
+    if spec == "rule":
+        return None
+    provider, _, model = spec.partition(":")
+    if not model:
+        raise ValueError(f"LLM {spec!r} names no model; valid: {LLM_HELP}")
+    if provider == "openai":
+        return OpenAIBackend(model, base_url=base_url, timeout=timeout)
+    if provider == "anthropic":
+        return AnthropicBackend(model, base_url=base_url, timeout=timeout)
+    raise ValueError(f"unknown LLM provider {provider!r}; valid: {LLM_HELP}")

@@ -1,0 +1,113 @@
+"""``lalight report TRACE``: what the agent did, in numbers and three plots."""
+
+from __future__ import annotations
+
+import statistics
+from collections import Counter, defaultdict
+from pathlib import Path
+from typing import Any
+
+from .decision_trace import read_trace
+
+
+def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
+    if not records:
+        return {"decisions": 0}
+    latencies = [r["latency_s"] for r in records]
+    llm = [r["llm_latency_s"] for r in records if r["llm_calls"]]
+    return {
+        "decisions": len(records),
+        "junctions": len({r["junction_id"] for r in records}),
+        "modes": sorted({r["mode"] for r in records}),
+        "llm": sorted({r["llm"] for r in records}),
+        "fallbacks": sum(r["fallback"] for r in records),
+        "fallback_reasons": dict(
+            Counter(r["fallback_reason"].split(":")[0] for r in records if r["fallback"])
+        ),
+        "revisions": sum(r["revisions"] for r in records),
+        "llm_calls": sum(r["llm_calls"] for r in records),
+        "tokens_in": sum(r["tokens_in"] for r in records),
+        "tokens_out": sum(r["tokens_out"] for r in records),
+        "tool_round_trips_per_decision": round(
+            statistics.mean(len(r["tool_calls"]) for r in records), 2
+        ),
+        "decision_latency_p50_s": round(statistics.median(latencies), 4),
+        "llm_latency_p50_s": round(statistics.median(llm), 4) if llm else 0.0,
+        "blocked_phase_greens": sum(r["blocked_phase"] for r in records),
+        "decisions_with_emergency": sum(bool(r["emergency"]) for r in records),
+        "phases": dict(Counter(r["phase_id"] for r in records)),
+    }
+
+
+def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    by_junction: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for r in records:
+        by_junction[r["junction_id"]].append(r)
+    shown = sorted(by_junction)[:6]  # a readable number of junctions
+    paths = []
+
+    def save(fig: Figure, name: str) -> None:
+        FigureCanvasAgg(fig)
+        path = out_dir / name
+        fig.savefig(path, dpi=110)
+        paths.append(path)
+
+    fig = Figure(figsize=(10, 1.6 + 1.4 * len(shown)))
+    for k, jid in enumerate(shown, start=1):
+        ax = fig.add_subplot(len(shown), 1, k)
+        rs = by_junction[jid]
+        ax.step([r["time"] for r in rs], [int(r["phase_id"][1:]) for r in rs], where="post")
+        fb = [r for r in rs if r["fallback"]]
+        ax.scatter(
+            [r["time"] for r in fb],
+            [int(r["phase_id"][1:]) for r in fb],
+            color="red",
+            s=12,
+            label="fallback",
+            zorder=3,
+        )
+        top = max(int(r["phase_id"][1:]) for r in rs)
+        ax.set_yticks(range(1, top + 1), [f"P{i}" for i in range(1, top + 1)])
+        ax.set_ylabel(jid)
+    fig.axes[-1].set_xlabel("simulation time (s)")
+    fig.suptitle("Phase chosen at each decision (red: fallback decisions)")
+    fig.tight_layout()
+    save(fig, "phase_timeline.png")
+
+    fig = Figure(figsize=(10, 4))
+    ax = fig.add_subplot(1, 1, 1)
+    for jid in shown:
+        rs = by_junction[jid]
+        ax.plot([r["time"] for r in rs], [r["queue_total"] for r in rs], label=jid)
+    ax.set_xlabel("simulation time (s)")
+    ax.set_ylabel("halting vehicles")
+    ax.set_title("Queues at decision times")
+    ax.legend(loc="upper right", fontsize="small")
+    save(fig, "queues.png")
+
+    fig = Figure(figsize=(10, 4))
+    ax = fig.add_subplot(1, 1, 1)
+    for k, jid in enumerate(shown):
+        times = [r["time"] for r in by_junction[jid] if r["emergency"]]
+        ax.scatter(times, [k] * len(times), s=10)
+    ax.set_yticks(range(len(shown)), shown)
+    ax.set_xlabel("simulation time (s)")
+    ax.set_title("Decisions with an emergency vehicle approaching")
+    save(fig, "emergency_passages.png")
+    return paths
+
+
+def report(trace: Path, out_dir: Path | None = None) -> str:
+    if not trace.is_file():
+        raise ValueError(f"trace file not found: {trace}")
+    records = read_trace(trace)
+    summary = summarise(records)
+    lines = [f"{k}: {v}" for k, v in summary.items()]
+    if records:
+        paths = plot(records, out_dir or trace.parent)
+        lines.append("plots: " + ", ".join(str(p) for p in paths))
+    return "\n".join(lines)
