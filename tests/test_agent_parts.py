@@ -1,0 +1,166 @@
+"""The agent's pure parts on hand-made inputs: rule reasoner, memory, format conversion."""
+
+from __future__ import annotations
+
+import anyio
+
+from client_examples.llm_backends import AnthropicBackend, Message, OpenAIBackend, ToolCall
+from client_examples.memory import CycleNote, DialogueMemory
+from client_examples.rule_reasoner import RuleReasoner
+
+PHASES = {
+    "P1": ["E1-s", "E3-s"],
+    "P2": ["E1-l", "E3-l"],
+    "P3": ["E2-s", "E4-s"],
+    "P4": ["E2-l", "E4-l"],
+}
+MOVES = [f"E{k}-{d}" for k in range(1, 5) for d in "sl"]
+
+
+def snapshot(
+    queues: dict[str, float],
+    *,
+    age: float = 30.0,
+    phase: str = "P1",
+    emergency: list | None = None,
+    blocked: list | None = None,
+    failed: tuple[str, ...] = (),
+) -> dict:
+    return {
+        "phase": {"phase_id": phase, "phase_age": age, "in_yellow": False},
+        "queues": {
+            m: {"vehicles": -1 if m in failed else queues.get(m, 0), "metres": 0} for m in MOVES
+        },
+        "situation": {
+            "emergency_vehicles": emergency or [],
+            "blocked_movements": blocked or [],
+            "sensor_status": {m: "failed" if m in failed else "ok" for m in MOVES},
+        },
+        "actions": [
+            {
+                "phase_id": p,
+                "fully_blocked": bool(blocked)
+                and all(
+                    any(b["movement"] == m and b["fully_blocked"] for b in blocked) for m in ms
+                ),
+            }
+            for p, ms in PHASES.items()
+        ],
+    }
+
+
+def decide(snap: dict, aux_phase: str = "P1", reasoner: RuleReasoner | None = None):
+    reasoner = reasoner or RuleReasoner()
+    calls: list[str] = []
+
+    async def call(name: str, args: dict) -> dict:
+        calls.append(name)
+        if name == "get_signal_phase_structure":
+            return {"phases": PHASES}
+        if name == "get_intersection_layout":
+            return {"movements": {m: {"direction": m[-1]} for m in MOVES}}
+        if name == "get_junction_snapshot":
+            return snap
+        if name == "get_auxiliary_decision":
+            return {"phase_id": aux_phase, "advisor": "max_pressure", "rationale": "r"}
+        raise AssertionError(name)
+
+    decision = anyio.run(reasoner.decide, "J", call)
+    return decision, calls
+
+
+def test_normal_traffic_follows_the_advisor() -> None:
+    decision, calls = decide(snapshot({"E2-s": 9}), aux_phase="P3")
+    assert decision.phase_id == "P3" and "get_auxiliary_decision" in calls
+
+
+def test_emergency_vehicle_first() -> None:
+    emv = [
+        {"vehicle": "emv1", "movement": "E2-l", "phase_id": "P4", "distance_m": 80, "eta_s": 8},
+        {"vehicle": "emv2", "movement": "E1-s", "phase_id": "P1", "distance_m": 200, "eta_s": 20},
+    ]
+    decision, calls = decide(snapshot({"E2-s": 30}, emergency=emv), aux_phase="P3")
+    assert decision.phase_id == "P4" and "emv1" in decision.explanation
+    assert "get_auxiliary_decision" not in calls
+
+
+def test_fully_blocked_phase_is_never_chosen() -> None:
+    blocked = [
+        {
+            "movement": m,
+            "fully_blocked": True,
+            "lanes_blocked": 1,
+            "lanes": 1,
+            "incident": "rbi0",
+            "since": 0,
+        }
+        for m in ("E1-l", "E3-l")
+    ]
+    decision, _ = decide(
+        snapshot({"E1-l": 25, "E3-l": 5, "E2-s": 3}, blocked=blocked, phase="P2", age=40),
+        aux_phase="P2",
+    )
+    assert decision.phase_id == "P3"  # P2's 30 vehicles cannot move
+
+
+def test_partly_blocked_movement_counts_its_open_lanes() -> None:
+    blocked = [
+        {
+            "movement": "E1-s",
+            "fully_blocked": False,
+            "lanes_blocked": 1,
+            "lanes": 2,
+            "incident": "rbi0",
+            "since": 0,
+        }
+    ]
+    decision, _ = decide(snapshot({"E1-s": 12, "E2-s": 8}, blocked=blocked, phase="P4"))
+    assert decision.phase_id == "P3"  # 6 movable on P1 against 8 on P3
+
+
+def test_failed_sensor_is_estimated_not_zero() -> None:
+    reasoner = RuleReasoner()
+    decide(snapshot({"E2-s": 10, "E4-s": 10, "E1-s": 2}), aux_phase="P3", reasoner=reasoner)
+    # E2 and E4 fail: max pressure on raw readings would see 0 there and keep P1
+    decision, _ = decide(
+        snapshot({"E1-s": 4}, failed=("E2-s", "E4-s", "E2-l", "E4-l")), reasoner=reasoner
+    )
+    assert decision.phase_id == "P3" and "estimated" in decision.explanation
+
+
+def test_slot_holds_a_fresh_green() -> None:
+    decision, _ = decide(snapshot({"E2-s": 20}, age=4, failed=("E1-l",)))
+    assert decision.phase_id == "P1" and "slot" in decision.explanation
+
+
+def test_memory_keeps_the_last_explanation_and_folds_old_cycles() -> None:
+    memory = DialogueMemory(budget_tokens=30)
+    assert "first decision" in memory.context("J")
+    for t in range(40):
+        memory.remember("J", CycleNote(5.0 * t, f"P{t % 4 + 1}", f"reason {t}"))
+    text = memory.context("J")
+    assert "Previous decision (t=195 s): P4 because reason 39" in text
+    assert "older decisions" in text and len(text) < 400
+
+
+def test_backend_formats() -> None:
+    call = ToolCall("c1", "get_occupancy", {"junction_id": "J"})
+    history = [
+        Message("user", "decide"),
+        Message("assistant", "", [call, ToolCall("c2", "get_phase_id", {"junction_id": "J"})]),
+        Message("tool", "E1-s: 30%", tool_call_id="c1"),
+        Message("tool", "P1 green", tool_call_id="c2"),
+    ]
+    anthropic = AnthropicBackend.convert(history)
+    assert [m["role"] for m in anthropic] == ["user", "assistant", "user"]
+    assert [b["tool_use_id"] for b in anthropic[2]["content"]] == ["c1", "c2"]
+    assert anthropic[1]["content"][0] == {
+        "type": "tool_use",
+        "id": "c1",
+        "name": "get_occupancy",
+        "input": {"junction_id": "J"},
+    }
+    openai = OpenAIBackend.convert("sys", history)
+    assert openai[0] == {"role": "system", "content": "sys"}
+    assert openai[2]["tool_calls"][0]["function"]["arguments"] == '{"junction_id": "J"}'
+    assert openai[3] == {"role": "tool", "tool_call_id": "c1", "content": "E1-s: 30%"}
