@@ -102,7 +102,8 @@ def _target(req: AgentRequest, sim_out: Path) -> Any:
                 interlock=req.interlock,
                 autopilot=req.autopilot,
                 out_dir=sim_out,
-            )
+            ),
+            log_level="WARNING",  # a batch run reports through its summary, not log lines
         )
     return StdioServerParameters(
         command=sys.executable,

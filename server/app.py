@@ -52,7 +52,9 @@ def _result(model: BaseModel) -> CallToolResult:
     )
 
 
-def build_server(options: LoadOptions, session: Session | None = None) -> MCPServer:
+def build_server(
+    options: LoadOptions, session: Session | None = None, log_level: str = "INFO"
+) -> MCPServer:
     """The server over ``session`` (a new one from ``options`` unless given)."""
     session = session or Session(options)
 
@@ -75,6 +77,7 @@ def build_server(options: LoadOptions, session: Session | None = None) -> MCPSer
         ),
         version="0.1.0",
         lifespan=lifespan,
+        log_level=log_level,
     )
 
     async def on_run(fn: Callable[[LiveRun], BaseModel], slow: bool = False) -> CallToolResult:
@@ -158,7 +161,8 @@ def build_server(options: LoadOptions, session: Session | None = None) -> MCPSer
     ) -> Annotated[CallToolResult, m.JunctionSnapshot]:
         return await on_run(lambda r: r.snapshot(junction_id))
 
-    @tool("get_auxiliary_decision", WRITE)
+    # advisors keep per-junction timers, but consulting one changes nothing in the simulation
+    @tool("get_auxiliary_decision", READ)
     async def get_auxiliary_decision(
         junction_id: JunctionId, advisor: AdvisorName | None = None
     ) -> Annotated[CallToolResult, m.AuxiliaryDecision]:

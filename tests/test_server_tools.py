@@ -44,6 +44,7 @@ READ_ONLY = {
     "get_available_actions",
     "evaluate_action_feasibility",
     "get_metrics",
+    "get_auxiliary_decision",
 }
 
 
