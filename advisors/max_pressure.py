@@ -40,8 +40,9 @@ class MaxPressure:
         if obs.phase_age < self.slot:
             label = phase_label(obs.current_phase)
             return Decision(
-                obs.current_phase, f"{label} green for {fmt(obs.phase_age)} s of its "
-                f"{fmt(self.slot)} s slot; keeping {label}"
+                obs.current_phase,
+                f"{label} green for {fmt(obs.phase_age)} s of its "
+                f"{fmt(self.slot)} s slot; keeping {label}",
             )
         pressure = {
             m.movement_id: reading_or_zero(m.queue) - reading_or_zero(m.downstream_queue)

@@ -32,9 +32,11 @@ class BenchConfig:
 
 
 def _default_controllers() -> str:
+    """The conventional controllers plus the rule-based LA-Light agent: all runnable without
+    an LLM (vanilla-llm needs one and is only run when asked for)."""
     from lalight.controllers import controller_names
 
-    return ",".join(controller_names())
+    return ",".join(c for c in controller_names() if c not in ("vanilla-llm", "event-triggered"))
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -51,7 +53,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         default=DEFAULT_SCENARIOS,
         help="comma separated, e.g. normal,emv,rbi,so,emv+so",
     )
-    p.add_argument("--controllers", default=None, help="comma separated (default: all controllers)")
+    p.add_argument(
+        "--controllers",
+        default=None,
+        help="comma separated (default: all but vanilla-llm and event-triggered)",
+    )
     p.add_argument("--seeds", default=DEFAULT_SEEDS, help="comma separated integers")
     p.add_argument("--horizon", default="3600", help="seconds per run")
     p.add_argument(

@@ -8,7 +8,8 @@ seeds are a small sample of the demand randomness, not the whole population.
 Per column the lowest mean is **bold** and the second lowest <u>underlined</u>. Ranking
 uses the means as displayed (rounded to one decimal), so two cells that read the same
 get the same mark. AETT/AEWT columns show "–" when no run of that scenario on that
-network had an emergency vehicle (the metrics are then all zero and meaningless).
+network had an emergency vehicle (the metrics are then all zero and meaningless), and
+average only the seeds that had emergency vehicles.
 """
 
 from __future__ import annotations
@@ -90,6 +91,9 @@ def _column(
     here = [r for r in rows if r["network"] == network]
     if metric in EMERGENCY_METRICS and not has_emergency(here):
         return [DASH] * len(controllers)
+    if metric in EMERGENCY_METRICS:
+        # a seed without emergency vehicles reports 0 there, which is no measurement
+        here = [r for r in here if float(r.get("emergency_vehicles") or 0) > 0]
     stats: list[Stat | None] = []
     for c in controllers:
         values = [float(r[metric]) for r in here if r["controller"] == c]

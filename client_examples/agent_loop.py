@@ -35,6 +35,8 @@ from .rule_reasoner import LABEL as RULE_LABEL
 from .rule_reasoner import RuleReasoner
 
 MODES = ("la-light", "vanilla-llm", "event-triggered")
+EXPLANATION_CHARS = 1000  # what the log keeps of an explanation (the tools accept 4000)
+REASON_CHARS = 300
 # tools the LLM may choose from; control stays with the loop
 LLM_TOOLS = (
     "get_intersection_layout",
@@ -128,15 +130,14 @@ class LaLightAgent:
         return self.prompts[jid]
 
     # the run ----------------------------------------------------------------------------
-    async def run(self, interval: int | None = None) -> dict[str, Any]:
+    async def run(self) -> dict[str, Any]:
         junctions = await self.setup()
         limiter = anyio.CapacityLimiter(self.config.concurrency)
         while True:
             async with anyio.create_task_group() as tg:
                 for jid in junctions:
                     tg.start_soon(self._decide_limited, jid, limiter)
-            step_args = {"seconds": interval} if interval else {}
-            stepped, text, error = await self._call("step", step_args)
+            stepped, text, error = await self._call("step", {})
             if error:
                 raise RuntimeError(f"step failed: {text}")
             self.time = stepped["time"]
@@ -155,21 +156,22 @@ class LaLightAgent:
             time=self.time, junction_id=jid, mode=self.config.mode, llm=self.llm_label
         )
         if self.config.mode == "event-triggered":
-            situation = await self._structured(
+            situation, _, error = await self._call(
                 "get_junction_situation", {"junction_id": jid}, record
             )
-            if not situation["anomaly"]:
+            if error or not situation["anomaly"]:
                 return None  # the server's autopilot advisor keeps this junction
         decision: dict[str, str] | None = None
         with anyio.move_on_after(self.config.deadline) as scope:
             try:
                 decision = await self._decision(jid, record)
-            except DecisionAborted as exc:
-                record.fallback_reason = str(exc)
+            except Exception as exc:  # an LLM or tool failure must not leave the signal undecided
+                record.fallback_reason = f"{type(exc).__name__}: {exc}"[:REASON_CHARS]
         if scope.cancelled_caught:
             record.fallback_reason = f"deadline of {self.config.deadline:g} s passed"
         if decision is None:
             decision = await self._fallback(jid, record)
+        decision["explanation"] = decision["explanation"][:EXPLANATION_CHARS]
         await self._execute(jid, decision, record)
         record.latency_s = round(time.perf_counter() - started, 4)
         self.memory.remember(
@@ -243,7 +245,7 @@ class LaLightAgent:
                 break
             record.revisions += 1
             messages += [
-                Message("assistant", text),
+                Message("assistant", text or "(no answer)"),  # providers reject empty turns
                 Message(
                     "user",
                     "That decision is not feasible: "
@@ -301,6 +303,7 @@ class LaLightAgent:
 
     async def _fallback(self, jid: str, record: DecisionRecord) -> dict[str, str]:
         record.fallback = True
+        record.fallback_reason = record.fallback_reason[:REASON_CHARS]
         aux = await self._structured("get_auxiliary_decision", {"junction_id": jid}, record)
         return {
             "phase_id": aux["phase_id"],

@@ -1,7 +1,7 @@
 """The offline reasoner: deterministic rules, no LLM, walking the same MCP tools.
 
 It follows the reasoning of the paper's case studies:
-1. an approaching emergency vehicle's phase is served first (nearest ETA wins);
+1. an approaching emergency vehicle's phase is served first (the nearest one wins);
 2. a movement whose lanes are all blocked by an incident cannot discharge, so its queue
    counts for nothing, and a partly blocked one counts in proportion to its open lanes;
 3. a failed sensor (-1, shown as -100%) is unknown, not empty: its queue is estimated from
@@ -41,7 +41,6 @@ class RuleDecision:
 @dataclass
 class RuleReasoner:
     slot: float = 10.0
-    label: str = LABEL
     memory: dict[str, JunctionMemory] = field(default_factory=dict)
 
     async def _static(self, jid: str, call: ToolCaller) -> JunctionMemory:
@@ -80,7 +79,8 @@ class RuleReasoner:
             if e["phase_id"] and e["phase_id"] not in fully_blocked
         ]
         if emergencies:
-            e = min(emergencies, key=lambda x: x["eta_s"])
+            # the nearest one first: a halted vehicle near the stop line has a huge ETA
+            e = min(emergencies, key=lambda x: x["distance_m"])
             return RuleDecision(
                 e["phase_id"],
                 f"emergency vehicle {e['vehicle']} approaches on {e['movement']} "

@@ -137,12 +137,13 @@ def run_agent_request(req: AgentRequest) -> dict[str, Any]:
     wall = time.perf_counter() - started
     records = trace.records
     summary = {
+        # from the server: with --url it runs its own scenario, not the one asked for here
         "network": scenario.get("network", req.network),
-        "scenario": req.scenario,
+        "scenario": scenario.get("scenario", req.scenario),
         "controller": req.mode,
         "llm": agent.llm_label,
-        "seed": req.seed,
-        "horizon": req.horizon,
+        "seed": scenario.get("seed", req.seed),
+        "horizon": scenario.get("horizon", req.horizon),
         **{k: v for k, v in metrics.items() if k not in ("time", "final")},
         "junctions": len(scenario.get("junctions", [])),
         "incidents": scenario.get("events", {}).get("roadblocks", 0),

@@ -82,7 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
     agent.add_argument(
         "--url",
         default=None,
-        help="an MCP server already running (Streamable HTTP); default: start one over stdio",
+        help="an MCP server already running (Streamable HTTP, bearer token from "
+        "$LALIGHT_TOKEN); it keeps its own scenario. Default: start one over stdio",
     )
     agent.add_argument("--base-url", default=None, help="OpenAI-compatible endpoint URL")
     agent.add_argument(

@@ -104,7 +104,7 @@ def build_server(
         network: Annotated[str, Field(min_length=1, max_length=500)] = "four_way",
         scenario: Annotated[str, Field(min_length=1, max_length=40)] = "normal",
         seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = 1,
-        horizon: Annotated[float, Field(gt=0, le=86400)] = 3600.0,
+        horizon: Annotated[float, Field(ge=1, le=86400)] = 3600.0,
     ) -> Annotated[CallToolResult, m.ScenarioLoaded]:
         allowed = {"three_way", "four_way", "shanghai", options.network}
         if network not in allowed:
@@ -211,7 +211,7 @@ def build_server(
                 anyio.from_thread.run(_report, ctx.report_progress, done, total)
 
         # a few seconds of simulation take milliseconds: only long steps leave the loop thread
-        long_step = seconds is not None and seconds > 60
+        long_step = (seconds or session.options.interval) > 60
         report = progress if long_step else None  # progress is sent from the worker thread
         return await on_run(lambda r: r.step(seconds, report), slow=long_step)
 

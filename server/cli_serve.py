@@ -50,6 +50,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=None,
         help="file holding the bearer token for HTTP (else $LALIGHT_TOKEN)",
     )
+    p.add_argument(
+        "--allowed-hosts",
+        default="",
+        help="host names or addresses remote HTTP clients use to reach the server (comma "
+        "separated); other Host headers are refused (DNS-rebinding protection)",
+    )
     p.add_argument("--out", default=None, help="folder for SUMO outputs (default: a temp dir)")
 
 
@@ -86,7 +92,8 @@ def serve(args: argparse.Namespace) -> int:
     if args.transport == "stdio":
         server.run("stdio")
     else:
-        serve_http(server, args.host, args.port, load_token(args.token_file))
+        extra = tuple(h for h in args.allowed_hosts.split(",") if h)
+        serve_http(server, args.host, args.port, load_token(args.token_file), extra)
     return 0
 
 

@@ -59,13 +59,18 @@ def load_token(token_file: str | None) -> str | None:
     return os.environ.get(TOKEN_ENV) or None
 
 
-def http_app(server: MCPServer, host: str, port: int, token: str | None) -> ASGIApp:
+def http_app(
+    server: MCPServer, host: str, port: int, token: str | None, extra_hosts: tuple[str, ...] = ()
+) -> ASGIApp:
+    """The Streamable HTTP app. DNS-rebinding protection admits only requests whose Host is
+    loopback, the bound address, or one of ``extra_hosts`` (the names remote clients use)."""
     if not is_loopback(host) and not token:
         raise ValueError(
             f"binding {host} (not loopback) needs a bearer token: set {TOKEN_ENV} or pass "
             "--token-file FILE"
         )
-    hosts = {host, "127.0.0.1", "localhost", "[::1]"}
+    bound = () if host in ("0.0.0.0", "::") else (f"[{host}]" if ":" in host else host,)
+    hosts = {*bound, *extra_hosts, "127.0.0.1", "localhost", "[::1]"}
     security = TransportSecuritySettings(
         enable_dns_rebinding_protection=True,
         allowed_hosts=[f"{h}:{port}" for h in hosts] + sorted(hosts),
@@ -77,6 +82,8 @@ def http_app(server: MCPServer, host: str, port: int, token: str | None) -> ASGI
     return BearerAuth(app, token) if token else app
 
 
-def serve_http(server: MCPServer, host: str, port: int, token: str | None) -> None:
-    app = http_app(server, host, port, token)
+def serve_http(
+    server: MCPServer, host: str, port: int, token: str | None, extra_hosts: tuple[str, ...] = ()
+) -> None:
+    app = http_app(server, host, port, token, extra_hosts)
     uvicorn.run(app, host=host, port=port, log_level="warning")

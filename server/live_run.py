@@ -8,19 +8,21 @@ All methods are synchronous and must be called from one thread at a time.
 from __future__ import annotations
 
 import json
+import math
 import re
 import tempfile
+import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from advisors import ADVISORS, Advisor, make_advisor
+from advisors.base import phase_label
 from sumo_runtime.events import parse_scenario
 from sumo_runtime.interlock import InterlockConfig, Stage
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.network_model import Junction, NetworkError, load_network
 from sumo_runtime.run_setup import PreparedRun, prepare_run
-from sumo_runtime.scenarios import BUNDLED
 from sumo_runtime.simulation import Simulation, SimulationConfig, SimulationError
 from sumo_runtime.situation import junction_situation
 from sumo_runtime.sources import resolve_network
@@ -49,10 +51,6 @@ class LoadOptions:
     out_dir: Path | None = None
 
 
-def phase_label(index: int) -> str:
-    return f"P{index + 1}"
-
-
 @dataclass
 class DecisionRecord:
     time: float
@@ -68,8 +66,13 @@ def validate_options(options: LoadOptions) -> None:
     for kind, name in (("autopilot", options.autopilot), ("advisor", options.default_advisor)):
         if name not in ADVISORS:
             raise UserError(f"unknown {kind} {name!r}; valid: {_advisor_names()}")
-    if not 0 < options.horizon <= 86400:
+    if not 1 <= options.horizon <= 86400:
         raise UserError(f"horizon must be between 1 and 86400 s, got {options.horizon:g}")
+    if options.interval != int(options.interval) or not 1 <= options.interval <= 600:
+        raise UserError(
+            f"the decision interval must be a whole number of seconds from 1 to 600 (SUMO "
+            f"steps 1 s), got {options.interval:g}"
+        )
     try:
         parse_scenario(options.scenario)
         load_network(resolve_network(options.network, list(options.routes)).net_file)
@@ -77,31 +80,38 @@ def validate_options(options: LoadOptions) -> None:
         raise UserError(str(exc)) from None
 
 
-class LiveRun:
-    def __init__(self, options: LoadOptions):
-        validate_options(options)
-        self.options = options
-        out = options.out_dir or Path(tempfile.mkdtemp(prefix="lalight-serve-"))
-        config = SimulationConfig(
-            horizon=options.horizon, seed=options.seed, interlock=options.interlock
+def prepare(options: LoadOptions) -> PreparedRun:
+    """Everything a run needs before SUMO starts; any mistake surfaces here, while the
+    current run is still untouched."""
+    validate_options(options)
+    out = options.out_dir or Path(tempfile.mkdtemp(prefix="lalight-serve-"))
+    config = SimulationConfig(
+        horizon=options.horizon, seed=options.seed, interlock=options.interlock
+    )
+    try:
+        return prepare_run(
+            options.network, options.scenario, options.seed, out, config, list(options.routes)
         )
-        try:
-            self.prepared: PreparedRun = prepare_run(
-                options.network, options.scenario, options.seed, out, config, list(options.routes)
-            )
-        except (NetworkError, ValueError) as exc:
-            raise UserError(str(exc)) from None
+    except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
+        raise UserError(f"cannot prepare {options.network}/{options.scenario}: {exc}") from None
+
+
+class LiveRun:
+    def __init__(self, options: LoadOptions, prepared: PreparedRun | None = None):
+        self.options = options
+        self.prepared = prepared or prepare(options)
         self.network = self.prepared.network
         self.sim: Simulation = self.prepared.simulation()
         try:
             self.sim.start()
         except SimulationError as exc:
-            raise UserError(str(exc)) from None
+            raise UserError(f"{exc}; no scenario is loaded now") from None
         self.autopilot: dict[str, Advisor] = {
             jid: make_advisor(options.autopilot) for jid in self.network.junctions
         }
         self.consulted: dict[tuple[str, str], Advisor] = {}
-        self.manual: set[str] = set()
+        self.manual: set[str] = set()  # junctions a client set a phase on this interval
+        self.held: set[str] = set()  # junctions whose client request is still deferred
         self.log: list[DecisionRecord] = []
         self.final: Metrics | None = None
 
@@ -398,7 +408,7 @@ class LiveRun:
                 supporting.append(
                     f"serves emergency vehicle {e.vehicle} on {e.movement} (ETA {e.eta_s:.0f} s)"
                 )
-            elif e.movement:
+            elif e.phase_id:  # an emergency vehicle on a permissive movement needs no phase
                 contradicting.append(
                     f"emergency vehicle {e.vehicle} on {e.movement} needs {e.phase_id}, "
                     f"{e.distance_m:.0f} m away"
@@ -411,23 +421,29 @@ class LiveRun:
         if failed:
             contradicting.append(f"sensors failed on {', '.join(failed)}: their queues are unknown")
 
+        fully = {b.movement for b in situation.blocked_movements if b.fully_blocked}
+
         def phase_queue(p) -> float:
-            return sum(max(queue[mv], 0.0) for mv in p.movements)
+            # vehicles that can move on green: fully blocked movements discharge nobody and
+            # failed sensors are unknown, so neither is counted
+            return sum(max(queue[mv], 0.0) for mv in p.movements if mv not in fully)
 
         mine = phase_queue(phase)
         best = max(j.phases, key=phase_queue)
         if best.index == index or phase_queue(best) == mine:
-            supporting.append(f"{phase.label} has the largest measured queue ({mine:.0f} veh)")
+            supporting.append(
+                f"{phase.label} has the largest known queue able to move ({mine:.0f} veh)"
+            )
         else:
             contradicting.append(
-                f"{best.label} has a larger measured queue ({phase_queue(best):.0f} vs {mine:.0f})"
+                f"{best.label} has a larger known queue able to move "
+                f"({phase_queue(best):.0f} vs {mine:.0f} veh)"
             )
         self.log.append(
             DecisionRecord(
                 self.sim.time, junction_id, "justify", phase.label, "recorded", explanation
             )
         )
-        fully = {b.movement for b in situation.blocked_movements if b.fully_blocked}
         return m.Justification(
             junction_id=junction_id,
             phase_id=phase.label,
@@ -446,6 +462,10 @@ class LiveRun:
         index = self.phase_index(j, phase_id)
         result = self.sim.request_phase(junction_id, index)
         self.manual.add(junction_id)
+        if result.status == "deferred":
+            self.held.add(junction_id)
+        else:
+            self.held.discard(junction_id)
         self.log.append(
             DecisionRecord(
                 self.sim.time,
@@ -469,9 +489,10 @@ class LiveRun:
         self, seconds: int | None, progress: Callable[[float, float], None] | None = None
     ) -> m.StepResult:
         self._running()
-        interval = max(1, int(round(self.options.interval)))
-        seconds = interval if seconds is None else int(seconds)
-        remaining = int(self.options.horizon - self.sim.time)
+        interval = int(self.options.interval)
+        remaining = math.ceil(self.options.horizon - self.sim.time)
+        # the default step never overshoots: the last one may be shorter than an interval
+        seconds = min(interval, remaining) if seconds is None else int(seconds)
         if not 1 <= seconds <= MAX_STEP:
             raise UserError(f"seconds must be between 1 and {MAX_STEP}, got {seconds}")
         if seconds > remaining:
@@ -513,6 +534,11 @@ class LiveRun:
         for jid, advisor in self.autopilot.items():
             if jid in self.manual:
                 continue
+            if jid in self.held:
+                # a client's deferred request still waits for its minimum green: keep it
+                if self.sim.interlocks[jid].pending is not None:
+                    continue
+                self.held.discard(jid)
             decision = advisor.decide(self.sim.observe(jid))
             result = self.sim.request_phase(jid, decision.phase)
             if result.status == "applied":
@@ -565,11 +591,10 @@ def _parse_decision(text: str, problems: list[str]) -> dict | None:
     except json.JSONDecodeError as exc:
         problems.append(f"malformed JSON ({exc.msg} at char {exc.pos}); {fmt}")
         return None
+    except RecursionError:
+        problems.append(f"JSON nested too deeply; {fmt}")
+        return None
     if not isinstance(data, dict):
         problems.append(f"the decision must be a JSON object; {fmt}")
         return None
     return data
-
-
-def bundled_networks() -> list[str]:
-    return list(BUNDLED)

@@ -226,9 +226,10 @@ class Feasibility(BaseModel):
     warnings: list[str] = Field(default_factory=list, description="executable, but note this")
 
     def to_text(self) -> str:
+        notes = f" (note: {'; '.join(self.warnings)})" if self.warnings else ""
         if self.feasible:
-            return f"feasible: {self.phase_id}"
-        return "not feasible: " + "; ".join(self.problems)
+            return f"feasible: {self.phase_id}{notes}"
+        return "not feasible: " + "; ".join(self.problems) + notes
 
 
 class Justification(BaseModel):
@@ -311,7 +312,10 @@ class JunctionSnapshot(BaseModel):
             f"{m}: {'failed' if v.vehicles < 0 else f'{v.vehicles:.0f}'}"
             for m, v in self.queues.items()
         )
+        actions = AvailableActions(
+            junction_id=self.junction_id, time=self.time, actions=self.actions
+        ).to_text()
         return (
             f"{self.phase.to_text()}\noccupancy: {occ}\nqueues (veh): {q}\n"
-            f"situation: {self.situation.to_text()}"
+            f"situation: {self.situation.to_text()}\nactions:\n{actions}"
         )

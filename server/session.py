@@ -11,7 +11,7 @@ from typing import TypeVar
 import anyio
 import anyio.to_thread
 
-from .live_run import LiveRun, LoadOptions, UserError, validate_options
+from .live_run import LiveRun, LoadOptions, UserError, prepare
 
 T = TypeVar("T")
 log = logging.getLogger("lalight.server")
@@ -52,11 +52,11 @@ class Session:
     def load(self, **changes: object) -> LiveRun:
         """Replace the current run (runs in the worker thread via ``call``)."""
         options = replace(self.options, **changes) if changes else self.options
-        validate_options(options)  # a bad request leaves the current run untouched
+        prepared = prepare(options)  # a bad request leaves the current run untouched
         if self.run is not None:
             self.run.close()
             self.run = None
-        self.run = LiveRun(options)
+        self.run = LiveRun(options, prepared)
         self.options = options
         for hook in self.on_load:
             hook(self.run)

@@ -18,7 +18,10 @@ import numpy as np
 SPEED_LIMIT = 13.9
 PASSENGER_SPEED_FACTOR = f"normc({10 / SPEED_LIMIT:.4f},{math.sqrt(3) / SPEED_LIMIT:.4f},0.2,2.0)"
 EMERGENCY_SHARE = 0.01
-INCIDENT_TYPE = "incident"
+# prefixed ids, so the types never clash with those of a user's own route files
+CAR_TYPE = "lalight_car"
+EMERGENCY_TYPE = "lalight_emergency"
+INCIDENT_TYPE = "lalight_incident"
 
 
 @dataclass(frozen=True)
@@ -27,7 +30,7 @@ class Trip:
     depart: int
     origin: str
     destination: str
-    vtype: str = "passenger"
+    vtype: str = CAR_TYPE
 
 
 @dataclass(frozen=True)
@@ -90,7 +93,9 @@ def emergency_trips(spec: DemandSpec, base_count: int, seed: int) -> list[Trip]:
         origin = origins[int(rng.integers(0, len(origins)))]
         dests = [d for d, w in spec.destinations[origin] if w > 0]
         dest = dests[int(rng.integers(0, len(dests)))]
-        out.append(Trip(f"emv{i}", int(rng.integers(0, spec.duration)), origin, dest, "emergency"))
+        out.append(
+            Trip(f"emv{i}", int(rng.integers(0, spec.duration)), origin, dest, EMERGENCY_TYPE)
+        )
     out.sort(key=lambda t: t.depart)
     return out
 
@@ -100,7 +105,7 @@ def write_routes(path: Path, trips: Sequence[Trip]) -> None:
     ET.SubElement(
         root,
         "vType",
-        id="passenger",
+        id=CAR_TYPE,
         vClass="passenger",
         minGap="2.5",
         speedFactor=PASSENGER_SPEED_FACTOR,
@@ -110,7 +115,7 @@ def write_routes(path: Path, trips: Sequence[Trip]) -> None:
     ET.SubElement(
         root,
         "vType",
-        id="emergency",
+        id=EMERGENCY_TYPE,
         vClass="emergency",
         minGap="2.5",
         speedFactor="normc(1.0,0.05,0.8,1.2)",

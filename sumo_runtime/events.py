@@ -118,20 +118,28 @@ def build_schedule(
 
 
 def roadblocks(network: NetworkModel, seed: int, horizon: float) -> list[Incident]:
-    """Non-overlapping incidents, one at a time, covering 10% of the horizon."""
+    """Non-overlapping incidents, one at a time, covering 10% of the horizon.
+
+    Each lasts 2-5 minutes except the last, which is cut to what the budget leaves (a rest
+    under 30 s lengthens the one before instead). Approaches with several lanes are chosen
+    when the junction has any, so that an accident never closes a whole approach.
+    """
     rng = np.random.default_rng([seed, 2])
     budget = RBI_SHARE * horizon
     durations: list[float] = []
-    while sum(durations) < budget - 1e-9:
-        d = float(rng.uniform(*RBI_DURATION))
-        durations.append(min(d, budget - sum(durations)))
+    while (rest := budget - sum(durations)) > 1e-9:
+        if durations and rest < 30.0:
+            durations[-1] += rest
+            break
+        durations.append(min(float(rng.uniform(*RBI_DURATION)), rest))
     slot = horizon / max(1, len(durations))
     junctions = sorted(network.junctions)
     incidents = []
     for k, dur in enumerate(durations):
         start = round(k * slot + float(rng.uniform(0, max(0.0, slot - dur))))
         junction = network.junctions[junctions[int(rng.integers(0, len(junctions)))]]
-        edges = junction.incoming_edges
+        edges = [e for e in junction.incoming_edges if len(network.edge_lanes[e]) > 1]
+        edges = edges or list(junction.incoming_edges)
         edge = edges[int(rng.integers(0, len(edges)))]
         lanes = [lane for lane in network.edge_lanes[edge] if lane in junction.incoming_lanes]
         # an accident closes most of the approach: at least half its lanes, never all of them

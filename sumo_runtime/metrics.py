@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from .demand import INCIDENT_TYPE
+from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 
 
 @dataclass(frozen=True)
@@ -40,13 +40,18 @@ class Metrics:
         return asdict(self)
 
 
+def average(total: float, count: int) -> float:
+    """Mean from a sum and a count, 0 for no trips, rounded as every metric is."""
+    return round(total / count, 3) if count else 0.0
+
+
 def _mean(values: list[float]) -> float:
-    return round(sum(values) / len(values), 3) if values else 0.0
+    return average(sum(values), len(values))
 
 
 def compute_metrics(trips: list[TripRecord]) -> Metrics:
     trips = [t for t in trips if t.vtype != INCIDENT_TYPE]
-    emv = [t for t in trips if t.vtype == "emergency"]
+    emv = [t for t in trips if t.vtype == EMERGENCY_TYPE]
     return Metrics(
         att=_mean([t.travel_time for t in trips]),
         awt=_mean([t.waiting_time for t in trips]),

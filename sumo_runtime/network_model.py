@@ -14,7 +14,6 @@ from pathlib import Path
 
 DIRECTION_NAMES = {"s": "s", "l": "l", "L": "l", "r": "r", "R": "r", "t": "t"}
 GREEN = "Gg"
-DIRECTION_WORDS = {"s": "through", "l": "left", "r": "right", "t": "u-turn"}
 
 
 class NetworkError(ValueError):
@@ -46,7 +45,6 @@ class Phase:
     state: str
     duration: float  # green time in the network's own program
     movements: tuple[str, ...]  # movements given green (permissive ones excluded)
-    protected: tuple[str, ...]  # of those, the ones with priority green (G) on every link
 
     @property
     def label(self) -> str:
@@ -59,8 +57,6 @@ class Junction:
     movements: tuple[Movement, ...]
     phases: tuple[Phase, ...]
     permissive: tuple[str, ...]  # movements green in every program state
-    num_links: int
-    program: tuple[tuple[str, float], ...]  # the full original program (state, duration)
 
     @property
     def incoming_edges(self) -> tuple[str, ...]:
@@ -240,9 +236,8 @@ def _derive_junction(
                 state=state,
                 duration=duration,
                 movements=tuple(m.id for m in given),
-                protected=tuple(m.id for m in given if all(state[i] == "G" for i in m.links)),
             )
         )
     if not phases:
         raise NetworkError(f"traffic light {tl_id}: its program has no green phase")
-    return Junction(tl_id, tuple(movements), tuple(phases), permissive, num_links, program)
+    return Junction(tl_id, tuple(movements), tuple(phases), permissive)

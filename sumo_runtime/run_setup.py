@@ -35,14 +35,32 @@ class PreparedRun:
         )
 
 
+def _flow_count(el: ET.Element) -> float:
+    """Vehicles a <flow> emits, from whichever of its rate attributes it uses."""
+    if el.get("number"):
+        return float(el.get("number", "0"))
+    span = float(el.get("end", "3600")) - float(el.get("begin", "0"))
+    for key, per_second in (("vehsPerHour", 1 / 3600), ("perHour", 1 / 3600)):
+        if el.get(key):
+            return span * float(el.get(key, "0")) * per_second
+    if el.get("period"):
+        return span / max(float(el.get("period", "1").removeprefix("exp(").rstrip(")")), 1e-9)
+    if el.get("probability"):
+        return span * float(el.get("probability", "0"))
+    return 0.0
+
+
 def count_route_vehicles(paths: list[Path]) -> int:
-    count = 0
+    """Vehicles in a user's route files: vehicles, trips and what flows emit."""
+    count = 0.0
     for p in paths:
         for _, el in ET.iterparse(p):
             if el.tag in ("vehicle", "trip"):
                 count += 1
+            elif el.tag == "flow":
+                count += _flow_count(el)
             el.clear()
-    return count
+    return round(count)
 
 
 def prepare_run(
@@ -52,7 +70,9 @@ def prepare_run(
     out_dir: Path,
     config: SimulationConfig,
     routes: list[str] | None = None,
+    demand_scale: float = 1.0,
 ) -> PreparedRun:
+    """``demand_scale`` multiplies the bundled demand (RL training varies it)."""
     parse_scenario(scenario)  # fail on a bad scenario before touching any file
     source = resolve_network(network, routes)
     model = load_network(source.net_file)
@@ -60,7 +80,7 @@ def prepare_run(
     out_dir.mkdir(parents=True, exist_ok=True)
     route_files = list(source.route_files)
     if source.bundled is not None:
-        spec = bundled_demand(model, source.bundled)
+        spec = replace(bundled_demand(model, source.bundled), scale=demand_scale)
         base = generate_trips(spec, seed)
         base_count = len(base)
     else:

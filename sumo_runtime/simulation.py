@@ -16,9 +16,10 @@ from pathlib import Path
 
 import libsumo
 
+from .demand import INCIDENT_TYPE
 from .events import EventSchedule, Incident
 from .interlock import InterlockConfig, RequestResult, SignalInterlock, Stage
-from .metrics import Metrics, compute_metrics, read_tripinfo
+from .metrics import Metrics, average, compute_metrics, read_tripinfo
 from .network_model import Junction, NetworkModel
 from .observation import FAILED, JunctionObservation, MovementObservation
 
@@ -45,10 +46,6 @@ class SimulationConfig:
             raise ValueError(f"horizon must be a positive number of seconds, got {self.horizon:g}")
         if self.detector_length <= 0:
             raise ValueError("detector length must be positive")
-
-
-def _mean(total: float, count: int) -> float:
-    return round(total / count, 3) if count else 0.0
 
 
 def _det_id(kind: str, lane: str) -> str:
@@ -123,7 +120,9 @@ class Simulation:
         self.arrived = 0
         self.departed = 0
         self.emergency_active: set[str] = set()
+        self._emv_ids = {t.id for t in schedule.emergency_vehicles}
         self._emv_start: dict[str, float] = {}
+        self._emv_delay: dict[str, float] = {}
         self._emv_wait: dict[str, float] = {}
         self._emv_done: list[tuple[float, float]] = []
         self._incidents = sorted(schedule.incidents, key=lambda i: i.start)
@@ -250,17 +249,41 @@ class Simulation:
 
     def _track_emergency(self) -> None:
         for v in libsumo.simulation.getDepartedIDList():
-            if v.startswith("emv"):
+            if v in self._emv_ids:
                 self.emergency_active.add(v)
-                depart = libsumo.vehicle.getDeparture(v) - libsumo.vehicle.getDepartDelay(v)
-                self._emv_start[v] = depart
+                delay = libsumo.vehicle.getDepartDelay(v)
+                self._emv_start[v] = libsumo.vehicle.getDeparture(v) - delay  # wanted depart
+                self._emv_delay[v] = delay
         for v in libsumo.simulation.getArrivedIDList():
             if v in self.emergency_active:
                 self.emergency_active.discard(v)
-                start = self._emv_start.pop(v)
-                self._emv_done.append((self.begin + self.time - start, self._emv_wait.pop(v, 0.0)))
+                travel = self.begin + self.time - self._emv_start.pop(v)
+                self._emv_done.append((travel, self._emv_waited(v, pop=True)))
         for v in self.emergency_active:
             self._emv_wait[v] = libsumo.vehicle.getAccumulatedWaitingTime(v)
+
+    def _emv_waited(self, v: str, pop: bool = False) -> float:
+        """Waiting like the final metrics count it: time halted plus insertion delay."""
+        if pop:
+            return self._emv_wait.pop(v, 0.0) + self._emv_delay.pop(v, 0.0)
+        return self._emv_wait.get(v, 0.0) + self._emv_delay.get(v, 0.0)
+
+    def emergency_on(self, edges: set[str]) -> list[tuple[str, str, str | None, float, float]]:
+        """Emergency vehicles on ``edges``: (id, edge, next edge, metres to its end, speed)."""
+        out = []
+        with SUMO_LOCK:
+            self._require_running()
+            for vid in sorted(self.emergency_active):
+                road = libsumo.vehicle.getRoadID(vid)
+                if road not in edges:
+                    continue
+                route = libsumo.vehicle.getRoute(vid)
+                index = libsumo.vehicle.getRouteIndex(vid)
+                nxt = route[index + 1] if index + 1 < len(route) else None
+                length = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid))
+                distance = max(0.0, length - libsumo.vehicle.getLanePosition(vid))
+                out.append((vid, road, nxt, distance, libsumo.vehicle.getSpeed(vid)))
+        return out
 
     def live_metrics(self) -> Metrics:
         """Metrics so far: finished trips plus running ones with the time spent until now.
@@ -275,22 +298,23 @@ class Simulation:
             travel = count * float(param("", "device.tripinfo.duration")) + delay
             waiting = count * float(param("", "device.tripinfo.waitingTime")) + delay
             now = self.begin + self.time
-            running = [v for v in libsumo.vehicle.getIDList() if not v.startswith("rbi")]
+            running = [
+                v
+                for v in libsumo.vehicle.getIDList()
+                if libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE
+            ]
             for v in running:
                 v_delay = libsumo.vehicle.getDepartDelay(v)
                 travel += now - libsumo.vehicle.getDeparture(v) + v_delay
                 waiting += libsumo.vehicle.getAccumulatedWaitingTime(v) + v_delay
             emv = list(self._emv_done)
-            emv += [
-                (now - self._emv_start[v], self._emv_wait.get(v, 0.0))
-                for v in self.emergency_active
-            ]
+            emv += [(now - self._emv_start[v], self._emv_waited(v)) for v in self.emergency_active]
             total = count + len(running)
             return Metrics(
-                att=_mean(travel, total),
-                awt=_mean(waiting, total),
-                aett=_mean(sum(t for t, _ in emv), len(emv)),
-                aewt=_mean(sum(w for _, w in emv), len(emv)),
+                att=average(travel, total),
+                awt=average(waiting, total),
+                aett=average(sum(t for t, _ in emv), len(emv)),
+                aewt=average(sum(w for _, w in emv), len(emv)),
                 vehicles=total,
                 emergency_vehicles=len(emv),
                 finished=count,
@@ -327,7 +351,7 @@ class Simulation:
             libsumo.vehicle.add(
                 vid,
                 route,
-                typeID="incident",
+                typeID=INCIDENT_TYPE,
                 depart="now",
                 departLane=str(index),
                 departPos=f"{inc.position:.2f}",

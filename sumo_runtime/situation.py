@@ -5,8 +5,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import libsumo
-
 from .simulation import SUMO_LOCK, Simulation
 
 SPILLBACK_OCCUPANCY = 70.0  # % on a downstream detector: the exit is backing up
@@ -26,7 +24,6 @@ class BlockedMovement:
     movement: str
     incident: str
     since: float
-    until: float
     fully_blocked: bool
     lanes_blocked: int
     lanes: int
@@ -50,17 +47,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
     with SUMO_LOCK:
         emergency = []
         movement_by = {(m.edge, out): m.id for m in junction.movements for out in m.out_edges}
-        incoming = set(junction.incoming_edges)
-        for vid in sorted(sim.emergency_active):
-            road = libsumo.vehicle.getRoadID(vid)
-            if road not in incoming:
-                continue
-            route = libsumo.vehicle.getRoute(vid)
-            index = libsumo.vehicle.getRouteIndex(vid)
-            nxt = route[index + 1] if index + 1 < len(route) else None
-            lane_length = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid))
-            distance = max(0.0, lane_length - libsumo.vehicle.getLanePosition(vid))
-            speed = libsumo.vehicle.getSpeed(vid)
+        for vid, road, nxt, distance, speed in sim.emergency_on(set(junction.incoming_edges)):
             emergency.append(
                 ApproachingEmergency(
                     vehicle=vid,
@@ -79,9 +66,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
                 lanes = junction.movement(mid).lanes
                 closed = sum(lane in inc.lanes for lane in lanes)
                 full = mid in inc.blocked_movements
-                blocked.append(
-                    BlockedMovement(mid, inc.id, inc.start, inc.end, full, closed, len(lanes))
-                )
+                blocked.append(BlockedMovement(mid, inc.id, inc.start, full, closed, len(lanes)))
         failed = [m.id for m in junction.movements if sim.sensor_failed(m.edge)]
         readings = sim.lane_readings_all()
         spill = []

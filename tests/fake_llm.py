@@ -14,7 +14,8 @@ from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 
-Responder = Callable[[dict[str, Any]], tuple[dict[str, Any], float]]
+# (completion message, or None for an HTTP 500; seconds to wait before answering)
+Responder = Callable[[dict[str, Any]], tuple[dict[str, Any] | None, float]]
 
 
 def reply_text(text: str) -> dict[str, Any]:
@@ -48,6 +49,9 @@ class FakeLLM:
                 fake.requests.append(body)
                 message, delay = fake.respond(body)
                 time.sleep(delay)
+                if message is None:  # the scripted reply is a server failure
+                    self.send_error(500, "scripted failure")
+                    return
                 payload = {
                     "id": f"chatcmpl-{len(fake.requests)}",
                     "object": "chat.completion",

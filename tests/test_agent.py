@@ -148,3 +148,21 @@ def test_rule_reasoner_round_trips(use_snapshot: bool, expected: int, tmp_path: 
     assert agent.llm_label == "rule (no LLM)" and agent.llm_calls == 0
     assert {r.round_trips for r in later} == {expected}
     assert metrics["final"]
+
+
+def test_llm_failures_and_long_answers_never_stop_the_run(tmp_path: Path) -> None:
+    calls = {"n": 0}
+
+    def respond(body: dict):
+        calls["n"] += 1
+        if calls["n"] % 2:
+            return None, 0.0  # the provider fails: HTTP 500
+        return reply_text(json.dumps({"phase_id": "P2", "explanation": "x" * 6000})), 0.0
+
+    with FakeLLM(respond) as fake:
+        metrics, _, records = run_with(fake, tmp_path, horizon=20)
+    assert metrics["final"] and len(records) == 4
+    failed = [r for r in records if r["fallback"]]
+    assert failed and all("InternalServerError" in r["fallback_reason"] for r in failed)
+    kept = [r for r in records if not r["fallback"]]
+    assert all(r["phase_id"] == "P2" and len(r["explanation"]) == 1000 for r in kept)

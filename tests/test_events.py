@@ -42,7 +42,7 @@ def test_emergency_vehicles_are_one_percent() -> None:
     emv = emergency_trips(SPEC, len(base), 1)
     share = len(emv) / (len(base) + len(emv))
     assert 0.009 < share < 0.011
-    assert all(t.vtype == "emergency" for t in emv)
+    assert all(t.vtype == "lalight_emergency" for t in emv)
     assert len({t.origin for t in emv}) > 1
 
 

@@ -6,15 +6,15 @@ from sumo_runtime.metrics import compute_metrics, read_tripinfo
 
 TRIPINFO = """<tripinfos>
   <tripinfo id="a" depart="0" departDelay="0" arrival="100" duration="100" waitingTime="20"
-            vType="passenger"/>
+            vType="lalight_car"/>
   <tripinfo id="b" depart="10" departDelay="5" arrival="-1" duration="200" waitingTime="150"
-            vType="passenger"/>
+            vType="lalight_car"/>
   <tripinfo id="e" depart="3" departDelay="1" arrival="63" duration="60" waitingTime="4"
-            vType="emergency"/>
+            vType="lalight_emergency"/>
   <tripinfo id="u" depart="-1" departDelay="300" arrival="-1" duration="0" waitingTime="0"
-            vType="passenger"/>
+            vType="lalight_car"/>
   <tripinfo id="rbi0_1" depart="50" departDelay="0" arrival="-1" duration="300"
-            waitingTime="300" vType="incident"/>
+            waitingTime="300" vType="lalight_incident"/>
 </tripinfos>"""
 
 

@@ -153,7 +153,10 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
     out = run_async(go)
     # compact text renderings, not JSON dumps
     assert out["get_occupancy"].content[0].text.startswith("E1-r: ")
-    assert "-100%" in out["get_occupancy"].content[0].text or "failed" not in str(out)
+    occupancy = out["get_occupancy"]
+    failed = [m for m, v in occupancy.structured_content["occupancy"].items() if v < 0]
+    for movement in failed:  # a failed sensor renders as the paper's -100%
+        assert f"{movement}: -100%" in occupancy.content[0].text
     assert srv.violations == []
 
 
@@ -214,3 +217,77 @@ def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
     assert via_mcp.pop("final") is True and via_mcp.pop("time") == horizon
     assert via_mcp == direct.as_dict()
     assert srv.violations == []
+
+
+def test_default_steps_end_exactly_at_an_odd_horizon(tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(horizon=62, out_dir=tmp_path))
+
+    async def go():
+        async with Client(srv.server) as c:
+            times = []
+            while True:
+                r = await c.call_tool("step", {})
+                assert not r.is_error, r.content[0].text
+                times.append(r.structured_content["time"])
+                if r.structured_content["done"]:
+                    return times, (await c.call_tool("get_metrics", {})).structured_content
+
+    times, metrics = run_async(go)
+    assert times[-2:] == [60.0, 62.0] and metrics["final"]
+
+
+def test_autopilot_keeps_a_deferred_client_request(tmp_path: Path) -> None:
+    from sumo_runtime.interlock import InterlockConfig
+
+    options = LoadOptions(
+        horizon=120,
+        out_dir=tmp_path,
+        autopilot="fixed_time",
+        interlock=InterlockConfig(min_green=15),
+    )
+    srv = MonitoredServer(options)
+
+    async def go():
+        async with Client(srv.server) as c:
+            await c.call_tool("step", {"seconds": 5})
+            r = await c.call_tool("set_phase", {"junction_id": "J", "phase_id": "P3"})
+            assert r.structured_content["status"] == "deferred"
+            # fixed_time (30 s greens) would keep P1 at t=10 and so cancel the request
+            await c.call_tool("step", {"seconds": 15})
+            return (await c.call_tool("get_phase_id", {"junction_id": "J"})).structured_content
+
+    state = run_async(go)
+    assert state["phase_id"] == "P3" and not state["in_yellow"] and state["time"] == 20
+
+
+def test_feasibility_survives_deeply_nested_json(tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(horizon=60, out_dir=tmp_path))
+    decision = '{"phase_id": ' + "[" * 3000 + "]" * 3000 + "}"
+
+    async def go():
+        async with Client(srv.server) as c:
+            return await c.call_tool(
+                "evaluate_action_feasibility", {"junction_id": "J", "decision": decision}
+            )
+
+    r = run_async(go)
+    assert not r.is_error and not r.structured_content["feasible"]
+    assert "nested too deeply" in r.structured_content["problems"][0]
+
+
+def test_live_metrics_agree_with_the_final_ones(tmp_path: Path) -> None:
+    srv = MonitoredServer(LoadOptions(scenario="emv", horizon=1200, out_dir=tmp_path))
+
+    async def go():
+        async with Client(srv.server) as c:
+            await c.call_tool("step", {"seconds": 1199})
+            live = (await c.call_tool("get_metrics", {})).structured_content
+            await c.call_tool("step", {"seconds": 1})
+            return live, (await c.call_tool("get_metrics", {})).structured_content
+
+    live, final = run_async(go)
+    assert not live["final"] and final["final"]
+    assert live["emergency_vehicles"] == final["emergency_vehicles"] >= 5
+    assert abs(live["att"] - final["att"]) < 1.5 and abs(live["awt"] - final["awt"]) < 1.5
+    assert abs(live["aewt"] - final["aewt"]) < 1.5
+    assert abs(live["vehicles"] - final["vehicles"]) <= 3

@@ -68,15 +68,18 @@ def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
 
     async def go():
         async with Client(srv.server) as c:
-            with anyio.move_on_after(0.2):
-                await c.call_tool("step", {"seconds": 600})
+            with anyio.CancelScope() as scope:
+
+                async def cancel_on_progress(done: float, total: float, message) -> None:
+                    scope.cancel()  # the step is certainly under way: give up on it
+
+                await c.call_tool("step", {"seconds": 600}, progress_callback=cancel_on_progress)
+            assert scope.cancel_called
             # the next call waits for the shielded step, which completes whole
             state = await c.call_tool("get_phase_id", {"junction_id": "J11"})
             return state.structured_content["time"]
 
-    t = anyio.run(go)
-    assert t in (0, 600)
-    assert t == 600  # the step was already running when the caller gave up
+    assert anyio.run(go) == 600
     assert srv.violations == []
 
 
