@@ -31,10 +31,10 @@ from mcp import Client
 from .decision_trace import DecisionRecord, ToolCallRecord, TraceWriter, digest
 from .llm_backends import LLMBackend, Message, ToolSpec
 from .memory import CycleNote, DialogueMemory
+from .modes import MODES
 from .rule_reasoner import LABEL as RULE_LABEL
 from .rule_reasoner import RuleReasoner
 
-MODES = ("la-light", "vanilla-llm", "event-triggered")
 EXPLANATION_CHARS = 1000  # what the log keeps of an explanation (the tools accept 4000)
 REASON_CHARS = 300
 # tools the LLM may choose from; control stays with the loop

@@ -8,8 +8,8 @@ from pathlib import Path
 
 from benchmarks.cli_bench import add_parser as add_bench_parser
 from benchmarks.cli_bench import cmd_bench
-from client_examples.agent_loop import MODES
 from client_examples.llm_backends import LLM_HELP
+from client_examples.modes import MODES
 from server.cli_serve import add_arguments as add_serve_arguments
 from server.cli_serve import serve
 from server.host_config import HOSTS, host_config

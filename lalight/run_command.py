@@ -12,7 +12,6 @@ from sumo_runtime.interlock import InterlockConfig
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.simulation import SimulationConfig
 
-from .agent_command import AgentRequest, default_llm, run_agent_request
 from .controllers import AGENT_CONTROLLERS, DECISION_INTERVAL, make_controller
 
 
@@ -58,6 +57,8 @@ def run(req: RunRequest) -> dict:
 
 def _run_agent(req: RunRequest) -> dict:
     """The agent controllers: the bundled LA-Light agent over an in-process MCP server."""
+    from .agent_command import AgentRequest, default_llm, run_agent_request  # loads the MCP SDK
+
     llm = default_llm()
     if req.controller == "vanilla-llm" and llm == "rule":
         raise ValueError(

@@ -10,8 +10,6 @@ from pathlib import Path
 from advisors import ADVISORS
 from sumo_runtime.interlock import InterlockConfig
 
-from .app import build_server
-from .http_transport import load_token, serve_http
 from .live_run import LoadOptions, UserError, validate_options
 
 
@@ -86,6 +84,9 @@ def options_from(args: argparse.Namespace) -> LoadOptions:
 def serve(args: argparse.Namespace) -> int:
     # stdout belongs to the protocol: all logging goes to stderr
     logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(name)s: %(message)s")
+    from .app import build_server  # the MCP SDK loads only when a server is wanted
+    from .http_transport import load_token, serve_http
+
     options = options_from(args)
     validate_options(options)
     server = build_server(options)
