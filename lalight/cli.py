@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -103,6 +104,14 @@ def build_parser() -> argparse.ArgumentParser:
     report = sub.add_parser("report", help="summarise a decision trace and plot it")
     report.add_argument("trace", help="trace.jsonl written by lalight agent")
     report.add_argument("--out", default=None, help="folder for the PNG plots")
+    train = sub.add_parser("train", help="train an RL advisor and ship its weights")
+    train.add_argument("--advisor", default="unitsa")
+    train.add_argument("--steps", type=int, default=150_000)
+    train.add_argument("--jobs", type=int, default=2, help="environments, one SUMO process each")
+    train.add_argument("--seed", type=int, default=1)
+    train.add_argument("--network", default="four_way", help="the network trained on")
+    train.add_argument("--out", default=None, help="weights folder (default: the package's)")
+    train.add_argument("--tensorboard", default=None, help="TensorBoard log folder")
     serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
     add_serve_arguments(serve)
     config = sub.add_parser("mcp-config", help="print an MCP host configuration for this install")
@@ -150,6 +159,22 @@ def _cmd_report(args: argparse.Namespace) -> int:
     from client_examples.trace_report import report
 
     print(report(Path(args.trace), Path(args.out) if args.out else None))
+    return 0
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from rl_training.train import WEIGHTS, train
+
+    record = train(
+        args.advisor,
+        args.steps,
+        args.jobs,
+        args.seed,
+        args.network,
+        Path(args.out) if args.out else WEIGHTS,
+        args.tensorboard,
+    )
+    print(json.dumps(record, indent=1))
     return 0
 
 
@@ -208,6 +233,7 @@ def main(argv: list[str] | None = None) -> int:
             "mcp-config": _cmd_mcp_config,
             "agent": _cmd_agent,
             "report": _cmd_report,
+            "train": _cmd_train,
         }[args.command](args)
     except (CliError, NetworkError, SimulationError, UserError, ValueError) as exc:
         print(f"lalight: error: {exc}", file=sys.stderr)
