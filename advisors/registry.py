@@ -10,32 +10,11 @@ from advisors.max_pressure import MaxPressure
 from advisors.sotl import SOTL
 from advisors.webster import Webster
 
-
-def _unitsa(**params: object) -> Advisor:
-    # PyTorch loads only when an RL advisor is asked for
-    from advisors.rl.unitsa import UniTSA
-
-    return UniTSA(**params)  # type: ignore[arg-type]
-
-
-def _shipped(name: str) -> Callable[..., Advisor]:
-    def build(**params: object) -> Advisor:
-        from advisors.rl.baseline_models import ShippedPolicy
-
-        return ShippedPolicy(name, **params)  # type: ignore[arg-type]
-
-    return build
-
-
 ADVISORS: dict[str, Callable[..., Advisor]] = {
     "fixed_time": FixedTime,
     "webster": Webster,
     "sotl": SOTL,
     "max_pressure": MaxPressure,
-    "unitsa": _unitsa,
-    "intellilight": _shipped("intellilight"),
-    "presslight": _shipped("presslight"),
-    "attendlight": _shipped("attendlight"),
 }
 
 

@@ -31,16 +31,7 @@ PhaseId = Annotated[
     Annotated[str, Field(min_length=1, max_length=16)] | Annotated[int, Field(ge=0, le=999)],
     Field(description='phase id "P1".."Pn" (a bare number n means Pn)'),
 ]
-AdvisorName = Literal[
-    "max_pressure",
-    "webster",
-    "sotl",
-    "fixed_time",
-    "unitsa",
-    "intellilight",
-    "presslight",
-    "attendlight",
-]
+AdvisorName = Literal["max_pressure", "webster", "sotl", "fixed_time"]
 
 READ = ToolAnnotations(
     read_only_hint=True, destructive_hint=False, idempotent_hint=True, open_world_hint=False

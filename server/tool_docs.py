@@ -78,8 +78,7 @@ DOCS = {
     ),
     "get_auxiliary_decision": doc(
         "Ask a conventional controller which phase it would choose now, with its rationale. "
-        "Advisors: max_pressure (default), webster, sotl, fixed_time and the RL models "
-        "unitsa, intellilight, presslight, attendlight. Use it as a second "
+        "Advisors: max_pressure (default), webster, sotl, fixed_time. Use it as a second "
         "opinion in normal traffic; check it against the situation in unusual events.",
         f"{J}; advisor (optional).",
         "phase_id and rationale.",
