@@ -112,6 +112,11 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--network", default="four_way", help="the network trained on")
     train.add_argument("--out", default=None, help="weights folder (default: the package's)")
     train.add_argument("--tensorboard", default=None, help="TensorBoard log folder")
+    train.add_argument(
+        "--imitate",
+        default=None,
+        help="warm start by cloning this advisor first (e.g. max_pressure)",
+    )
     serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
     add_serve_arguments(serve)
     config = sub.add_parser("mcp-config", help="print an MCP host configuration for this install")
@@ -173,6 +178,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         args.network,
         Path(args.out) if args.out else WEIGHTS,
         args.tensorboard,
+        args.imitate,
     )
     print(json.dumps(record, indent=1))
     return 0

@@ -1,0 +1,173 @@
+"""IntelliLight, PressLight and AttendLight as advisors: state, action and model shape after
+their papers, simplified where a faithful copy would not fit one shared toolkit.
+
+All three read a junction through the same movement rows (padded to 12 movements and 8
+phases), so one trained model runs on any junction of up to that size:
+
+- IntelliLight (Wei et al., KDD 2018): per movement queue, occupancy (standing in for the
+  vehicle count) and flow, plus the current phase; action keep / next phase; a DQN.
+  Simplified: no camera image, no phase gate and no "memory palace" replay; waiting time is
+  not observed, so the reward (trainer side) weighs queue, occupancy and switches.
+- PressLight (Wei et al., KDD 2019): per movement incoming and outgoing queue plus the current
+  phase; action: the phase to show; reward minus the junction's pressure; a DQN. Simplified:
+  lanes are not split into segments.
+- AttendLight (Oroojlooy et al., NeurIPS 2020): attention over the movements of each phase
+  gives phase embeddings from which the phase is chosen; trained by policy gradient (PPO
+  here, REINFORCE in the paper). Simplified: the final attention over phases is a linear
+  layer over the padded phase embeddings, so a junction may have at most 8 phases.
+Phases a junction does not have are never chosen: their logits are masked at inference.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from advisors.base import Decision, hold_during_transition, phase_label
+from sumo_runtime.observation import JunctionObservation
+
+from .junction_matrix import MAX_MOVEMENTS, rows_of
+
+MAX_PHASES = 8
+WEIGHTS = Path(__file__).resolve().parent / "weights"
+
+
+def _current_one_hot(obs: JunctionObservation) -> np.ndarray:
+    v = np.zeros(MAX_PHASES, dtype=np.float32)
+    v[min(obs.current_phase, MAX_PHASES - 1)] = 1.0
+    return v
+
+
+def _q(value: float) -> float:
+    return min(max(value, 0.0) / 20.0, 3.0)
+
+
+def intellilight_state(obs: JunctionObservation) -> np.ndarray:
+    rows = np.zeros((MAX_MOVEMENTS, 3), dtype=np.float32)
+    for i, m in enumerate(rows_of(obs)):
+        rows[i] = (_q(m.queue), max(m.occupancy, 0.0) / 100.0, min(max(m.flow, 0) / 1800, 3))
+    return np.concatenate([rows.ravel(), _current_one_hot(obs)])
+
+
+def presslight_state(obs: JunctionObservation) -> np.ndarray:
+    rows = np.zeros((MAX_MOVEMENTS, 2), dtype=np.float32)
+    for i, m in enumerate(rows_of(obs)):
+        rows[i] = (_q(m.queue), _q(m.downstream_queue))
+    return np.concatenate([rows.ravel(), _current_one_hot(obs)])
+
+
+ATTEND_FEATURES = 6  # queue, occupancy, flow, sensor ok, lanes, valid
+
+
+def attendlight_state(obs: JunctionObservation) -> np.ndarray:
+    """(MAX_MOVEMENTS, ATTEND_FEATURES + MAX_PHASES): movement features, then membership of
+    the movement in each phase."""
+    out = np.zeros((MAX_MOVEMENTS, ATTEND_FEATURES + MAX_PHASES), dtype=np.float32)
+    movements = rows_of(obs)
+    for i, m in enumerate(movements):
+        ok = m.sensor_ok and m.queue >= 0
+        out[i, :ATTEND_FEATURES] = (
+            _q(m.queue) if ok else 0.0,
+            max(m.occupancy, 0.0) / 100.0 if ok else 0.0,
+            min(max(m.flow, 0.0) / 1800.0, 3.0) if ok else 0.0,
+            1.0 if ok else 0.0,
+            len(m.lanes) / 3.0,
+            1.0,
+        )
+        for k, served in enumerate(obs.phases[:MAX_PHASES]):
+            out[i, ATTEND_FEATURES + k] = 1.0 if m.movement_id in served else 0.0
+    return out
+
+
+class PhaseAttention(nn.Module):
+    """AttendLight's shape: attention over movements, pooled per phase, one logit each."""
+
+    def __init__(self, embed: int = 32):
+        super().__init__()
+        self.embed = nn.Sequential(nn.Linear(ATTEND_FEATURES, embed), nn.ReLU())
+        self.attention = nn.MultiheadAttention(embed, 4, batch_first=True)
+        self.features_dim = embed * MAX_PHASES
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        feats, member = x[..., :ATTEND_FEATURES], x[..., ATTEND_FEATURES:]
+        valid = feats[..., -1] > 0.5
+        valid = valid | ~valid.any(dim=1, keepdim=True)
+        h = self.embed(feats)
+        attended, _ = self.attention(h, h, h, key_padding_mask=~valid)
+        h = h + attended  # (batch, movements, embed)
+        weights = member / member.sum(dim=1, keepdim=True).clamp(min=1.0)
+        phases = torch.einsum("bmp,bme->bpe", weights, h)  # mean over each phase's movements
+        return phases.flatten(1)
+
+
+def mlp(inputs: int, outputs: int, activation: type[nn.Module], hidden: int = 64) -> nn.Sequential:
+    return nn.Sequential(
+        nn.Linear(inputs, hidden),
+        activation(),
+        nn.Linear(hidden, hidden),
+        activation(),
+        nn.Linear(hidden, outputs),
+    )
+
+
+class ShippedPolicy:
+    """A trained network plus how it reads a junction and what its action means."""
+
+    def __init__(self, name: str, weights: Path | None = None):
+        self.name = name
+        path = weights or WEIGHTS / f"{name}.pt"
+        if not path.is_file():
+            raise FileNotFoundError(
+                f"no trained weights at {path}; train them with lalight train --advisor {name}"
+            )
+        self.net = build_network(name)
+        self.net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+        self.net.eval()
+
+    def decide(self, obs: JunctionObservation) -> Decision:
+        if obs.in_transition:
+            return hold_during_transition(obs)
+        state = torch.from_numpy(STATES[self.name](obs)).unsqueeze(0)
+        with torch.inference_mode():
+            scores = self.net(state)[0]
+        current, n = obs.current_phase, len(obs.phases)
+        if ACTIONS[self.name] == "keep_next":
+            move = bool(scores[1] > scores[0])
+            target = (current + 1) % n if move else current
+            return Decision(
+                target, f"{self.name}: {'next' if move else 'keep'} -> {phase_label(target)}"
+            )
+        scores = scores[: min(n, MAX_PHASES)]
+        target = int(torch.argmax(scores))
+        return Decision(target, f"{self.name} picks {phase_label(target)}")
+
+    def reset(self) -> None:
+        """Stateless between decisions."""
+
+
+STATES = {
+    "intellilight": intellilight_state,
+    "presslight": presslight_state,
+    "attendlight": attendlight_state,
+}
+ACTIONS = {"intellilight": "keep_next", "presslight": "choose", "attendlight": "choose"}
+STATE_SIZES = {
+    "intellilight": MAX_MOVEMENTS * 3 + MAX_PHASES,
+    "presslight": MAX_MOVEMENTS * 2 + MAX_PHASES,
+}
+
+
+def action_count(name: str) -> int:
+    return 2 if ACTIONS[name] == "keep_next" else MAX_PHASES
+
+
+def build_network(name: str) -> nn.Module:
+    """The inference network; the trainer exports SB3's weights into exactly this shape."""
+    if name == "attendlight":
+        features = PhaseAttention()
+        head = nn.Sequential(nn.Linear(features.features_dim, 64), nn.Tanh())
+        return nn.Sequential(features, head, nn.Linear(64, MAX_PHASES))
+    return mlp(STATE_SIZES[name], action_count(name), nn.ReLU)

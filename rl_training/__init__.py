@@ -1,0 +1,1 @@
+"""Training of the RL advisors with stable-baselines3, one SUMO per worker process."""

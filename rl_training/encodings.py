@@ -1,0 +1,87 @@
+"""What each RL method sees, does and is rewarded for, plugged into the one environment
+(in the manner of sumo-rl's observation and reward functions)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import gymnasium as gym
+import numpy as np
+
+from advisors.rl.baseline_models import (
+    ACTIONS,
+    ATTEND_FEATURES,
+    MAX_PHASES,
+    STATE_SIZES,
+    STATES,
+    action_count,
+)
+from advisors.rl.junction_matrix import FEATURES, HISTORY, MAX_MOVEMENTS
+from sumo_runtime.observation import JunctionObservation
+
+
+def queue_sum(obs: JunctionObservation) -> float:
+    return sum(max(m.queue, 0.0) for m in obs.movements)
+
+
+class Encoding(Protocol):
+    observation_space: gym.spaces.Box
+    action_space: gym.spaces.Discrete
+
+    def target(self, obs: JunctionObservation, action: int) -> int | None: ...
+
+    def reward(self, obs: JunctionObservation, switched: bool) -> float: ...
+
+
+def keep_or_next(obs: JunctionObservation, action: int) -> int | None:
+    return (obs.current_phase + 1) % len(obs.phases) if action == 1 else None
+
+
+def chosen_phase(obs: JunctionObservation, action: int) -> int | None:
+    # a phase the junction does not have means "keep the current one"
+    return action if action < len(obs.phases) and action != obs.current_phase else None
+
+
+@dataclass
+class UniTSAEncoding:
+    observation_space = gym.spaces.Box(0.0, 4.0, (HISTORY, MAX_MOVEMENTS, FEATURES), np.float32)
+    action_space = gym.spaces.Discrete(2)
+
+    def target(self, obs: JunctionObservation, action: int) -> int | None:
+        return keep_or_next(obs, action)
+
+    def reward(self, obs: JunctionObservation, switched: bool) -> float:
+        return -queue_sum(obs) / 20.0
+
+
+@dataclass
+class BaselineEncoding:
+    """IntelliLight, PressLight or AttendLight (see advisors.rl.baseline_models)."""
+
+    name: str
+
+    def __post_init__(self) -> None:
+        if self.name == "attendlight":
+            shape: tuple[int, ...] = (MAX_MOVEMENTS, ATTEND_FEATURES + MAX_PHASES)
+        else:
+            shape = (STATE_SIZES[self.name],)
+        self.observation_space = gym.spaces.Box(-4.0, 4.0, shape, np.float32)
+        self.action_space = gym.spaces.Discrete(action_count(self.name))
+
+    def state(self, obs: JunctionObservation) -> np.ndarray:
+        return STATES[self.name](obs)
+
+    def target(self, obs: JunctionObservation, action: int) -> int | None:
+        if ACTIONS[self.name] == "keep_next":
+            return keep_or_next(obs, action)
+        return chosen_phase(obs, action)
+
+    def reward(self, obs: JunctionObservation, switched: bool) -> float:
+        if self.name == "presslight":
+            pressure = sum(max(m.queue, 0.0) - max(m.downstream_queue, 0.0) for m in obs.movements)
+            return -abs(pressure) / 20.0
+        if self.name == "intellilight":
+            occupancy = sum(max(m.occupancy, 0.0) for m in obs.movements) / 100.0
+            return -(0.5 * queue_sum(obs) / 20.0 + 0.5 * occupancy) - 0.25 * switched
+        return -queue_sum(obs) / 20.0

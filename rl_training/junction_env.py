@@ -1,0 +1,132 @@
+"""A gymnasium environment around one signalised junction of a SUMO run.
+
+Each episode is a fresh simulated hour with its own seed. UniTSA's traffic-state
+augmentations are applied here: movement shuffling (a random row order per episode),
+movement masking (rows blanked at random), flow scaling (the demand of the episode scaled
+at random) and noise on the matrix.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+from advisors.rl.junction_matrix import (
+    MAX_MOVEMENTS,
+    MatrixHistory,
+    junction_matrix,
+)
+from sumo_runtime.observation import JunctionObservation
+from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.simulation import Simulation, SimulationConfig
+
+from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
+
+
+@dataclass(frozen=True)
+class Augmentation:
+    shuffle: bool = True
+    mask_probability: float = 0.1  # per movement row and episode
+    scale: tuple[float, float] = (0.6, 1.25)  # demand multiplier per episode
+    noise: float = 0.02  # std of Gaussian noise on every feature
+
+    @staticmethod
+    def none() -> Augmentation:
+        return Augmentation(False, 0.0, (1.0, 1.0), 0.0)
+
+
+class JunctionEnv(gym.Env):
+    metadata = {"render_modes": []}
+
+    def __init__(
+        self,
+        network: str = "four_way",
+        scenario: str = "normal",
+        horizon: float = 3600.0,
+        seed: int = 0,
+        interval: int = 5,
+        augmentation: Augmentation | None = None,
+        encoding: Encoding | None = None,
+    ):
+        self.network = network
+        self.scenario = scenario
+        self.horizon = horizon
+        self.interval = interval
+        self.encoding = encoding or UniTSAEncoding()
+        # UniTSA's augmentations belong to UniTSA; the other methods train as published
+        universal = isinstance(self.encoding, UniTSAEncoding)
+        self.augmentation = augmentation or (Augmentation() if universal else Augmentation.none())
+        self.rng = np.random.default_rng(seed)
+        self.observation_space = self.encoding.observation_space
+        self.action_space = self.encoding.action_space
+        self.sim: Simulation | None = None
+        self.junction = ""
+        self.history = MatrixHistory()
+        self.order: list[int] | None = None
+        self.masked: np.ndarray = np.zeros(MAX_MOVEMENTS, dtype=bool)
+        self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))
+
+    def _frame(self, obs: JunctionObservation) -> np.ndarray:
+        if isinstance(self.encoding, BaselineEncoding):
+            return self.encoding.state(obs)
+        matrix = junction_matrix(obs, self.order)
+        matrix[self.masked] = 0.0
+        if self.augmentation.noise:
+            noise = self.rng.normal(0.0, self.augmentation.noise, matrix.shape)
+            matrix = np.where(matrix[:, -1:] > 0, np.clip(matrix + noise, 0.0, 4.0), 0.0)
+        return self.history.push(matrix.astype(np.float32))
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        self.close()
+        aug = self.augmentation
+        episode_seed = int(self.rng.integers(1_000, 1_000_000))
+        scale = float(self.rng.uniform(*aug.scale))
+        prepared = prepare_run(
+            self.network,
+            self.scenario,
+            episode_seed,
+            self.tmp / "run",
+            SimulationConfig(horizon=self.horizon, seed=episode_seed),
+            demand_scale=scale,
+        )
+        self.sim = prepared.simulation()
+        self.sim.start()
+        ids = sorted(prepared.network.junctions)
+        self.junction = ids[int(self.rng.integers(0, len(ids)))]
+        count = min(len(prepared.network.junctions[self.junction].movements), MAX_MOVEMENTS)
+        self.order = list(self.rng.permutation(count)) if aug.shuffle else None
+        self.masked = np.zeros(MAX_MOVEMENTS, dtype=bool)
+        self.masked[:count] = self.rng.random(count) < aug.mask_probability
+        self.history.reset()
+        return self._frame(self.sim.observe(self.junction)), {"junction": self.junction}
+
+    def step(self, action: int):
+        assert self.sim is not None
+        obs = self.sim.observe(self.junction)
+        # exactly as an advisor acts when deployed: the chosen phase (the current one for
+        # "keep") is requested every decision, which also withdraws a deferred switch;
+        # during a transition the action changes nothing
+        target = None if obs.in_transition else self.encoding.target(obs, int(action))
+        if not obs.in_transition:
+            chosen = obs.current_phase if target is None else target
+            self.sim.request_phase(self.junction, chosen)
+        self.sim.step(self.interval)
+        obs = self.sim.observe(self.junction)
+        reward = self.encoding.reward(obs, target is not None)
+        return self._frame(obs), reward, self.sim.done, False, {}
+
+    def close(self) -> None:
+        if self.sim is not None:
+            self.sim.close()
+            self.sim = None
+
+    def __del__(self) -> None:
+        shutil.rmtree(self.tmp, ignore_errors=True)

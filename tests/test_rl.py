@@ -1,0 +1,104 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from advisors.rl.attention_model import PolicyHead
+from advisors.rl.baseline_models import ShippedPolicy, attendlight_state, presslight_state
+from advisors.rl.junction_matrix import FEATURES, MAX_MOVEMENTS, MatrixHistory, junction_matrix
+from advisors.rl.unitsa import UniTSA
+from rl_training.train import train
+from sumo_runtime.observation import FAILED, JunctionObservation, MovementObservation
+
+
+def obs(movements: int = 8, failed: tuple[str, ...] = (), uturns: int = 0) -> JunctionObservation:
+    moves = []
+    for k in range(movements):
+        mid = f"E{k // 2 + 1}-{'sl'[k % 2]}"
+        bad = mid in failed
+        moves.append(
+            MovementObservation(
+                mid,
+                mid[-1],
+                (f"{mid}_0",),
+                FAILED if bad else 30.0,
+                FAILED if bad else 4.0,
+                FAILED if bad else 600.0,
+                1.0,
+                not bad,
+            )
+        )
+    moves += [MovementObservation(f"U{k}-t", "t", ("u",), 5, 1, 10, 0) for k in range(uturns)]
+    ids = [m.movement_id for m in moves]
+    phases = (tuple(ids[0::4] + ids[2::4]), tuple(ids[1::4] + ids[3::4]))
+    return JunctionObservation("J", 100.0, tuple(moves), phases, 0, 12.0, False)
+
+
+def test_junction_matrix_rows_and_failed_sensors() -> None:
+    m = junction_matrix(obs(failed=("E1-s",)))
+    assert m.shape == (MAX_MOVEMENTS, FEATURES)
+    assert m[:8, -1].tolist() == [1.0] * 8 and m[8:].sum() == 0  # padding rows are empty
+    assert m[0, 3] == 0.0 and m[0, 1] == 0.0  # failed: sensor flag off, no made-up queue
+    assert m[2, 3] == 1.0 and m[2, 1] == 4.0 / 20.0
+    assert m[0, 8] == 1.0 and m[1, 9] == 1.0  # in the current phase / in the next one
+
+
+def test_u_turns_give_way_when_a_junction_has_too_many_movements() -> None:
+    m = junction_matrix(obs(movements=12, uturns=4))
+    assert m[:, 4:7].sum(axis=1).tolist() == [1.0] * 12  # every row s, l or r: no u-turn
+
+
+def test_history_stacks_the_last_frames() -> None:
+    history = MatrixHistory()
+    first = history.push(np.ones((MAX_MOVEMENTS, FEATURES), np.float32))
+    assert first.shape[0] == 4 and first[:3].sum() == 0 and first[3].sum() > 0
+
+
+def test_baseline_states_describe_the_phases() -> None:
+    state = attendlight_state(obs())
+    assert state[:8, 6:8].sum() == 8  # each movement belongs to one of the two phases
+    assert presslight_state(obs()).shape == (MAX_MOVEMENTS * 2 + 8,)
+
+
+def test_training_runs_end_to_end(tmp_path: Path) -> None:
+    record = train("intellilight", 1_100, 1, 5, out_dir=tmp_path)
+    assert record["steps"] == 1_100 and record["weights_bytes"] > 0
+    policy = ShippedPolicy("intellilight", tmp_path / "intellilight.pt")
+    assert policy.decide(obs()).phase in (0, 1)
+
+
+def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
+    """The exported inference network acts exactly like the SB3 policy it came from."""
+    from stable_baselines3 import PPO
+    from torch import nn
+
+    from rl_training.junction_env import JunctionEnv
+    from rl_training.train import UniTSAExtractor, export_policy
+
+    env = JunctionEnv(horizon=60)
+    model = PPO(
+        "MlpPolicy",
+        env,
+        n_steps=16,
+        batch_size=16,
+        device="cpu",
+        seed=0,
+        policy_kwargs={
+            "features_extractor_class": UniTSAExtractor,
+            "net_arch": {"pi": [64], "vf": [64]},
+            "activation_fn": nn.Tanh,
+        },
+    )
+    export_policy("unitsa", model, tmp_path / "unitsa.pt")
+    head = PolicyHead()
+    head.load_state_dict(torch.load(tmp_path / "unitsa.pt", weights_only=True))
+    frame, _ = env.reset(seed=3)
+    env.close()
+    x = torch.as_tensor(frame).unsqueeze(0)
+    with torch.no_grad():
+        expected = model.policy.get_distribution(x).distribution.logits
+        assert torch.allclose(torch.log_softmax(head(x), dim=1), expected, atol=1e-5)
+    advisor = UniTSA(tmp_path / "unitsa.pt")
+    assert advisor.decide(obs()).phase in (0, 1)
