@@ -7,8 +7,9 @@ It follows the reasoning of the paper's case studies:
 3. a failed sensor (-1, shown as -100%) is unknown, not empty: its queue is estimated from
    the opposite approach's movement in the same phase and from its own last good reading;
 4. otherwise it follows the auxiliary decision (the advisor), which sees downstream queues.
-With an anomaly present it chooses by pressure over the repaired queues, holding a choice
-for at least ``slot`` seconds as the max-pressure advisor does.
+With an anomaly present it chooses the phase with the most vehicles able to move (the
+repaired queues, no downstream term), holding a choice for at least ``slot`` seconds as the
+max-pressure advisor does.
 """
 
 from __future__ import annotations
@@ -97,7 +98,7 @@ class RuleReasoner:
                 aux["phase_id"], f"normal traffic; {aux['advisor']}: {aux['rationale']}"
             )
 
-        pressure = {p: sum(q[m] for m in ms) for p, ms in mem.phases.items()}
+        movable = {p: sum(q[m] for m in ms) for p, ms in mem.phases.items()}
         notes = []
         if blocked:
             notes.append(
@@ -116,8 +117,8 @@ class RuleReasoner:
                 f"(green {age:g} s); " + "; ".join(notes),
             )
         candidates = [p for p in mem.phases if p not in fully_blocked] or list(mem.phases)
-        best = max(candidates, key=lambda p: (pressure[p], p == current))
-        listing = ", ".join(f"{p} {pressure[p]:.0f}" for p in mem.phases)
+        best = max(candidates, key=lambda p: (movable[p], p == current))
+        listing = ", ".join(f"{p} {movable[p]:.0f}" for p in mem.phases)
         return RuleDecision(
             best,
             f"{best} has the most vehicles able to move ({listing}); " + "; ".join(notes),

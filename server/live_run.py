@@ -52,7 +52,9 @@ class LoadOptions:
 
 
 @dataclass
-class DecisionRecord:
+class LogEntry:
+    """One line of the server's decision log (the lalight://decision-log resource)."""
+
     time: float
     junction_id: str
     source: str  # set_phase | justify | autopilot
@@ -112,7 +114,7 @@ class LiveRun:
         self.consulted: dict[tuple[str, str], Advisor] = {}
         self.manual: set[str] = set()  # junctions a client set a phase on this interval
         self.held: set[str] = set()  # junctions whose client request is still deferred
-        self.log: list[DecisionRecord] = []
+        self.log: list[LogEntry] = []
         self.final: Metrics | None = None
 
     # helpers --------------------------------------------------------------------
@@ -440,9 +442,7 @@ class LiveRun:
                 f"({phase_queue(best):.0f} vs {mine:.0f} veh)"
             )
         self.log.append(
-            DecisionRecord(
-                self.sim.time, junction_id, "justify", phase.label, "recorded", explanation
-            )
+            LogEntry(self.sim.time, junction_id, "justify", phase.label, "recorded", explanation)
         )
         return m.Justification(
             junction_id=junction_id,
@@ -467,7 +467,7 @@ class LiveRun:
         else:
             self.held.discard(junction_id)
         self.log.append(
-            DecisionRecord(
+            LogEntry(
                 self.sim.time,
                 junction_id,
                 "set_phase",
@@ -543,7 +543,7 @@ class LiveRun:
             result = self.sim.request_phase(jid, decision.phase)
             if result.status == "applied":
                 self.log.append(
-                    DecisionRecord(
+                    LogEntry(
                         self.sim.time,
                         jid,
                         "autopilot",

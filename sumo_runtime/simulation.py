@@ -377,7 +377,7 @@ class Simulation:
         while len(self._flow_snapshots) > 2 and self._flow_snapshots[1][0] <= horizon:
             self._flow_snapshots.pop(0)
 
-    def _lane_readings(self) -> dict[str, tuple[float, float, float]]:
+    def _raw_lane_readings(self) -> dict[str, tuple[float, float, float]]:
         """(occupancy %, halting vehicles, jam metres) per detected lane, read once per step."""
         if self._lane_cache_time != self.time:
             area = libsumo.lanearea
@@ -417,7 +417,7 @@ class Simulation:
         """Readings of every detected lane, failed ones as -1 (the sensors' view)."""
         with SUMO_LOCK:
             self._require_running()
-            readings = self._lane_readings()
+            readings = self._raw_lane_readings()
             return {
                 lane: (FAILED, FAILED, FAILED) if self.sensor_failed(self._lane_edge[lane]) else r
                 for lane, r in readings.items()
@@ -427,7 +427,7 @@ class Simulation:
         with SUMO_LOCK:
             self._require_running()
             junction = self.network.junctions[junction_id]
-            readings = self._lane_readings()
+            readings = self._raw_lane_readings()
             flows = self._lane_flows(junction.incoming_lanes)
             movements = tuple(
                 self._movement(junction, m, readings, flows) for m in junction.movements
