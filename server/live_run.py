@@ -319,11 +319,12 @@ class LiveRun:
             rationale=decision.rationale,
         )
 
-    def actions(self, junction_id: str) -> m.AvailableActions:
+    def actions(
+        self, junction_id: str, situation: m.JunctionSituation | None = None
+    ) -> m.AvailableActions:
         j = self._live(junction_id)
-        blocked = {
-            b.movement: b.fully_blocked for b in self.situation(junction_id).blocked_movements
-        }
+        situation = situation or self.situation(junction_id)
+        blocked = {b.movement: b.fully_blocked for b in situation.blocked_movements}
         il = self.sim.interlocks[junction_id]
         now = self.sim.time
         cfg = self.options.interlock
@@ -561,14 +562,15 @@ class LiveRun:
 
     def snapshot(self, junction_id: str) -> m.JunctionSnapshot:
         self._live(junction_id)
+        situation = self.situation(junction_id)
         return m.JunctionSnapshot(
             junction_id=junction_id,
             time=self.sim.time,
             phase=self.phase_state(junction_id),
             occupancy=self.occupancy(junction_id).occupancy,
             queues=self.queues(junction_id).queues,
-            situation=self.situation(junction_id),
-            actions=self.actions(junction_id).actions,
+            situation=situation,
+            actions=self.actions(junction_id, situation).actions,
         )
 
     def decision_log_text(self) -> str:

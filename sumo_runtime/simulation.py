@@ -130,6 +130,8 @@ class Simulation:
         self._running_incidents: list[Incident] = []
         self._lane_cache_time = -1.0
         self._lane_cache: dict[str, tuple[float, float, float]] = {}
+        self._flow_cache_time = -1.0
+        self._flow_cache: dict[str, float] = {}
         self._detected = {lane for j in network.junctions.values() for lane in j.incoming_lanes}
         self._lane_edge = {lane: network.lanes[lane].edge for lane in self._detected}
         self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
@@ -392,18 +394,23 @@ class Simulation:
             self._lane_cache_time = self.time
         return self._lane_cache
 
-    def _lane_flows(self, lanes: Iterable[str]) -> dict[str, float]:
-        target = self.time - self.config.flow_window
-        base_time, base = self._flow_snapshots[0]
-        for t, counts in self._flow_snapshots:
-            if t <= target:
-                base_time, base = t, counts
-        elapsed = self.time - base_time
-        flows = {}
-        for lane in lanes:
-            now = libsumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
-            flows[lane] = (now - base[lane]) * 3600.0 / elapsed if elapsed > 0 else 0.0
-        return flows
+    def _lane_flows(self) -> dict[str, float]:
+        """Arrival flow (veh/h over the rolling window) per detected lane, read once per step."""
+        if self._flow_cache_time != self.time:
+            target = self.time - self.config.flow_window
+            base_time, base = self._flow_snapshots[0]
+            for t, counts in self._flow_snapshots:
+                if t <= target:
+                    base_time, base = t, counts
+            elapsed = self.time - base_time
+            self._flow_cache = {}
+            for lane in self._detected:
+                now = libsumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
+                self._flow_cache[lane] = (
+                    (now - base[lane]) * 3600.0 / elapsed if elapsed > 0 else 0.0
+                )
+            self._flow_cache_time = self.time
+        return self._flow_cache
 
     def sensor_failed(self, edge: str) -> bool:
         return self.schedule.sensor_failed(edge, self.time)
@@ -428,7 +435,7 @@ class Simulation:
             self._require_running()
             junction = self.network.junctions[junction_id]
             readings = self._raw_lane_readings()
-            flows = self._lane_flows(junction.incoming_lanes)
+            flows = self._lane_flows()
             movements = tuple(
                 self._movement(junction, m, readings, flows) for m in junction.movements
             )
