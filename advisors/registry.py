@@ -10,11 +10,31 @@ from advisors.max_pressure import MaxPressure
 from advisors.sotl import SOTL
 from advisors.webster import Webster
 
+
+# the RL advisors import PyTorch, so only when one is asked for
+def _unitsa(**params: object) -> Advisor:
+    from advisors.rl.unitsa import UniTSA
+
+    return UniTSA(**params)  # type: ignore[arg-type]
+
+
+def _shipped(name: str) -> Callable[..., Advisor]:
+    def build(**params: object) -> Advisor:
+        from advisors.rl.baseline_models import ShippedPolicy
+
+        return ShippedPolicy(name, **params)  # type: ignore[arg-type]
+
+    return build
+
+
+RL_ADVISORS = ("unitsa", "intellilight", "presslight", "attendlight")
 ADVISORS: dict[str, Callable[..., Advisor]] = {
     "fixed_time": FixedTime,
     "webster": Webster,
     "sotl": SOTL,
     "max_pressure": MaxPressure,
+    "unitsa": _unitsa,
+    **{name: _shipped(name) for name in RL_ADVISORS[1:]},
 }
 
 

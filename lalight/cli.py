@@ -115,7 +115,14 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument(
         "--imitate",
         default=None,
-        help="warm start by cloning this advisor first (e.g. max_pressure)",
+        help="warm start by DAgger imitation of this teacher first: cyclic_pressure (the "
+        "default for unitsa), an advisor name, or none",
+    )
+    train.add_argument(
+        "--eval-every",
+        type=int,
+        default=10_000,
+        help="steps between validation hours; the best policy seen is the one saved",
     )
     serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
     add_serve_arguments(serve)
@@ -179,6 +186,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         Path(args.out) if args.out else WEIGHTS,
         args.tensorboard,
         args.imitate,
+        args.eval_every,
     )
     print(json.dumps(record, indent=1))
     return 0

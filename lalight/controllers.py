@@ -13,10 +13,18 @@ DECISION_INTERVAL = 5.0
 class AdvisorController:
     """One advisor instance per junction, consulted every decision interval."""
 
-    def __init__(self, name: str, network: NetworkModel, interval: float = DECISION_INTERVAL):
+    def __init__(
+        self,
+        name: str,
+        network: NetworkModel,
+        interval: float = DECISION_INTERVAL,
+        params: dict | None = None,
+    ):
         self.name = name
         self.interval = interval
-        self.advisors: dict[str, Advisor] = {jid: make_advisor(name) for jid in network.junctions}
+        self.advisors: dict[str, Advisor] = {
+            jid: make_advisor(name, **(params or {})) for jid in network.junctions
+        }
 
     def act(self, sim: Simulation) -> None:
         for jid, advisor in self.advisors.items():

@@ -17,7 +17,7 @@ from advisors.rl.baseline_models import (
     STATES,
     action_count,
 )
-from advisors.rl.junction_matrix import FEATURES, HISTORY, MAX_MOVEMENTS
+from advisors.rl.junction_matrix import FEATURES, HISTORY, MAX_MOVEMENTS, next_phase
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -35,7 +35,7 @@ class Encoding(Protocol):
 
 
 def keep_or_next(obs: JunctionObservation, action: int) -> int | None:
-    return (obs.current_phase + 1) % len(obs.phases) if action == 1 else None
+    return next_phase(obs) if action == 1 else None
 
 
 def chosen_phase(obs: JunctionObservation, action: int) -> int | None:

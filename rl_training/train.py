@@ -15,19 +15,25 @@ from pathlib import Path
 import torch
 from gymnasium import spaces
 from stable_baselines3 import DQN, PPO
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 from torch import nn
 
+from advisors import ADVISORS
 from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import PhaseAttention, build_network
 from advisors.rl.unitsa import WEIGHTS
 
 from .encodings import BaselineEncoding, UniTSAEncoding
-from .imitation import clone, demonstrations
+from .evaluation import VALIDATION_SEEDS, mean_att
+from .imitation import TEACHERS, dagger
 from .junction_env import JunctionEnv
 
 TRAINABLE = ("unitsa", "intellilight", "presslight", "attendlight")
+# UniTSA is warm-started by imitation unless told otherwise; the baselines learn from
+# scratch, as their papers do
+DEFAULT_TEACHER = {"unitsa": "cyclic_pressure"}
 
 
 class UniTSAExtractor(BaseFeaturesExtractor):
@@ -84,20 +90,24 @@ def _model(advisor: str, vec, seed: int, tensorboard: str | None, fine_tune: boo
             "features_extractor_class": extractor,
             "net_arch": {"pi": [64], "vf": [64]},
             "activation_fn": nn.Tanh,
+            # a critic of its own can be fitted to the warm start's returns without touching
+            # the cloned actor
+            "share_features_extractor": not fine_tune,
         },
         n_steps=512,
         batch_size=256,
         n_epochs=5,
         # after cloning, small careful steps keep PPO from undoing the warm start
-        learning_rate=1e-4 if fine_tune else 3e-4,
+        learning_rate=2e-5 if fine_tune else 3e-4,
         clip_range=0.1 if fine_tune else 0.2,
+        target_kl=0.01 if fine_tune else None,
         gamma=0.95,
         ent_coef=0.0 if fine_tune else 0.01,
         **common,
     )
 
 
-def export_policy(advisor: str, model, path: Path) -> None:
+def inference_network(advisor: str, model) -> nn.Module:
     """Copy the parts of the SB3 policy that act into the inference network."""
     policy = model.policy
     if advisor == "unitsa":
@@ -113,8 +123,45 @@ def export_policy(advisor: str, model, path: Path) -> None:
     else:
         net = build_network(advisor)
         net.load_state_dict(policy.q_net.q_net.state_dict())
+    return net
+
+
+def export_policy(advisor: str, model, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    torch.save(net.state_dict(), path)
+    torch.save(inference_network(advisor, model).state_dict(), path)
+
+
+class BestCheckpoint(BaseCallback):
+    """Every ``every`` steps, scores the policy by ATT on validation hours (seeds apart from
+    the reported ones) and keeps the best; training curves of these methods are noisy, and
+    the last policy is not always the best one seen."""
+
+    def __init__(self, advisor: str, network: str, path: Path, every: int):
+        super().__init__()
+        self.advisor, self.network, self.path, self.every = advisor, network, path, every
+        self.best: tuple[float, int, dict] | None = None
+        self.scores: list[tuple[int, float]] = []
+        self.next_at = every
+
+    def score(self, model, steps: int) -> None:
+        net = inference_network(self.advisor, model)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        torch.save(net.state_dict(), self.path)
+        att = mean_att(self.advisor, self.path, self.network)
+        self.scores.append((steps, round(att, 2)))
+        print(f"{self.advisor}: {steps} steps, validation ATT {att:.1f} s", file=sys.stderr)
+        if self.best is None or att < self.best[0]:
+            self.best = (att, steps, {k: v.clone() for k, v in net.state_dict().items()})
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps >= self.next_at:
+            self.next_at += self.every
+            self.score(self.model, self.num_timesteps)
+        return True
+
+    def save_best(self) -> None:
+        assert self.best is not None
+        torch.save(self.best[2], self.path)
 
 
 def train(
@@ -126,32 +173,43 @@ def train(
     out_dir: Path = WEIGHTS,
     tensorboard: str | None = None,
     imitate: str | None = None,
-    imitate_episodes: int = 12,
+    eval_every: int = 10_000,
 ) -> dict:
+    """``imitate``: the teacher of the warm start; None means the advisor's default
+    (``DEFAULT_TEACHER``), "none" none at all."""
     if advisor not in TRAINABLE:
         raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(TRAINABLE)}")
-    if steps < 1 or jobs < 1:
-        raise ValueError("steps and jobs must be at least 1")
+    if steps < 1 or jobs < 1 or eval_every < 1:
+        raise ValueError("steps, jobs and eval_every must be at least 1")
+    imitate = DEFAULT_TEACHER.get(advisor) if imitate is None else imitate
+    imitate = None if imitate == "none" else imitate
+    if imitate and imitate not in TEACHERS and imitate not in ADVISORS:
+        valid = ", ".join([*TEACHERS, *sorted(ADVISORS), "none"])
+        raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
     torch.manual_seed(seed)
     # the environments already keep the cores busy: more torch threads only contend
     torch.set_num_threads(1)
+    started = time.perf_counter()
     envs = [_make_env(k, seed, network, advisor) for k in range(jobs)]
     vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
     model = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
-    cloned_loss = None
+    imitation = None
     if imitate:
         if not isinstance(model, PPO):
             raise ValueError("imitation warm start is for the policy-gradient advisors")
-        frames, actions = demonstrations(
-            _make_env(99, seed, network, advisor)(), imitate, imitate_episodes
-        )
-        cloned_loss = clone(model.policy, frames, actions, seed=seed)
-    started = time.perf_counter()
-    model.learn(total_timesteps=steps, progress_bar=False)
+        teacher_env = _make_env(99, seed, network, advisor)()
+        imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
+    weights = out_dir / f"{advisor}.pt"
+    checkpoints = BestCheckpoint(advisor, network, weights, eval_every)
+    if imitation:
+        checkpoints.score(model, 0)
+    model.learn(total_timesteps=steps, progress_bar=False, callback=checkpoints)
+    if not checkpoints.scores or checkpoints.scores[-1][0] != model.num_timesteps:
+        checkpoints.score(model, model.num_timesteps)
     wall = time.perf_counter() - started
     vec.close()
-    weights = out_dir / f"{advisor}.pt"
-    export_policy(advisor, model, weights)
+    checkpoints.save_best()
+    assert checkpoints.best is not None
     record = {
         "advisor": advisor,
         "command": " ".join(["lalight", "train", *sys.argv[2:]]) if len(sys.argv) > 1 else "",
@@ -162,12 +220,13 @@ def train(
         "wall_seconds": round(wall, 1),
         "weights_bytes": weights.stat().st_size,
         "algorithm": type(model).__name__ + " (stable-baselines3), 5 s decisions",
-        "warm_start": (
-            f"behaviour cloning of {imitate} over {imitate_episodes} episodes "
-            f"(final loss {cloned_loss:.3f})"
-            if imitate
-            else None
-        ),
+        "warm_start": imitation,
+        "validation": {
+            "seeds": list(VALIDATION_SEEDS),
+            "att_by_steps": checkpoints.scores,
+            "shipped_after_steps": checkpoints.best[1],
+            "shipped_att": round(checkpoints.best[0], 2),
+        },
     }
     (out_dir / f"{advisor}.json").write_text(json.dumps(record, indent=1))
     return record

@@ -31,7 +31,16 @@ PhaseId = Annotated[
     Annotated[str, Field(min_length=1, max_length=16)] | Annotated[int, Field(ge=0, le=999)],
     Field(description='phase id "P1".."Pn" (a bare number n means Pn)'),
 ]
-AdvisorName = Literal["max_pressure", "webster", "sotl", "fixed_time"]
+AdvisorName = Literal[
+    "unitsa",
+    "max_pressure",
+    "webster",
+    "sotl",
+    "fixed_time",
+    "intellilight",
+    "presslight",
+    "attendlight",
+]
 
 READ = ToolAnnotations(
     read_only_hint=True, destructive_hint=False, idempotent_hint=True, open_world_hint=False

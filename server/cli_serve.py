@@ -36,7 +36,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--advisor",
-        default="max_pressure",
+        default="unitsa",
         choices=sorted(ADVISORS),
         help="default advisor of get_auxiliary_decision",
     )

@@ -47,7 +47,7 @@ class LoadOptions:
     interval: float = 5.0
     interlock: InterlockConfig = field(default_factory=InterlockConfig)
     autopilot: str = "max_pressure"
-    default_advisor: str = "max_pressure"
+    default_advisor: str = "unitsa"
     out_dir: Path | None = None
 
 

@@ -78,11 +78,13 @@ DOCS = {
     ),
     "get_auxiliary_decision": doc(
         "Ask a conventional controller which phase it would choose now, with its rationale. "
-        "Advisors: max_pressure (default), webster, sotl, fixed_time. Use it as a second "
-        "opinion in normal traffic; check it against the situation in unusual events.",
+        "Advisors: unitsa (default; the universal RL controller, keep or next phase), "
+        "max_pressure, webster, sotl, fixed_time, intellilight, presslight, attendlight. Use it "
+        "as a second opinion in normal traffic; check it against the situation in unusual "
+        "events.",
         f"{J}; advisor (optional).",
         "phase_id and rationale.",
-        'max_pressure suggests P3: "P3 has the highest pressure 9 (P1 2, P2 1, P3 9, P4 0)"',
+        'unitsa suggests P2: "UniTSA moves on to P2 (p=0.83)"',
     ),
     "get_available_actions": doc(
         "The phases that can be chosen now: movements served, which of them are blocked, "

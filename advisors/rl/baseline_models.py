@@ -116,9 +116,9 @@ def mlp(inputs: int, outputs: int, activation: type[nn.Module], hidden: int = 64
 class ShippedPolicy:
     """A trained network plus how it reads a junction and what its action means."""
 
-    def __init__(self, name: str, weights: Path | None = None):
+    def __init__(self, name: str, weights: Path | str | None = None):
         self.name = name
-        path = weights or WEIGHTS / f"{name}.pt"
+        path = Path(weights) if weights else WEIGHTS / f"{name}.pt"
         if not path.is_file():
             raise FileNotFoundError(
                 f"no trained weights at {path}; train them with lalight train --advisor {name}"

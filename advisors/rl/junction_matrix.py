@@ -37,6 +37,20 @@ FLOW_SCALE = 1800.0  # veh/h, one lane's saturation flow
 AGE_SCALE = 60.0  # seconds
 
 
+def next_phase(obs: JunctionObservation) -> int:
+    """Where UniTSA's "next" leads: the next phase in program order that releases a movement
+    the current one does not. A phase that only keeps some of the current movements green (a
+    protected turn after a permissive one, as in cologne1) adds nothing to move on to, and
+    passing through it costs a minimum green and two yellows."""
+    n = len(obs.phases)
+    served = set(obs.phases[obs.current_phase])
+    for k in range(1, n):
+        candidate = (obs.current_phase + k) % n
+        if not set(obs.phases[candidate]) <= served:
+            return candidate
+    return (obs.current_phase + 1) % n
+
+
 def rows_of(obs: JunctionObservation) -> list:
     """The movements that get a row: u-turns give way first when a junction has too many."""
     movements = list(obs.movements)
@@ -55,7 +69,7 @@ def junction_matrix(obs: JunctionObservation, order: list[int] | None = None) ->
     out = np.zeros((MAX_MOVEMENTS, FEATURES), dtype=np.float32)
     n = len(obs.phases)
     current = set(obs.phases[obs.current_phase]) if n else set()
-    upcoming = set(obs.phases[(obs.current_phase + 1) % n]) if n else set()
+    upcoming = set(obs.phases[next_phase(obs)]) if n else set()
     movements = rows_of(obs)
     rows = order if order is not None else list(range(len(movements)))
     age = 0.0 if obs.in_transition else min(obs.phase_age / AGE_SCALE, 2.0)

@@ -6,6 +6,7 @@ order), which is what makes one model fit every junction layout.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 
 import torch
@@ -14,16 +15,23 @@ from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
 
 from .attention_model import PolicyHead
-from .junction_matrix import MatrixHistory, junction_matrix
+from .junction_matrix import MatrixHistory, junction_matrix, next_phase
 
 WEIGHTS = Path(__file__).resolve().parent / "weights"
+STALE_AFTER = 10.0  # seconds between decisions after which the history starts afresh
 
 
 def load_policy(path: Path) -> PolicyHead:
+    """The inference network of ``path``; one copy serves every junction (it is stateless)."""
     if not path.is_file():
         raise FileNotFoundError(
             f"no trained weights at {path}; train them with lalight train --advisor {path.stem}"
         )
+    return _load(str(path.resolve()), path.stat().st_mtime_ns)
+
+
+@lru_cache(maxsize=8)
+def _load(path: str, mtime_ns: int) -> PolicyHead:
     head = PolicyHead()
     head.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
     head.eval()
@@ -33,11 +41,17 @@ def load_policy(path: Path) -> PolicyHead:
 class UniTSA:
     name = "unitsa"
 
-    def __init__(self, weights: Path | None = None):
-        self.head = load_policy(weights or WEIGHTS / "unitsa.pt")
+    def __init__(self, weights: Path | str | None = None):
+        self.head = load_policy(Path(weights) if weights else WEIGHTS / "unitsa.pt")
         self.history = MatrixHistory()
+        self.last_time: float | None = None
 
     def decide(self, obs: JunctionObservation) -> Decision:
+        # the history means the last few decision intervals: a caller that consults the
+        # advisor only now and then gets a fresh one, not frames from minutes ago
+        if self.last_time is not None and obs.time - self.last_time > STALE_AFTER:
+            self.history.reset()
+        self.last_time = obs.time
         frames = self.history.push(junction_matrix(obs))
         if obs.in_transition:
             return hold_during_transition(obs)
@@ -46,9 +60,10 @@ class UniTSA:
             p_next = float(torch.softmax(logits, dim=0)[1])
         current = obs.current_phase
         if p_next > 0.5:
-            nxt = (current + 1) % len(obs.phases)
+            nxt = next_phase(obs)
             return Decision(nxt, f"UniTSA moves on to {phase_label(nxt)} (p={p_next:.2f})")
         return Decision(current, f"UniTSA keeps {phase_label(current)} (p={1 - p_next:.2f})")
 
     def reset(self) -> None:
         self.history.reset()
+        self.last_time = None

@@ -1,0 +1,71 @@
+"""Load-and-decide benchmark of the shipped RL advisors (not a test).
+
+``python -m benchmarks.rl_load [--repeats 20] [--out FILE]``
+
+For each shipped policy: the wall time of loading its weights from disk (no cache) plus its
+first decision on a real four_way observation, median over ``repeats``; PyTorch's own import
+is measured once, apart, since any process that runs a network pays it once.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def _observation():
+    from sumo_runtime.run_setup import prepare_run
+    from sumo_runtime.simulation import SimulationConfig
+
+    with tempfile.TemporaryDirectory() as out:
+        prepared = prepare_run("four_way", "normal", 1, Path(out), SimulationConfig(horizon=600))
+        sim = prepared.simulation()
+        sim.start()
+        sim.step(300)  # traffic on the detectors
+        obs = sim.observe(sorted(prepared.network.junctions)[0])
+        sim.close()
+    return obs
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=20)
+    parser.add_argument("--out", default="runs/rl_load.json")
+    args = parser.parse_args()
+    started = time.perf_counter()
+    import torch  # noqa: F401
+
+    torch_import = time.perf_counter() - started
+    from advisors import make_advisor
+    from advisors.registry import RL_ADVISORS
+    from advisors.rl import unitsa
+    from advisors.rl.baseline_models import WEIGHTS
+
+    obs = _observation()
+    result: dict[str, object] = {"torch_import_ms": round(1000 * torch_import, 1)}
+    for name in RL_ADVISORS:
+        samples = []
+        for _ in range(args.repeats):
+            unitsa._load.cache_clear()
+            t = time.perf_counter()
+            make_advisor(name).decide(obs)
+            samples.append(time.perf_counter() - t)
+        result[name] = {
+            "load_and_decide_median_ms": round(1000 * statistics.median(samples), 2),
+            "weights_bytes": (WEIGHTS / f"{name}.pt").stat().st_size,
+        }
+    result["total_weights_bytes"] = sum(p.stat().st_size for p in WEIGHTS.glob("*.pt"))
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(result, indent=1))
+    json.dump(result, sys.stdout, indent=1)
+    print()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,72 @@
+"""The trained RL advisors that ship inside the package."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from advisors import make_advisor
+from advisors.registry import RL_ADVISORS
+from advisors.rl.unitsa import WEIGHTS
+from lalight.controllers import AdvisorController
+from sumo_runtime.episode import run_episode
+from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.simulation import SimulationConfig
+
+from .conftest import COLOGNE1, needs_cologne1
+
+
+def test_weights_ship_small_with_the_record_that_made_them() -> None:
+    total = 0
+    for name in RL_ADVISORS:
+        weights, record = WEIGHTS / f"{name}.pt", WEIGHTS / f"{name}.json"
+        meta = json.loads(record.read_text())
+        assert meta["advisor"] == name and meta["steps"] > 0 and meta["wall_seconds"] > 0
+        assert meta["command"].startswith("lalight train") and "seed" in meta
+        assert meta["weights_bytes"] == weights.stat().st_size
+        total += weights.stat().st_size
+    assert total < 10 * 1024 * 1024
+
+
+def _short_run(network: str, controller: str, tmp_path: Path, horizon: float = 300.0):
+    prepared = prepare_run(
+        network, "normal", 1, tmp_path, SimulationConfig(horizon=horizon, seed=1)
+    )
+    ctl = AdvisorController(controller, prepared.network)
+    return ctl, run_episode(prepared.simulation(), ctl)
+
+
+@pytest.mark.parametrize("name", RL_ADVISORS)
+def test_every_rl_advisor_drives_four_way(name: str, tmp_path: Path) -> None:
+    _, metrics = _short_run("four_way", name, tmp_path)
+    assert metrics.finished > 0
+
+
+def test_unitsa_runs_zero_shot_on_every_shanghai_junction(tmp_path: Path) -> None:
+    ctl, metrics = _short_run("shanghai", "unitsa", tmp_path, horizon=200.0)
+    assert len(ctl.advisors) == 18 and metrics.finished > 0
+
+
+def test_unitsa_switches_phases_and_explains_why(tmp_path: Path) -> None:
+    prepared = prepare_run("four_way", "normal", 2, tmp_path, SimulationConfig(horizon=600))
+    sim = prepared.simulation()
+    advisor = make_advisor("unitsa")
+    phases, reasons = set(), set()
+    with sim:
+        while not sim.done:
+            obs = sim.observe("J")
+            decision = advisor.decide(obs)
+            sim.request_phase("J", decision.phase)
+            phases.add(obs.current_phase)
+            reasons.add(decision.rationale.split(" ")[1])
+            sim.step(5)
+    assert len(phases) == 4  # it serves every phase of the cycle within ten minutes
+    assert {"keeps", "moves"} <= reasons
+
+
+@needs_cologne1
+def test_unitsa_runs_unmodified_on_cologne1(tmp_path: Path) -> None:
+    _, metrics = _short_run(str(COLOGNE1 / "cologne1.sumocfg"), "unitsa", tmp_path)
+    assert metrics.finished > 0
