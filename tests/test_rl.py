@@ -102,3 +102,15 @@ def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
         assert torch.allclose(torch.log_softmax(head(x), dim=1), expected, atol=1e-5)
     advisor = UniTSA(tmp_path / "unitsa.pt")
     assert advisor.decide(obs()).phase in (0, 1)
+
+
+def test_next_skips_a_phase_that_only_keeps_current_movements_green() -> None:
+    from advisors.rl.junction_matrix import next_phase
+
+    base = obs(movements=4)
+    ids = [m.movement_id for m in base.movements]
+    # cologne1's shape: a permissive phase, then a protected turn of its own movements
+    phases = ((ids[0], ids[1]), (ids[1],), (ids[2], ids[3]), (ids[3],))
+    at = {k: JunctionObservation("J", 0.0, base.movements, phases, k, 9.0, False) for k in range(4)}
+    assert [next_phase(at[k]) for k in range(4)] == [2, 2, 0, 0]
+    assert next_phase(obs()) == 1  # disjoint phases: plain program order
