@@ -66,7 +66,9 @@ async def _driven_hour(target) -> tuple[float, dict]:
         started = time.perf_counter()
         done = False
         while not done:
-            aux = await c.call_tool("get_auxiliary_decision", {"junction_id": "J"})
+            aux = await c.call_tool(
+                "get_auxiliary_decision", {"junction_id": "J", "advisor": "max_pressure"}
+            )
             phase = aux.structured_content["phase_id"]
             await c.call_tool("set_phase", {"junction_id": "J", "phase_id": phase})
             done = (await c.call_tool("step", {"seconds": 5})).structured_content["done"]

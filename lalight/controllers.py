@@ -36,7 +36,7 @@ AGENT_CONTROLLERS = ("la-light", "vanilla-llm", "event-triggered")  # the bundle
 
 
 def controller_names() -> list[str]:
-    return ["static", *sorted(ADVISORS), *AGENT_CONTROLLERS]
+    return ["static", *ADVISORS, *AGENT_CONTROLLERS]  # classical, then RL, then agents
 
 
 def make_controller(name: str, network: NetworkModel, interval: float = DECISION_INTERVAL):

@@ -13,6 +13,7 @@ from advisors.rl.baseline_models import (
     ACTIONS,
     ATTEND_FEATURES,
     MAX_PHASES,
+    PHASE_SLOT,
     STATE_SIZES,
     STATES,
     action_count,
@@ -39,7 +40,10 @@ def keep_or_next(obs: JunctionObservation, action: int) -> int | None:
 
 
 def chosen_phase(obs: JunctionObservation, action: int) -> int | None:
-    # a phase the junction does not have means "keep the current one"
+    # a phase the junction does not have means "keep the current one"; so does a choice
+    # within the current phase's slot, as the deployed advisor holds it
+    if obs.phase_age < PHASE_SLOT:
+        return None
     return action if action < len(obs.phases) and action != obs.current_phase else None
 
 

@@ -16,6 +16,10 @@ phases), so one trained model runs on any junction of up to that size:
   here, REINFORCE in the paper). Simplified: the final attention over phases is a linear
   layer over the padded phase embeddings, so a junction may have at most 8 phases.
 Phases a junction does not have are never chosen: their logits are masked at inference.
+PressLight and AttendLight choose a phase; like ``advisors.max_pressure``, a chosen phase is held
+for a slot of PHASE_SLOT seconds before they choose again, in training and when deployed
+(without it, a policy that changes its mind every 5 s spends its time in yellow: from scratch
+both gridlocked four_way, ATT over 400 s, within their training budget).
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from sumo_runtime.observation import JunctionObservation
 from .junction_matrix import MAX_MOVEMENTS, rows_of
 
 MAX_PHASES = 8
+PHASE_SLOT = 10.0  # seconds a chosen phase is held before the policy chooses again
 WEIGHTS = Path(__file__).resolve().parent / "weights"
 
 
@@ -140,6 +145,8 @@ class ShippedPolicy:
             return Decision(
                 target, f"{self.name}: {'next' if move else 'keep'} -> {phase_label(target)}"
             )
+        if obs.phase_age < PHASE_SLOT:
+            return Decision(current, f"{self.name} holds {phase_label(current)} for its slot")
         scores = scores[: min(n, MAX_PHASES)]
         target = int(torch.argmax(scores))
         return Decision(target, f"{self.name} picks {phase_label(target)}")
