@@ -120,6 +120,39 @@ def scenario_table(
     return "\n".join(lines)
 
 
+def overview_table(
+    rows: Iterable[dict],
+    metric: str = "att",
+    networks: Sequence[str] | None = None,
+    scenarios: Sequence[str] | None = None,
+    controllers: Sequence[str] | None = None,
+) -> str:
+    """One line per controller, one column per network and scenario: the mean of ``metric``
+    over seeds, best and second best marked per column."""
+    rows = ok_rows(rows)
+    networks = list(networks) if networks else _unique(r["network"] for r in rows)
+    scenarios = list(scenarios) if scenarios else _unique(r["scenario"] for r in rows)
+    controllers = list(controllers) if controllers else _unique(r["controller"] for r in rows)
+    header = ["Controller"] + [f"{n} {s}" for n in networks for s in scenarios]
+    columns = []
+    for n in networks:
+        for sc in scenarios:
+            here = [r for r in rows if r["network"] == n and r["scenario"] == sc]
+            stats = []
+            for c in controllers:
+                values = [float(r[metric]) for r in here if r["controller"] == c]
+                stats.append(mean_std(values) if values else None)
+            cells = []
+            for stat, mark in zip(stats, _marks(stats), strict=True):
+                text = MISSING if stat is None else f"{stat.mean:.1f}"
+                cells.append({"bold": f"**{text}**", "under": f"<u>{text}</u>"}.get(mark, text))
+            columns.append(cells)
+    lines = [_line(header), _line(["---"] + ["---:"] * (len(header) - 1))]
+    for i, c in enumerate(controllers):
+        lines.append(_line([c] + [col[i] for col in columns]))
+    return "\n".join(lines)
+
+
 def _line(cells: list[str]) -> str:
     return "| " + " | ".join(cells) + " |"
 
@@ -149,6 +182,12 @@ def render_tables(
     failed = len(rows) - len(ok_rows(rows))
     if failed:
         parts += ["", f"{failed} run(s) failed and are left out; see results.csv."]
+    parts += [
+        "",
+        "## ATT overview (mean over seeds, s)",
+        "",
+        overview_table(rows, "att", networks, scenarios, controllers),
+    ]
     for s in scenarios:
         parts += ["", f"## Scenario: {s}", "", scenario_table(rows, s, networks, controllers)]
     return "\n".join(parts) + "\n"

@@ -8,7 +8,9 @@ alone, together with a JSON record of the command, seed, steps and wall time.
 from __future__ import annotations
 
 import json
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -139,15 +141,17 @@ class BestCheckpoint(BaseCallback):
     def __init__(self, advisor: str, network: str, path: Path, every: int):
         super().__init__()
         self.advisor, self.network, self.path, self.every = advisor, network, path, every
+        # candidates are scored from a scratch file: the weights at ``path`` stay as they
+        # were until training ends, even if it is interrupted
+        self.scratch = Path(tempfile.mkdtemp(prefix="lalight-train-")) / f"{advisor}.pt"
         self.best: tuple[float, int, dict] | None = None
         self.scores: list[tuple[int, float]] = []
         self.next_at = every
 
     def score(self, model, steps: int) -> None:
         net = inference_network(self.advisor, model)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        torch.save(net.state_dict(), self.path)
-        att = mean_att(self.advisor, self.path, self.network)
+        torch.save(net.state_dict(), self.scratch)
+        att = mean_att(self.advisor, self.scratch, self.network)
         self.scores.append((steps, round(att, 2)))
         print(f"{self.advisor}: {steps} steps, validation ATT {att:.1f} s", file=sys.stderr)
         if self.best is None or att < self.best[0]:
@@ -161,7 +165,9 @@ class BestCheckpoint(BaseCallback):
 
     def save_best(self) -> None:
         assert self.best is not None
+        self.path.parent.mkdir(parents=True, exist_ok=True)
         torch.save(self.best[2], self.path)
+        shutil.rmtree(self.scratch.parent, ignore_errors=True)
 
 
 def train(

@@ -11,7 +11,7 @@ import pytest
 from benchmarks import cli_bench
 from benchmarks.harness import read_csv, run_sweep
 from benchmarks.sim_speed import METHODS, Sample, schedule, summarise
-from benchmarks.tables import DASH, mean_std, render_tables, scenario_table
+from benchmarks.tables import DASH, mean_std, overview_table, render_tables, scenario_table
 
 # --- tables on hand-made rows ---------------------------------------------------------------
 
@@ -56,6 +56,14 @@ def test_cells_are_mean_and_sample_std() -> None:
     assert body["static"][0] == "**12.0 ± 2.0**"
     stat = mean_std([10.0, 12.0, 14.0])
     assert (stat.mean, stat.std, stat.n) == (12.0, 2.0, 3)
+
+
+def test_overview_has_one_column_per_network_and_scenario() -> None:
+    rows = [row("a", k, 10.0 + k) for k in (1, 2)] + [row("b", 1, 20.0)]
+    rows += [row("a", 1, 50.0, scenario="emv"), row("b", 1, 40.0, scenario="emv")]
+    header, body = parse(overview_table(rows))
+    assert header == ["Controller", "four_way normal", "four_way emv"]
+    assert body["a"] == ["**11.5**", "<u>50.0</u>"] and body["b"] == ["<u>20.0</u>", "**40.0**"]
 
 
 def test_single_seed_has_zero_std() -> None:
