@@ -1,5 +1,7 @@
-"""Scores a trained policy by simulated hours, each in its own process (libsumo runs one
-simulation per process, and the trainer may be holding one)."""
+"""Scores a trained policy by simulated hours, each in a fresh process of its own: libsumo
+runs one simulation per process, the trainer may be holding one, and a second simulation in
+one process does not always repeat a first one's numbers (measured: the static program on
+cologne1, seed 2, ATT 54.978 s in a fresh process, 55.48 s in a reused one)."""
 
 from __future__ import annotations
 
@@ -32,7 +34,8 @@ def mean_att(
     seeds: tuple[int, ...] = VALIDATION_SEEDS,
     workers: int = 2,
 ) -> float:
-    with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
+    context = get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
         futures = [
             pool.submit(episode_att, advisor, str(weights), network, "normal", s) for s in seeds
         ]
