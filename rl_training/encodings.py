@@ -17,6 +17,7 @@ from advisors.rl.baseline_models import (
     STATE_SIZES,
     STATES,
     action_count,
+    next_in_program,
 )
 from advisors.rl.junction_matrix import FEATURES, HISTORY, MAX_MOVEMENTS, next_phase
 from sumo_runtime.observation import JunctionObservation
@@ -78,7 +79,7 @@ class BaselineEncoding:
 
     def target(self, obs: JunctionObservation, action: int) -> int | None:
         if ACTIONS[self.name] == "keep_next":
-            return keep_or_next(obs, action)
+            return next_in_program(obs) if action == 1 else None
         return chosen_phase(obs, action)
 
     def reward(self, obs: JunctionObservation, switched: bool) -> float:

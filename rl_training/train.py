@@ -38,9 +38,13 @@ TRAINABLE = ("unitsa", "intellilight", "presslight", "attendlight")
 DEFAULT_TEACHER = {"unitsa": "cyclic_pressure"}
 
 
-class UniTSAExtractor(BaseFeaturesExtractor):
+class _NetworkExtractor(BaseFeaturesExtractor):
+    """SB3's feature-extractor interface around one of the inference networks' front ends."""
+
+    network: type[nn.Module]
+
     def __init__(self, observation_space: spaces.Box):
-        net = MovementAttention()
+        net = self.network()
         super().__init__(observation_space, net.features_dim)
         self.net = net
 
@@ -48,14 +52,23 @@ class UniTSAExtractor(BaseFeaturesExtractor):
         return self.net(observations)
 
 
-class AttendLightExtractor(BaseFeaturesExtractor):
-    def __init__(self, observation_space: spaces.Box):
-        net = PhaseAttention()
-        super().__init__(observation_space, net.features_dim)
-        self.net = net
+class UniTSAExtractor(_NetworkExtractor):
+    network = MovementAttention
 
-    def forward(self, observations: torch.Tensor) -> torch.Tensor:
-        return self.net(observations)
+
+class AttendLightExtractor(_NetworkExtractor):
+    network = PhaseAttention
+
+
+def ppo_policy_kwargs(advisor: str, own_critic: bool = False) -> dict:
+    """The actor-critic shape of the PPO advisors (a critic of its own after a warm start)."""
+    extractor = UniTSAExtractor if advisor == "unitsa" else AttendLightExtractor
+    return {
+        "features_extractor_class": extractor,
+        "net_arch": {"pi": [64], "vf": [64]},
+        "activation_fn": nn.Tanh,
+        "share_features_extractor": not own_critic,
+    }
 
 
 def _make_env(rank: int, seed: int, network: str, advisor: str):
@@ -84,18 +97,12 @@ def _model(advisor: str, vec, seed: int, tensorboard: str | None, fine_tune: boo
             exploration_final_eps=0.02,
             **common,
         )
-    extractor = UniTSAExtractor if advisor == "unitsa" else AttendLightExtractor
     return PPO(
         "MlpPolicy",
         vec,
-        policy_kwargs={
-            "features_extractor_class": extractor,
-            "net_arch": {"pi": [64], "vf": [64]},
-            "activation_fn": nn.Tanh,
-            # a critic of its own can be fitted to the warm start's returns without touching
-            # the cloned actor
-            "share_features_extractor": not fine_tune,
-        },
+        # a critic of its own can be fitted to the warm start's returns without touching
+        # the cloned actor
+        policy_kwargs=ppo_policy_kwargs(advisor, own_critic=fine_tune),
         n_steps=512,
         batch_size=256,
         n_epochs=5,

@@ -72,10 +72,9 @@ def test_training_runs_end_to_end(tmp_path: Path) -> None:
 def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
     """The exported inference network acts exactly like the SB3 policy it came from."""
     from stable_baselines3 import PPO
-    from torch import nn
 
     from rl_training.junction_env import JunctionEnv
-    from rl_training.train import UniTSAExtractor, export_policy
+    from rl_training.train import export_policy, ppo_policy_kwargs
 
     env = JunctionEnv(horizon=60)
     model = PPO(
@@ -85,11 +84,7 @@ def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
         batch_size=16,
         device="cpu",
         seed=0,
-        policy_kwargs={
-            "features_extractor_class": UniTSAExtractor,
-            "net_arch": {"pi": [64], "vf": [64]},
-            "activation_fn": nn.Tanh,
-        },
+        policy_kwargs=ppo_policy_kwargs("unitsa", own_critic=False),
     )
     export_policy("unitsa", model, tmp_path / "unitsa.pt")
     head = PolicyHead()

@@ -5,12 +5,11 @@ from __future__ import annotations
 import numpy as np
 import torch
 from stable_baselines3 import PPO
-from torch import nn
 
 from rl_training.imitation import Dataset, clone, dagger, discounted
 from rl_training.junction_env import JunctionEnv
 from rl_training.teacher import CyclicPressure
-from rl_training.train import UniTSAExtractor
+from rl_training.train import ppo_policy_kwargs
 from sumo_runtime.observation import JunctionObservation, MovementObservation
 
 
@@ -48,12 +47,7 @@ def _ppo(env: JunctionEnv) -> PPO:
         batch_size=16,
         device="cpu",
         seed=0,
-        policy_kwargs={
-            "features_extractor_class": UniTSAExtractor,
-            "net_arch": {"pi": [64], "vf": [64]},
-            "activation_fn": nn.Tanh,
-            "share_features_extractor": False,  # as the trainer fine-tunes
-        },
+        policy_kwargs=ppo_policy_kwargs("unitsa", own_critic=True),
     )
 
 

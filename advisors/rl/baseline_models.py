@@ -108,6 +108,12 @@ class PhaseAttention(nn.Module):
         return phases.flatten(1)
 
 
+def next_in_program(obs: JunctionObservation) -> int:
+    """IntelliLight's "next": the following phase in program order (UniTSA's own "next" skips
+    subset phases, see ``junction_matrix.next_phase``)."""
+    return (obs.current_phase + 1) % len(obs.phases)
+
+
 def mlp(inputs: int, outputs: int, activation: type[nn.Module], hidden: int = 64) -> nn.Sequential:
     return nn.Sequential(
         nn.Linear(inputs, hidden),
@@ -135,18 +141,19 @@ class ShippedPolicy:
     def decide(self, obs: JunctionObservation) -> Decision:
         if obs.in_transition:
             return hold_during_transition(obs)
+        current, n = obs.current_phase, len(obs.phases)
+        choosing = ACTIONS[self.name] != "keep_next"
+        if choosing and obs.phase_age < PHASE_SLOT:  # nothing to ask the network yet
+            return Decision(current, f"{self.name} holds {phase_label(current)} for its slot")
         state = torch.from_numpy(STATES[self.name](obs)).unsqueeze(0)
         with torch.inference_mode():
             scores = self.net(state)[0]
-        current, n = obs.current_phase, len(obs.phases)
-        if ACTIONS[self.name] == "keep_next":
+        if not choosing:
             move = bool(scores[1] > scores[0])
-            target = (current + 1) % n if move else current
+            target = next_in_program(obs) if move else current
             return Decision(
                 target, f"{self.name}: {'next' if move else 'keep'} -> {phase_label(target)}"
             )
-        if obs.phase_age < PHASE_SLOT:
-            return Decision(current, f"{self.name} holds {phase_label(current)} for its slot")
         scores = scores[: min(n, MAX_PHASES)]
         target = int(torch.argmax(scores))
         return Decision(target, f"{self.name} picks {phase_label(target)}")
