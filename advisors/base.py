@@ -9,6 +9,7 @@ requests that come too early, so advisors only honour it where their own rule do
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -57,3 +58,14 @@ def hold_during_transition(obs: JunctionObservation) -> Decision:
     """No-op answer while the yellow/all-red towards ``obs.current_phase`` is running."""
     label = phase_label(obs.current_phase)
     return Decision(obs.current_phase, f"transition to {label} running; keeping {label}")
+
+
+def lane_shares(obs: JunctionObservation) -> dict[str, float]:
+    """Per movement, the share of its readings that is its own: a lane used by k movements
+    (a through+right lane) gives 1/k of its vehicles to each, so that a phase serving all of
+    them counts those vehicles once. 1.0 for a movement with lanes of its own."""
+    users = Counter(lane for m in obs.movements for lane in m.lanes)
+    return {
+        m.movement_id: sum(1.0 / users[lane] for lane in m.lanes) / len(m.lanes) if m.lanes else 1.0
+        for m in obs.movements
+    }

@@ -1,9 +1,8 @@
 """Max-pressure control after Varaiya (2013), "Max pressure control of a network of signalized
 junctions".
 
-Pressure of a movement = its queue - the queue on the lanes it feeds (0 where it leaves the
-network); pressure of a phase = sum over the movements it serves. Each decision picks the phase of
-highest pressure.
+Pressure of a movement = its queue - the queue on the lanes it feeds; pressure of a phase = sum
+over the movements it serves. Each decision picks the phase of highest pressure.
 
 Simplified against the published method:
 - Varaiya weights each movement by its saturation flow and turning ratios; here every movement
@@ -14,13 +13,25 @@ Simplified against the published method:
   (measured on four_way: ATT 119.6 s with no slot, 97.7 s with a 10 s slot, seed 1).
 - Failed readings (-1) are used as 0 vehicles, the raw-reading baseline: under sensor outages it
   degrades, it does not repair its inputs.
+
+Shared lanes: a lane used by k movements (a through+right lane) counts 1/k towards each, so a
+phase serving all of them counts its vehicles once, not k times. Counting them k times made the
+phases that serve every movement of a shared lane win far too often (ingolstadt21, seed 1:
+ATT 416 s with double counting against 207 s without; arterial4x4: 835 s against 790 s).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from advisors.base import Decision, fmt, hold_during_transition, phase_label, reading_or_zero
+from advisors.base import (
+    Decision,
+    fmt,
+    hold_during_transition,
+    lane_shares,
+    phase_label,
+    reading_or_zero,
+)
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -44,11 +55,7 @@ class MaxPressure:
                 f"{label} green for {fmt(obs.phase_age)} s of its "
                 f"{fmt(self.slot)} s slot; keeping {label}",
             )
-        pressure = {
-            m.movement_id: reading_or_zero(m.queue) - reading_or_zero(m.downstream_queue)
-            for m in obs.movements
-        }
-        phase_pressure = [sum(pressure[mid] for mid in phase) for phase in obs.phases]
+        phase_pressure = phase_pressures(obs)
         highest = max(phase_pressure)
         if phase_pressure[obs.current_phase] == highest:
             best = obs.current_phase  # no switch (and no lost time) on a tie
@@ -61,3 +68,18 @@ class MaxPressure:
 
     def reset(self) -> None:
         """Nothing to forget: max pressure keeps no state."""
+
+
+def movement_pressures(obs: JunctionObservation) -> dict[str, float]:
+    """Queue minus downstream queue, a shared lane's share split between its users."""
+    share = lane_shares(obs)
+    return {
+        m.movement_id: share[m.movement_id]
+        * (reading_or_zero(m.queue) - reading_or_zero(m.downstream_queue))
+        for m in obs.movements
+    }
+
+
+def phase_pressures(obs: JunctionObservation) -> list[float]:
+    pressure = movement_pressures(obs)
+    return [sum(pressure[mid] for mid in phase) for phase in obs.phases]

@@ -16,6 +16,9 @@ Simplified against the published method:
   current phase).
 - A max_green bound, absent from the paper, lets a long-served platoon be cut when kappa >= theta.
 - Failed readings (-1) count as 0 vehicles.
+- A lane shared by k movements (a through+right lane) gives 1/k of its vehicles to each, so
+  vehicles are counted once wherever movements share lanes (real junctions, clusters); counting
+  them once per movement inflated kappa and the platoon test on such junctions.
 
 Defaults for 5 s decisions: theta = 40 veh*s (e.g. 8 vehicles waiting one interval, or 2 waiting
 20 s), phi_min = 10 s, mu = 3 vehicles, max_green = 60 s.
@@ -25,7 +28,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from advisors.base import Decision, fmt, hold_during_transition, phase_label, reading_or_zero
+from advisors.base import (
+    Decision,
+    fmt,
+    hold_during_transition,
+    lane_shares,
+    phase_label,
+    reading_or_zero,
+)
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -70,7 +80,10 @@ class SOTL:
             self._last_time = obs.time
             return hold_during_transition(obs)
 
-        queue = {m.movement_id: reading_or_zero(m.queue) for m in obs.movements}
+        share = lane_shares(obs)
+        queue = {
+            m.movement_id: share[m.movement_id] * reading_or_zero(m.queue) for m in obs.movements
+        }
         served = set(obs.phases[current])
         at_red = {mid for phase in obs.phases for mid in phase} - served
         elapsed = 0.0 if self._last_time is None else max(obs.time - self._last_time, 0.0)

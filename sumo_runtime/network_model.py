@@ -91,6 +91,8 @@ class NetworkModel:
     edge_from: dict[str, str]  # edge -> from node
     edge_to: dict[str, str]
     node_types: dict[str, str] = field(default_factory=dict)
+    # car lane -> car lanes feeding it through a node without a signal (the approach upstream)
+    lane_predecessors: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     @property
     def junction_ids(self) -> list[str]:
@@ -155,20 +157,31 @@ def load_network(path: str | Path) -> NetworkModel:
         edge_lanes[eid] = tuple(ids)
     node_types = {j.get("id", ""): j.get("type", "") for j in root.iter("junction")}
 
-    links_by_tl: dict[str, dict[int, Link]] = {}
+    # one signal index may drive several connections (RESCO's ingolstadt21 has lights whose
+    # four connections from one approach all share index 0), so keep every one of them
+    links_by_tl: dict[str, dict[int, list[Link]]] = {}
+    predecessors: dict[str, list[str]] = {}
     for c in root.iter("connection"):
         tl = c.get("tl")
         frm = c.get("from", "")
-        if tl is None or frm.startswith(":") or c.get("linkIndex") is None:
+        if frm.startswith(":"):
             continue
         from_lane = f"{frm}_{c.get('fromLane')}"
         if from_lane not in car_lanes:
+            continue
+        if tl is None:
+            to_lane = f"{c.get('to')}_{c.get('toLane')}"
+            if to_lane in car_lanes and from_lane not in predecessors.get(to_lane, ()):
+                predecessors.setdefault(to_lane, []).append(from_lane)
+            continue
+        if c.get("linkIndex") is None:
             continue
         direction = DIRECTION_NAMES.get(c.get("dir", "s"), "s")
         index = int(c.get("linkIndex", "-1"))
         if index >= 0:
             to_lane = f"{c.get('to')}_{c.get('toLane')}"
-            links_by_tl.setdefault(tl, {})[index] = Link(index, from_lane, to_lane, direction)
+            link = Link(index, from_lane, to_lane, direction)
+            links_by_tl.setdefault(tl, {}).setdefault(index, []).append(link)
 
     junctions: dict[str, Junction] = {}
     programs: dict[str, ET.Element] = {}
@@ -184,11 +197,20 @@ def load_network(path: str | Path) -> NetworkModel:
             f"{path} has no signalised junction (no <tlLogic> controlling car lanes); "
             "LA-Light needs a network with traffic lights"
         )
-    return NetworkModel(path, junctions, lanes, edge_lanes, edge_from, edge_to, node_types)
+    return NetworkModel(
+        path,
+        junctions,
+        lanes,
+        edge_lanes,
+        edge_from,
+        edge_to,
+        node_types,
+        {lane: tuple(p) for lane, p in predecessors.items()},
+    )
 
 
 def _derive_junction(
-    tl_id: str, logic: ET.Element, links: dict[int, Link], lanes: dict[str, LaneInfo]
+    tl_id: str, logic: ET.Element, links: dict[int, list[Link]], lanes: dict[str, LaneInfo]
 ) -> Junction:
     program = tuple(
         (p.get("state", ""), float(p.get("duration", "0"))) for p in logic.iter("phase")
@@ -198,7 +220,7 @@ def _derive_junction(
         raise NetworkError(f"traffic light {tl_id}: program states are shorter than its links")
 
     grouped: dict[tuple[str, str], list[Link]] = {}
-    for link in sorted(links.values(), key=lambda x: x.index):
+    for link in sorted((x for group in links.values() for x in group), key=lambda x: x.index):
         edge = lanes[link.from_lane].edge
         grouped.setdefault((edge, link.direction), []).append(link)
     movements = []
@@ -211,7 +233,7 @@ def _derive_junction(
                 lanes=tuple(sorted({x.from_lane for x in group}, key=lambda s: lanes[s].index)),
                 out_lanes=tuple(dict.fromkeys(x.to_lane for x in group)),
                 out_edges=tuple(dict.fromkeys(lanes[x.to_lane].edge for x in group)),
-                links=tuple(x.index for x in group),
+                links=tuple(dict.fromkeys(x.index for x in group)),
             )
         )
 

@@ -17,10 +17,11 @@ from pathlib import Path
 import libsumo
 
 from .demand import INCIDENT_TYPE
+from .detection import DetectionLayout, Reading, detection_layout
 from .events import EventSchedule, Incident
 from .interlock import InterlockConfig, RequestResult, SignalInterlock, Stage
 from .metrics import Metrics, average, compute_metrics, read_tripinfo
-from .network_model import Junction, NetworkModel
+from .network_model import Movement, NetworkModel
 from .observation import FAILED, JunctionObservation, MovementObservation
 
 SUMO_LOCK = threading.RLock()
@@ -52,30 +53,29 @@ def _det_id(kind: str, lane: str) -> str:
     return f"{kind}_{lane}"
 
 
-def write_detectors(network: NetworkModel, path: Path, length: float) -> None:
-    """Lane-area detectors over the last ``length`` m of every incoming lane, plus a loop
-    at the upstream end of each to count arrivals."""
+def write_detectors(network: NetworkModel, layout: DetectionLayout, path: Path) -> None:
+    """Lane-area detectors over every lane of the detection zones (see ``detection``), plus
+    a loop at the upstream end of each signalised lane's own detector to count arrivals."""
     root = ET.Element("additional")
-    lanes = dict.fromkeys(lane for j in network.junctions.values() for lane in j.incoming_lanes)
-    for lane in lanes:
-        lane_len = network.lanes[lane].length
-        start = max(0.0, lane_len - length)
+    for lane, (start, end) in sorted(layout.detectors.items()):
         ET.SubElement(
             root,
             "laneAreaDetector",
             id=_det_id("e2", lane),
             lane=lane,
             pos=f"{start:.2f}",
-            endPos=f"{lane_len:.2f}",
+            endPos=f"{end:.2f}",
             period="86400",
             file="NUL",
         )
+    for lane in layout.zones:
+        start, end = layout.detectors[lane]
         ET.SubElement(
             root,
             "inductionLoop",
             id=_det_id("e1", lane),
             lane=lane,
-            pos=f"{min(start + 0.5, lane_len - 0.1):.2f}",
+            pos=f"{min(start + 0.5, network.lanes[lane].length - 0.1):.2f}",
             period="1000000",
             file="NUL",
         )
@@ -132,8 +132,11 @@ class Simulation:
         self._lane_cache: dict[str, tuple[float, float, float]] = {}
         self._flow_cache_time = -1.0
         self._flow_cache: dict[str, float] = {}
-        self._detected = {lane for j in network.junctions.values() for lane in j.incoming_lanes}
-        self._lane_edge = {lane: network.lanes[lane].edge for lane in self._detected}
+        self.detection = detection_layout(network, config.detector_length)
+        self._detected = set(self.detection.zones)  # signalised lanes
+        self._lane_edge = {lane: network.lanes[lane].edge for lane in self.detection.detectors}
+        self._raw_cache_time = -1.0
+        self._raw_cache: dict[str, Reading] = {}
         self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
         self._started = False
         self._closed = False
@@ -147,7 +150,7 @@ class Simulation:
                 raise SimulationError("a simulation is already running in this process")
             self.out_dir.mkdir(parents=True, exist_ok=True)
             detectors = self.out_dir / "detectors.add.xml"
-            write_detectors(self.network, detectors, self.config.detector_length)
+            write_detectors(self.network, self.detection, detectors)
             additional = [*self.additional_files, detectors]
             cmd = [
                 "sumo",
@@ -379,18 +382,26 @@ class Simulation:
         while len(self._flow_snapshots) > 2 and self._flow_snapshots[1][0] <= horizon:
             self._flow_snapshots.pop(0)
 
-    def _raw_lane_readings(self) -> dict[str, tuple[float, float, float]]:
+    def _detector_readings(self) -> dict[str, Reading]:
         """(occupancy %, halting vehicles, jam metres) per detected lane, read once per step."""
-        if self._lane_cache_time != self.time:
+        if self._raw_cache_time != self.time:
             area = libsumo.lanearea
-            self._lane_cache = {
+            self._raw_cache = {
                 lane: (
                     area.getLastStepOccupancy(_det_id("e2", lane)),
                     float(area.getLastStepHaltingNumber(_det_id("e2", lane))),
                     area.getJamLengthMeters(_det_id("e2", lane)),
                 )
-                for lane in self._detected
+                for lane in self.detection.detectors
             }
+            self._raw_cache_time = self.time
+        return self._raw_cache
+
+    def _raw_lane_readings(self) -> dict[str, Reading]:
+        """Readings of every signalised lane over its whole detection zone."""
+        if self._lane_cache_time != self.time:
+            raw = self._detector_readings()
+            self._lane_cache = {lane: self.detection.combine(lane, raw) for lane in self._detected}
             self._lane_cache_time = self.time
         return self._lane_cache
 
@@ -430,15 +441,24 @@ class Simulation:
                 for lane, r in readings.items()
             }
 
+    def exit_readings(self) -> dict[str, Reading]:
+        """Readings of each detected lane on its own, failed ones as -1: what a movement
+        discharges into, for downstream queues and spillback."""
+        with SUMO_LOCK:
+            self._require_running()
+            return {
+                lane: (FAILED, FAILED, FAILED) if self.sensor_failed(self._lane_edge[lane]) else r
+                for lane, r in self._detector_readings().items()
+            }
+
     def observe(self, junction_id: str) -> JunctionObservation:
         with SUMO_LOCK:
             self._require_running()
             junction = self.network.junctions[junction_id]
             readings = self._raw_lane_readings()
+            exits = self._detector_readings()
             flows = self._lane_flows()
-            movements = tuple(
-                self._movement(junction, m, readings, flows) for m in junction.movements
-            )
+            movements = tuple(self._movement(m, readings, exits, flows) for m in junction.movements)
             il = self.interlocks[junction_id]
             cfg = self.config.interlock
             return JunctionObservation(
@@ -454,7 +474,7 @@ class Simulation:
                 all_red=cfg.all_red,
             )
 
-    def _movement(self, junction: Junction, m, readings, flows) -> MovementObservation:
+    def _movement(self, m: Movement, readings, exits, flows) -> MovementObservation:
         if self.sensor_failed(m.edge):
             occ = queue = flow = FAILED
             ok = False
@@ -465,11 +485,11 @@ class Simulation:
             ok = True
         downstream = 0.0
         for lane in m.out_lanes:
-            if lane in self._detected:
+            if lane in exits:
                 if self.sensor_failed(self._lane_edge[lane]):
                     downstream = FAILED
                     break
-                downstream += readings[lane][1]
+                downstream += exits[lane][1]
         return MovementObservation(
             movement_id=m.id,
             direction=m.direction,

@@ -68,7 +68,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
                 full = mid in inc.blocked_movements
                 blocked.append(BlockedMovement(mid, inc.id, inc.start, full, closed, len(lanes)))
         failed = [m.id for m in junction.movements if sim.sensor_failed(m.edge)]
-        readings = sim.lane_readings_all()
+        readings = sim.exit_readings()
         spill = []
         for m in junction.movements:
             occ = [readings[lane][0] for lane in m.out_lanes if lane in readings]
