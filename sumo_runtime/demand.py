@@ -31,6 +31,7 @@ class Trip:
     origin: str
     destination: str
     vtype: str = CAR_TYPE
+    converted_from: str = ""  # the vType of a network's own vehicle made an emergency vehicle
 
 
 @dataclass(frozen=True)

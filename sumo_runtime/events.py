@@ -104,20 +104,30 @@ def build_schedule(
     seed: int,
     horizon: float,
     emergency: list[Trip] | None = None,
+    driven: set[str] | None = None,
 ) -> EventSchedule:
+    """``driven``: edges the demand uses (None: all); roadblocks and sensor outages are only
+    placed on approaches that traffic drives in the run."""
     kinds = parse_scenario(scenario)
     schedule = EventSchedule(
         scenario=scenario,
         seed=seed,
         horizon=horizon,
         emergency_vehicles=list(emergency or []) if "emv" in kinds else [],
-        incidents=roadblocks(network, seed, horizon) if "rbi" in kinds else [],
-        outages=sensor_outages(network, seed, horizon) if "so" in kinds else [],
+        incidents=roadblocks(network, seed, horizon, driven) if "rbi" in kinds else [],
+        outages=sensor_outages(network, seed, horizon, driven) if "so" in kinds else [],
     )
     return schedule
 
 
-def roadblocks(network: NetworkModel, seed: int, horizon: float) -> list[Incident]:
+def _approaches(network: NetworkModel, jid: str, driven: set[str] | None) -> list[str]:
+    edges = network.junctions[jid].incoming_edges
+    return [e for e in edges if driven is None or e in driven]
+
+
+def roadblocks(
+    network: NetworkModel, seed: int, horizon: float, driven: set[str] | None = None
+) -> list[Incident]:
     """Non-overlapping incidents, one at a time, covering 10% of the horizon.
 
     Each lasts 2-5 minutes except the last, which is cut to what the budget leaves (a rest
@@ -133,15 +143,22 @@ def roadblocks(network: NetworkModel, seed: int, horizon: float) -> list[Inciden
             break
         durations.append(min(float(rng.uniform(*RBI_DURATION)), rest))
     slot = horizon / max(1, len(durations))
-    junctions = sorted(network.junctions)
+    junctions = [j for j in sorted(network.junctions) if _approaches(network, j, driven)]
     incidents = []
     for k, dur in enumerate(durations):
+        if not junctions:
+            break
         start = round(k * slot + float(rng.uniform(0, max(0.0, slot - dur))))
         junction = network.junctions[junctions[int(rng.integers(0, len(junctions)))]]
-        edges = [e for e in junction.incoming_edges if len(network.edge_lanes[e]) > 1]
-        edges = edges or list(junction.incoming_edges)
+        approaches = _approaches(network, junction.id, driven)
+        # lanes with signalised links only: a sidewalk or a tram lane is no lane to keep open
+        car_lanes = {
+            e: [lane for lane in network.edge_lanes[e] if lane in junction.incoming_lanes]
+            for e in approaches
+        }
+        edges = [e for e in approaches if len(car_lanes[e]) > 1] or approaches
         edge = edges[int(rng.integers(0, len(edges)))]
-        lanes = [lane for lane in network.edge_lanes[edge] if lane in junction.incoming_lanes]
+        lanes = car_lanes[edge]
         # an accident closes most of the approach: at least half its lanes, never all of them
         count = int(rng.integers((len(lanes) + 1) // 2, max(1, len(lanes) - 1) + 1))
         picked = sorted(rng.choice(len(lanes), size=count, replace=False).tolist())
@@ -164,14 +181,16 @@ def roadblocks(network: NetworkModel, seed: int, horizon: float) -> list[Inciden
     return incidents
 
 
-def sensor_outages(network: NetworkModel, seed: int, horizon: float) -> list[SensorOutage]:
+def sensor_outages(
+    network: NetworkModel, seed: int, horizon: float, driven: set[str] | None = None
+) -> list[SensorOutage]:
     """A two-state (working / failed) process per approach with stationary P(failed) = 0.1."""
     rng = np.random.default_rng([seed, 3])
     mean_down = sum(SO_OUTAGE) / 2
     mean_up = mean_down * (1 - SO_PROBABILITY) / SO_PROBABILITY
     outages = []
     for jid in sorted(network.junctions):
-        for edge in network.junctions[jid].incoming_edges:
+        for edge in _approaches(network, jid, driven):
             failed = rng.random() < SO_PROBABILITY
             # start inside a spell: a uniform fraction of a spell is the stationary residual
             t = rng.uniform(*SO_OUTAGE) if failed else rng.gamma(SO_UP_SHAPE, mean_up / SO_UP_SHAPE)

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from .demand import emergency_trips, generate_trips, write_routes
+from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write_routes
 from .events import EventSchedule, build_schedule, parse_scenario
 from .network_model import NetworkModel, load_network
-from .scenarios import bundled_demand, generic_demand
+from .route_demand import driven_edges, pick_emergency, read_vehicles, write_converted
+from .scenarios import bundled_demand
 from .simulation import Simulation, SimulationConfig
 from .sources import NetworkSource, resolve_network
 
@@ -35,34 +35,6 @@ class PreparedRun:
         )
 
 
-def _flow_count(el: ET.Element) -> float:
-    """Vehicles a <flow> emits, from whichever of its rate attributes it uses."""
-    if el.get("number"):
-        return float(el.get("number", "0"))
-    span = float(el.get("end", "3600")) - float(el.get("begin", "0"))
-    for key, per_second in (("vehsPerHour", 1 / 3600), ("perHour", 1 / 3600)):
-        if el.get(key):
-            return span * float(el.get(key, "0")) * per_second
-    if el.get("period"):
-        return span / max(float(el.get("period", "1").removeprefix("exp(").rstrip(")")), 1e-9)
-    if el.get("probability"):
-        return span * float(el.get("probability", "0"))
-    return 0.0
-
-
-def count_route_vehicles(paths: list[Path]) -> int:
-    """Vehicles in a user's route files: vehicles, trips and what flows emit."""
-    count = 0.0
-    for p in paths:
-        for _, el in ET.iterparse(p):
-            if el.tag in ("vehicle", "trip"):
-                count += 1
-            elif el.tag == "flow":
-                count += _flow_count(el)
-            el.clear()
-    return round(count)
-
-
 def prepare_run(
     network: str,
     scenario: str,
@@ -73,27 +45,45 @@ def prepare_run(
     demand_scale: float = 1.0,
 ) -> PreparedRun:
     """``demand_scale`` multiplies the bundled demand (RL training varies it)."""
-    parse_scenario(scenario)  # fail on a bad scenario before touching any file
+    kinds = parse_scenario(scenario)  # fail on a bad scenario before touching any file
     source = resolve_network(network, routes)
     model = load_network(source.net_file)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    route_files = list(source.route_files)
+    own_routes = list(source.route_files)
+    driven = None
     if source.bundled is not None:
         spec = replace(bundled_demand(model, source.bundled), scale=demand_scale)
         base = generate_trips(spec, seed)
-        base_count = len(base)
+        emv = emergency_trips(spec, len(base), seed)
     else:
-        spec = generic_demand(model)
+        vehicles = read_vehicles(own_routes)
         base = []
-        base_count = count_route_vehicles(route_files)
-    emv = emergency_trips(spec, base_count, seed)
-    schedule = build_schedule(model, scenario, seed, config.horizon, emv)
-    trips = base + schedule.emergency_vehicles
-    if source.begin:
-        trips = [replace(t, depart=t.depart + int(source.begin)) for t in trips]
+        emv = [
+            Trip(
+                v.id,
+                round(v.depart - source.begin),
+                v.origin,
+                v.destination,
+                EMERGENCY_TYPE,
+                converted_from=v.vtype,
+            )
+            for v in pick_emergency(vehicles, source.begin, config.horizon, seed)
+        ]
+        if kinds & {"rbi", "so"}:
+            driven = driven_edges(source.net_file, own_routes, vehicles)
+    schedule = build_schedule(model, scenario, seed, config.horizon, emv, driven)
     generated = out_dir / "demand.rou.xml"
-    write_routes(generated, trips)
-    route_files.append(generated)
+    if source.bundled is not None:
+        trips = base + schedule.emergency_vehicles
+        if source.begin:
+            trips = [replace(t, depart=t.depart + int(source.begin)) for t in trips]
+        write_routes(generated, trips)
+        route_files = [*own_routes, generated]
+    else:
+        # the vTypes first, so the network's own files may use them; its vehicles keep theirs
+        write_routes(generated, [])
+        converted = {t.id for t in schedule.emergency_vehicles}
+        route_files = [generated, *write_converted(own_routes, converted, out_dir)]
     schedule.write(out_dir / "events.json")
     return PreparedRun(source, model, schedule, route_files, out_dir, config)

@@ -111,16 +111,3 @@ def test_network_errors(tmp_path: Path) -> None:
     wrong.write_text("<routes/>")
     with pytest.raises(NetworkError, match="not a SUMO network"):
         load_network(wrong)
-
-
-def test_route_vehicle_count_includes_flows(tmp_path: Path) -> None:
-    from sumo_runtime.run_setup import count_route_vehicles
-
-    routes = tmp_path / "r.rou.xml"
-    routes.write_text(
-        '<routes><vehicle id="a" depart="0"/><trip id="b" depart="1"/>'
-        '<flow id="f1" begin="0" end="3600" vehsPerHour="360"/>'
-        '<flow id="f2" begin="0" end="100" number="7"/>'
-        '<flow id="f3" begin="0" end="600" period="60"/></routes>'
-    )
-    assert count_route_vehicles([routes]) == 2 + 360 + 7 + 10

@@ -88,14 +88,6 @@ def bundled_demand(network: NetworkModel, spec: BundledNetwork) -> DemandSpec:
     return DemandSpec(rates=rates, destinations=destinations)
 
 
-def generic_demand(network: NetworkModel) -> DemandSpec:
-    """Emergency-vehicle origins and destinations for a network we did not write."""
-    dests = network.fringe_destinations()
-    rates = {o: 1.0 for o in network.fringe_origins()}
-    destinations = {o: _not_back(network, o, dests) for o in rates}
-    return DemandSpec(rates=rates, destinations={o: d for o, d in destinations.items() if d})
-
-
 def _not_back(
     network: NetworkModel, origin: str, dests: list[str]
 ) -> tuple[tuple[str, float], ...]:

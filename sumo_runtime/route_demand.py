@@ -1,0 +1,161 @@
+"""A network's own demand (the route files a user brings): which vehicles it holds, which edges
+they drive, and the copy of those files in which 1% of the vehicles are emergency vehicles.
+
+An emergency vehicle on such a network is one of its own vehicles with the emergency vType, its
+route and departure kept, so it never gets a trip that ordinary traffic could not make (new
+random origin-destination pairs on real maps hit lane permissions, dead ends and lane changes
+too short to make, and with teleporting off one such vehicle blocks its lane for good).
+Vehicles that ``<flow>`` elements emit have no id before the run and are not converted.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .demand import EMERGENCY_SHARE, EMERGENCY_TYPE
+
+DEFAULT_VCLASS = "passenger"  # SUMO's class for a vehicle without a vType of its own
+CONVERTIBLE = {"passenger", "private", "taxi", "evehicle"}  # classes that drive where cars do
+
+
+@dataclass(frozen=True)
+class DemandVehicle:
+    id: str
+    depart: float  # absolute simulation time
+    vtype: str
+    vclass: str
+    origin: str
+    destination: str
+    edges: tuple[str, ...]  # the route, when the file gives one (a trip has none)
+
+
+def _depart(el: ET.Element) -> float | None:
+    try:
+        return float(el.get("depart", ""))
+    except ValueError:  # "triggered", "containerTriggered", "now", ...
+        return None
+
+
+def read_vehicles(paths: Iterable[Path]) -> list[DemandVehicle]:
+    """Every <vehicle> and <trip> with a numeric departure, in file order."""
+    vclass: dict[str, str] = {}
+    routes: dict[str, tuple[str, ...]] = {}
+    out = []
+    for path in paths:
+        for _, el in ET.iterparse(path):
+            if el.tag == "vType":
+                vclass[el.get("id", "")] = el.get("vClass", DEFAULT_VCLASS)
+            elif el.tag == "route" and el.get("id"):
+                routes[el.get("id", "")] = tuple(el.get("edges", "").split())
+            elif el.tag in ("vehicle", "trip"):
+                depart = _depart(el)
+                if depart is None:
+                    continue
+                child = el.find("route")
+                if child is not None:
+                    edges = tuple(child.get("edges", "").split())
+                else:
+                    edges = routes.get(el.get("route", ""), ())
+                vtype = el.get("type", "DEFAULT_VEHTYPE")
+                out.append(
+                    DemandVehicle(
+                        id=el.get("id", ""),
+                        depart=depart,
+                        vtype=vtype,
+                        vclass=vclass.get(vtype, DEFAULT_VCLASS),
+                        origin=el.get("from") or (edges[0] if edges else ""),
+                        destination=el.get("to") or (edges[-1] if edges else ""),
+                        edges=edges,
+                    )
+                )
+                el.clear()
+    return out
+
+
+def pick_emergency(
+    vehicles: Sequence[DemandVehicle], begin: float, horizon: float, seed: int
+) -> list[DemandVehicle]:
+    """1% of the vehicles departing within the horizon, spread over it: the hour's vehicles in
+    departure order are cut into equal strata and one car-class vehicle is drawn from each."""
+    window = sorted(
+        (v for v in vehicles if begin <= v.depart < begin + horizon), key=lambda v: (v.depart, v.id)
+    )
+    count = round(len(window) * EMERGENCY_SHARE)
+    if not count:
+        return []
+    rng = np.random.default_rng([seed, 1])
+    bounds = np.linspace(0, len(window), count + 1).round().astype(int)
+    chosen = []
+    for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+        cars = [v for v in window[lo:hi] if v.vclass in CONVERTIBLE]
+        if cars:
+            chosen.append(cars[int(rng.integers(0, len(cars)))])
+    return chosen
+
+
+def write_converted(paths: Sequence[Path], emergency: set[str], out_dir: Path) -> list[Path]:
+    """The route files with the ``emergency`` vehicles' type set to the emergency vType; files
+    that hold none of them are used as they are."""
+    out = []
+    for k, path in enumerate(paths):
+        tree = ET.parse(path)
+        changed = False
+        for el in tree.getroot().iter():
+            if el.tag in ("vehicle", "trip") and el.get("id") in emergency:
+                el.set("type", EMERGENCY_TYPE)
+                changed = True
+        if not changed:
+            out.append(path)
+            continue
+        target = out_dir / f"emergency_{k}_{path.name}"
+        tree.write(target, encoding="utf-8", xml_declaration=True)
+        out.append(target)
+    return out
+
+
+def driven_edges(
+    net_file: Path, paths: Sequence[Path], vehicles: Sequence[DemandVehicle]
+) -> set[str]:
+    """Edges that the demand drives: given routes, plus free-flow routes of trips computed with
+    SUMO's duarouter (the router SUMO itself uses for a trip at insertion)."""
+    used = {e for v in vehicles for e in v.edges}
+    if all(v.edges for v in vehicles):
+        return used
+    import sumo  # the eclipse-sumo wheel ships the binaries
+
+    with tempfile.TemporaryDirectory() as tmp:
+        routed = Path(tmp) / "routes.xml"
+        result = subprocess.run(
+            [
+                str(Path(sumo.SUMO_HOME) / "bin" / "duarouter"),
+                "-n",
+                str(net_file),
+                "-r",
+                ",".join(str(p) for p in paths),
+                "-o",
+                str(routed),
+                "--ignore-errors",
+                "--no-warnings",
+                "--no-step-log",
+            ],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        if result.returncode != 0 or not routed.is_file():
+            raise ValueError(
+                f"could not route the network's trips to place its events: "
+                f"{result.stderr.strip().splitlines()[-1:] or 'duarouter failed'}"
+            )
+        for _, el in ET.iterparse(routed):
+            if el.tag == "route":
+                used.update(el.get("edges", "").split())
+            el.clear()
+    return used
