@@ -9,6 +9,7 @@ from pathlib import Path
 
 from sumo_runtime.episode import run_episode
 from sumo_runtime.interlock import InterlockConfig
+from sumo_runtime.metrics import DEADLOCK_SHARE
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.simulation import SimulationConfig
 
@@ -90,6 +91,16 @@ def human_summary(s: dict) -> str:
         f"  ATT {s['att']:.1f} s   AWT {s['awt']:.1f} s   "
         f"AETT {s['aett']:.1f} s   AEWT {s['aewt']:.1f} s",
     ]
+    if s.get("stuck_vehicles"):
+        lines.append(
+            f"  {s['stuck_vehicles']} vehicles stuck (stood still >= 300 s at once; "
+            f"{s.get('stuck_emergency', 0)} emergency), longest stop {s['longest_stop']:.0f} s"
+        )
+        if s.get("stuck_share", 0) >= DEADLOCK_SHARE:
+            lines.append(
+                f"  DEADLOCK: stuck vehicles account for {s['stuck_share']:.0%} of all waiting; "
+                "these metrics measure a gridlock more than the signal control"
+            )
     if "llm" in s:
         lines.append(
             f"  decisions {s['decisions']} by {s['llm']}, fallbacks {s['fallbacks']}, "

@@ -298,6 +298,10 @@ class LiveRun:
                 mv.id: "failed" if mv.id in s.failed_sensors else "ok" for mv in j.movements
             },
             spillback=s.spillback,
+            stuck_vehicles=[
+                m.StuckInfo(vehicle=v.vehicle, movement=v.movement, standing_s=v.seconds)
+                for v in s.stuck
+            ],
             anomaly=s.anomalous,
         )
 

@@ -154,6 +154,12 @@ class BlockedInfo(BaseModel):
     lanes: int
 
 
+class StuckInfo(BaseModel):
+    vehicle: str
+    movement: str | None = Field(description="its movement; null upstream or on a shared lane")
+    standing_s: float = Field(description="seconds standing still, at least 300")
+
+
 class JunctionSituation(BaseModel):
     junction_id: str
     time: float
@@ -161,6 +167,9 @@ class JunctionSituation(BaseModel):
     blocked_movements: list[BlockedInfo]
     sensor_status: dict[str, str] = Field(description="movement -> ok | failed")
     spillback: list[str] = Field(description="movements whose exit lanes are backing up")
+    stuck_vehicles: list[StuckInfo] = Field(
+        default_factory=list, description="vehicles standing still >= 300 s on its approaches"
+    )
     anomaly: bool = Field(description="an emergency vehicle, a blocked movement or a failed sensor")
 
     def to_text(self) -> str:
@@ -178,6 +187,13 @@ class JunctionSituation(BaseModel):
             parts.append(f"sensors failed (read -100%): {', '.join(failed)}")
         if self.spillback:
             parts.append(f"spillback at exits of: {', '.join(self.spillback)}")
+        if self.stuck_vehicles:
+            longest = self.stuck_vehicles[0]
+            parts.append(
+                f"STUCK: {len(self.stuck_vehicles)} vehicle(s) standing >= 300 s "
+                f"(longest {longest.vehicle} on {longest.movement or 'an approach'}, "
+                f"{longest.standing_s:.0f} s): a deadlock, not a queue"
+            )
         return "; ".join(parts) if parts else "normal: no emergency vehicle, block or failure"
 
 
@@ -289,11 +305,20 @@ class MetricsReport(BaseModel):
     emergency_vehicles: int
     finished: int
     unfinished: int
+    stuck_vehicles: int = Field(description="vehicles that stood still >= 300 s at once")
+    stuck_emergency: int
+    longest_stop: float
+    stuck_share: float = Field(description="share of all waiting spent in those stops")
 
     def to_text(self) -> str:
+        stuck = (
+            f"; {self.stuck_vehicles} stuck (longest stop {self.longest_stop:.0f} s)"
+            if self.stuck_vehicles
+            else ""
+        )
         return (
             f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
-            f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles"
+            f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles{stuck}"
         )
 
 

@@ -64,9 +64,11 @@ DOCS = {
     "get_junction_situation": doc(
         "Unusual conditions at the junction: approaching emergency vehicles (movement, phase "
         "that serves it, distance, speed, ETA), movements blocked by incidents and since when, "
-        "sensor status per movement, and spillback at the exits.",
+        "sensor status per movement, spillback at the exits, and vehicles standing still for "
+        "300 s or more (a deadlock no phase choice may clear).",
         J,
-        "emergency_vehicles, blocked_movements, sensor_status, spillback, anomaly flag.",
+        "emergency_vehicles, blocked_movements, sensor_status, spillback, stuck_vehicles, "
+        "anomaly flag.",
         "EMERGENCY emv3 on E4-s (P3) 120 m away, ETA 10 s; E1-l BLOCKED by rbi0 since t=672",
     ),
     "get_junction_snapshot": doc(

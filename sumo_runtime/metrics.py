@@ -15,6 +15,9 @@ from pathlib import Path
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 
+STUCK_AFTER = 300.0  # s standing still at once after which a vehicle counts as stuck
+DEADLOCK_SHARE = 0.5  # stuck vehicles' stops this share of all waiting: the run is deadlocked
+
 
 @dataclass(frozen=True)
 class TripRecord:
@@ -35,6 +38,16 @@ class Metrics:
     emergency_vehicles: int
     finished: int
     unfinished: int
+    # vehicles that stood still STUCK_AFTER s or more at once: a deadlock, not a slow signal
+    stuck_vehicles: int = 0
+    stuck_emergency: int = 0
+    longest_stop: float = 0.0  # s, the longest time any vehicle stood still at once
+    stuck_share: float = 0.0  # share of all waiting time spent by stuck vehicles in such stops
+
+    @property
+    def deadlocked(self) -> bool:
+        """The metrics measure a gridlock more than the signal control."""
+        return self.stuck_share >= DEADLOCK_SHARE
 
     def as_dict(self) -> dict[str, float | int]:
         return asdict(self)

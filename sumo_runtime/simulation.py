@@ -11,7 +11,7 @@ import contextlib
 import threading
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import libsumo
@@ -20,13 +20,14 @@ from .demand import INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
 from .events import EventSchedule, Incident
 from .interlock import InterlockConfig, RequestResult, SignalInterlock, Stage
-from .metrics import Metrics, average, compute_metrics, read_tripinfo
+from .metrics import STUCK_AFTER, Metrics, average, compute_metrics, read_tripinfo
 from .network_model import Movement, NetworkModel
 from .observation import FAILED, JunctionObservation, MovementObservation
 
 SUMO_LOCK = threading.RLock()
 _open: list[Simulation] = []
 FLOW_SAMPLE = 60.0  # s between snapshots of the cumulative arrival counters
+STUCK_CHECK = 10.0  # s between scans for vehicles standing still
 
 
 class SimulationError(RuntimeError):
@@ -140,6 +141,7 @@ class Simulation:
         self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
         self._started = False
         self._closed = False
+        self._longest_stop: dict[str, float] = {}  # vehicle -> longest standstill seen
         # called after every simulated second, inside the lock (e.g. an independent safety check)
         self.on_second: list[Callable[[Simulation], None]] = []
 
@@ -201,10 +203,12 @@ class Simulation:
     def close(self) -> Metrics:
         with SUMO_LOCK:
             if self._started and not self._closed:
+                self._scan_standstills()
                 libsumo.close()
                 self._closed = True
                 _open.remove(self)
-            return compute_metrics(read_tripinfo(self.tripinfo))
+            metrics = compute_metrics(read_tripinfo(self.tripinfo))
+            return replace(metrics, **self._stuck_fields(metrics.awt * metrics.vehicles))
 
     def __enter__(self) -> Simulation:
         self.start()
@@ -249,6 +253,8 @@ class Simulation:
             self._track_emergency()
         if self.time - self._flow_snapshots[-1][0] >= FLOW_SAMPLE:
             self._snapshot_flows()
+        if self.time % STUCK_CHECK == 0:
+            self._scan_standstills()
         for hook in self.on_second:
             hook(self)
 
@@ -272,6 +278,37 @@ class Simulation:
         if pop:
             return self._emv_wait.pop(v, 0.0) + self._emv_delay.pop(v, 0.0)
         return self._emv_wait.get(v, 0.0) + self._emv_delay.get(v, 0.0)
+
+    def _scan_standstills(self) -> None:
+        # a vehicle's waiting time is its current standstill; only long ones are kept
+        for v in libsumo.vehicle.getIDList():
+            waited = libsumo.vehicle.getWaitingTime(v)
+            if waited >= STUCK_AFTER and libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
+                self._longest_stop[v] = max(self._longest_stop.get(v, 0.0), waited)
+
+    def _stuck_fields(self, total_waiting: float) -> dict[str, float | int]:
+        stops = self._longest_stop
+        return {
+            "stuck_vehicles": len(stops),
+            "stuck_emergency": sum(v in self._emv_ids for v in stops),
+            "longest_stop": max(stops.values(), default=0.0),
+            "stuck_share": round(min(sum(stops.values()) / total_waiting, 1.0), 3)
+            if total_waiting > 0
+            else 0.0,
+        }
+
+    def standing_on(self, lanes: Iterable[str]) -> list[tuple[str, str, float]]:
+        """Vehicles on ``lanes`` that have stood still STUCK_AFTER s or more:
+        (vehicle, lane, seconds standing)."""
+        out = []
+        with SUMO_LOCK:
+            self._require_running()
+            for lane in lanes:
+                for v in libsumo.lane.getLastStepVehicleIDs(lane):
+                    waited = libsumo.vehicle.getWaitingTime(v)
+                    if waited >= STUCK_AFTER and libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
+                        out.append((v, lane, waited))
+        return out
 
     def emergency_on(self, edges: set[str]) -> list[tuple[str, str, str | None, float, float]]:
         """Emergency vehicles on ``edges``: (id, edge, next edge, metres to its end, speed)."""
@@ -315,6 +352,7 @@ class Simulation:
             emv = list(self._emv_done)
             emv += [(now - self._emv_start[v], self._emv_waited(v)) for v in self.emergency_active]
             total = count + len(running)
+            self._scan_standstills()
             return Metrics(
                 att=average(travel, total),
                 awt=average(waiting, total),
@@ -324,6 +362,7 @@ class Simulation:
                 emergency_vehicles=len(emv),
                 finished=count,
                 unfinished=len(running),
+                **self._stuck_fields(waiting),
             )
 
     def _apply_incidents(self, report: StepReport) -> None:

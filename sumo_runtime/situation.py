@@ -30,12 +30,20 @@ class BlockedMovement:
 
 
 @dataclass(frozen=True)
+class StuckVehicle:
+    vehicle: str
+    movement: str | None  # the movement of the lane it stands on, None upstream of a split
+    seconds: float  # standing still this long
+
+
+@dataclass(frozen=True)
 class JunctionSituation:
     time: float
     emergency: list[ApproachingEmergency]
     blocked: list[BlockedMovement]
     failed_sensors: list[str]  # movements whose detectors read -1
     spillback: list[str]  # movements whose exit lanes are backing up
+    stuck: list[StuckVehicle]  # vehicles standing still for STUCK_AFTER s on its approaches
 
     @property
     def anomalous(self) -> bool:
@@ -74,4 +82,17 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
             occ = [readings[lane][0] for lane in m.out_lanes if lane in readings]
             if occ and max(occ) >= SPILLBACK_OCCUPANCY:
                 spill.append(m.id)
-    return JunctionSituation(sim.time, emergency, blocked, failed, spill)
+        stuck = []
+        zone_lanes = {
+            part: lane
+            for lane in junction.incoming_lanes
+            for part in sim.detection.zones.get(lane, (lane,))
+        }
+        lane_movement = {lane: m.id for m in junction.movements for lane in m.lanes}
+        for vid, lane, seconds in sim.standing_on(zone_lanes):
+            stop_lane = zone_lanes[lane]
+            shared = sum(stop_lane in m.lanes for m in junction.movements) > 1
+            movement = None if shared or lane != stop_lane else lane_movement.get(lane)
+            stuck.append(StuckVehicle(vid, movement, round(seconds)))
+        stuck.sort(key=lambda s: -s.seconds)
+    return JunctionSituation(sim.time, emergency, blocked, failed, spill, stuck)
