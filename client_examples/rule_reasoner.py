@@ -1,7 +1,10 @@
 """The offline reasoner: deterministic rules, no LLM, walking the same MCP tools.
 
 It follows the reasoning of the paper's case studies:
-1. an approaching emergency vehicle's phase is served first (the nearest one wins);
+1. an approaching emergency vehicle's phase is served first where a green helps it (see
+   ``emergency_choice``: imminent, moving or near the head of its queue, not held by an
+   incident or a backed-up exit, not already served in vain); otherwise it is left to the
+   auxiliary decision, and the reason is logged either way;
 2. a movement whose lanes are all blocked by an incident cannot discharge, so its queue
    counts for nothing, and a partly blocked one counts in proportion to its open lanes;
 3. a failed sensor (-1, shown as -100%) is unknown, not empty: its queue is estimated from
@@ -20,6 +23,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 LABEL = "rule (no LLM)"
+SERVE_ETA = 20.0  # s: a moving emergency vehicle is served once it is this close in time
+STOPPED = 1.0  # m/s: slower than this it is standing in a queue
+CAR_SPACE = 7.5  # m of queue per standing car (5 m car, 2.5 m gap)
+CLEARABLE = 8  # cars ahead of a stopped emergency vehicle that one green can clear
+FUTILE_AFTER = 30.0  # s of green given to one vehicle without progress: stop chasing it
+PROGRESS = 5.0  # m it must move in that time
+IMMINENT = 8.0  # s: this close it is served even if the switch strands a larger queue
+STRAND_RATIO = 2.0  # a switch that strands this many times the queue it serves waits
 ToolCaller = Callable[[str, dict[str, Any]], Awaitable[dict[str, Any]]]
 
 
@@ -28,6 +39,77 @@ class JunctionMemory:
     last_good: dict[str, float] = field(default_factory=dict)
     partners: dict[str, str] = field(default_factory=dict)
     phases: dict[str, list[str]] = field(default_factory=dict)
+    # emergency vehicle -> (time its phase was first given for it, its distance then)
+    served: dict[str, tuple[float, float]] = field(default_factory=dict)
+    futile: set[str] = field(default_factory=set)  # vehicles a green did not move
+
+
+def emergency_choice(
+    emergencies: list[dict[str, Any]],
+    now: float,
+    current: str,
+    in_yellow: bool,
+    movable: dict[str, float],
+    spillback: set[str],
+    affected: set[str],
+    mem: JunctionMemory,
+) -> tuple[str | None, str]:
+    """The phase to give an emergency vehicle now, or None to follow the auxiliary decision;
+    with the reason either way. ``emergencies`` have a phase and are not fully blocked;
+    ``movable`` is the vehicles able to move per phase."""
+    present = {e["vehicle"] for e in emergencies}
+    for vid in [v for v in mem.served if v not in present]:
+        del mem.served[vid]
+    mem.futile &= present
+    serve: list[tuple[float, dict[str, Any], str]] = []
+    skipped = []
+    for e in emergencies:
+        vid, distance = e["vehicle"], e["distance_m"]
+        # the current green may serve its movement too (a permitted turn), not only phase_id
+        green_now = e["movement"] in mem.phases.get(current, ())
+        phase = current if green_now else e["phase_id"]
+        e = {**e, "phase_id": phase}
+        stopped = e["speed"] < STOPPED
+        ahead = int(distance // CAR_SPACE)
+        why = None
+        if vid in mem.futile:
+            why = f"a green for it did not move it within {FUTILE_AFTER:g} s"
+        elif e["movement"] in spillback:
+            why = f"the exit of {e['movement']} is backing up: a green would not move it"
+        elif stopped and e["movement"] in affected:
+            why = f"it stands on {e['movement']}, which an incident partly blocks"
+        elif stopped and ahead > CLEARABLE:
+            why = f"it stands about {ahead} cars back in the queue; the queue is served as such"
+        elif not stopped and e["eta_s"] > SERVE_ETA:
+            why = f"ETA {e['eta_s']:.0f} s; it is served from ETA {SERVE_ETA:g} s"
+        elif phase != current and e["eta_s"] > IMMINENT:
+            stranded, served = movable.get(current, 0.0), movable.get(phase, 0.0)
+            if stranded > STRAND_RATIO * (served + 1) + CLEARABLE:
+                why = f"switching would strand {stranded:.0f} vehicles on {current}"
+        if why is not None:
+            skipped.append(
+                f"{vid} on {e['movement']} ({phase}, {distance:.0f} m) not served: {why}"
+            )
+            continue
+        urgency = distance / CAR_SPACE if stopped else e["eta_s"]
+        serve.append((0 if phase == current else 1, urgency, e))
+    if not serve:
+        return None, "; ".join(skipped)
+    _, _, e = min(serve, key=lambda x: (x[0], x[1]))
+    vid, phase = e["vehicle"], e["phase_id"]
+    if phase == current and not in_yellow:
+        first, at = mem.served.setdefault(vid, (now, e["distance_m"]))
+        if now - first >= FUTILE_AFTER and at - e["distance_m"] < PROGRESS:
+            mem.futile.add(vid)
+            note = f"{vid} did not move in {now - first:.0f} s of green; no longer held for"
+            return None, "; ".join([note, *skipped])
+    how = "keeps its green" if phase == current else "serves it first"
+    state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
+    reason = (
+        f"emergency vehicle {vid} approaches on {e['movement']} ({e['distance_m']:.0f} m, "
+        f"{state}): {phase} {how}"
+    )
+    return phase, "; ".join([reason, *skipped])
 
 
 @dataclass
@@ -73,33 +155,40 @@ class RuleReasoner:
         current = phase["phase_id"]
 
         fully_blocked = {a["phase_id"] for a in actions if a["fully_blocked"]}
+        q = self._repaired_queues(mem, queues, situation)
+        movable = {p: sum(q[m] for m in ms) for p, ms in mem.phases.items()}
         # an emergency vehicle stuck behind a full closure gains nothing from a green
         emergencies = [
             e
             for e in situation["emergency_vehicles"]
             if e["phase_id"] and e["phase_id"] not in fully_blocked
         ]
+        emv_note = ""
         if emergencies:
-            # the nearest one first: a halted vehicle near the stop line has a huge ETA
-            e = min(emergencies, key=lambda x: x["distance_m"])
-            return RuleDecision(
-                e["phase_id"],
-                f"emergency vehicle {e['vehicle']} approaches on {e['movement']} "
-                f"({e['distance_m']:.0f} m, ETA {e['eta_s']:.0f} s): {e['phase_id']} serves it "
-                "first",
+            chosen, emv_note = emergency_choice(
+                emergencies,
+                float(phase.get("time", 0.0)),
+                current,
+                phase["in_yellow"],
+                movable,
+                set(situation.get("spillback", [])),
+                {b["movement"] for b in situation["blocked_movements"]},
+                mem,
             )
+            if chosen is not None:
+                return RuleDecision(chosen, emv_note)
+            emv_note += "; "
 
-        q = self._repaired_queues(mem, queues, situation)
         blocked = situation["blocked_movements"]
         failed = [m for m, s in situation["sensor_status"].items() if s != "ok"]
         if not blocked and not failed:
             aux = await call("get_auxiliary_decision", {"junction_id": jid})
+            kind = "no anomaly to act on" if emv_note else "normal traffic"
             return RuleDecision(
-                aux["phase_id"], f"normal traffic; {aux['advisor']}: {aux['rationale']}"
+                aux["phase_id"], f"{emv_note}{kind}; {aux['advisor']}: {aux['rationale']}"
             )
 
-        movable = {p: sum(q[m] for m in ms) for p, ms in mem.phases.items()}
-        notes = []
+        notes = [emv_note.removesuffix("; ")] if emv_note else []
         if blocked:
             notes.append(
                 "blocked: "

@@ -25,9 +25,11 @@ def snapshot(
     emergency: list | None = None,
     blocked: list | None = None,
     failed: tuple[str, ...] = (),
+    spillback: tuple[str, ...] = (),
+    time: float = 100.0,
 ) -> dict:
     return {
-        "phase": {"phase_id": phase, "phase_age": age, "in_yellow": False},
+        "phase": {"phase_id": phase, "phase_age": age, "in_yellow": False, "time": time},
         "queues": {
             m: {"vehicles": -1 if m in failed else queues.get(m, 0), "metres": 0} for m in MOVES
         },
@@ -35,6 +37,7 @@ def snapshot(
             "emergency_vehicles": emergency or [],
             "blocked_movements": blocked or [],
             "sensor_status": {m: "failed" if m in failed else "ok" for m in MOVES},
+            "spillback": list(spillback),
         },
         "actions": [
             {
@@ -74,14 +77,79 @@ def test_normal_traffic_follows_the_advisor() -> None:
     assert decision.phase_id == "P3" and "get_auxiliary_decision" in calls
 
 
+def emv(vid: str, movement: str, phase: str, distance: float, speed: float) -> dict:
+    eta = min(distance / max(speed, 0.1), 999.0)
+    return {
+        "vehicle": vid,
+        "movement": movement,
+        "phase_id": phase,
+        "distance_m": distance,
+        "speed": speed,
+        "eta_s": eta,
+    }
+
+
 def test_emergency_vehicle_first() -> None:
-    emv = [
-        {"vehicle": "emv1", "movement": "E2-l", "phase_id": "P4", "distance_m": 80, "eta_s": 8},
-        {"vehicle": "emv2", "movement": "E1-s", "phase_id": "P1", "distance_m": 200, "eta_s": 20},
-    ]
-    decision, calls = decide(snapshot({"E2-s": 30}, emergency=emv), aux_phase="P3")
+    vehicles = [emv("emv1", "E2-l", "P4", 80, 10), emv("emv2", "E1-s", "P1", 300, 10)]
+    decision, calls = decide(snapshot({"E2-s": 30}, emergency=vehicles), aux_phase="P3")
     assert decision.phase_id == "P4" and "emv1" in decision.explanation
     assert "get_auxiliary_decision" not in calls
+    assert "emv2" in decision.explanation and "ETA 30 s" in decision.explanation  # why not
+
+
+def test_emergency_vehicle_far_away_is_left_to_the_advisor() -> None:
+    decision, calls = decide(
+        snapshot({"E2-s": 12}, emergency=[emv("emv1", "E1-s", "P1", 300, 10)], phase="P3"),
+        aux_phase="P3",
+    )
+    assert decision.phase_id == "P3" and "get_auxiliary_decision" in calls
+    assert "emv1" in decision.explanation and "not served" in decision.explanation
+
+
+def test_emergency_vehicle_deep_in_a_queue_is_left_to_the_advisor() -> None:
+    standing = [emv("emv1", "E2-l", "P4", 120, 0.0)]
+    decision, _ = decide(snapshot({"E2-l": 16}, emergency=standing), aux_phase="P1")
+    assert decision.phase_id == "P1" and "cars back in the queue" in decision.explanation
+    near = [emv("emv1", "E2-l", "P4", 20, 0.0)]
+    decision, _ = decide(snapshot({"E2-l": 3}, emergency=near), aux_phase="P1")
+    assert decision.phase_id == "P4" and "standing" in decision.explanation
+
+
+def test_emergency_vehicle_on_a_green_movement_keeps_the_green() -> None:
+    vehicles = [emv("emv1", "E1-s", "P1", 60, 10), emv("emv2", "E2-s", "P3", 40, 10)]
+    decision, _ = decide(snapshot({}, emergency=vehicles, phase="P1"), aux_phase="P3")
+    assert decision.phase_id == "P1" and "keeps its green" in decision.explanation
+
+
+def test_emergency_vehicle_behind_a_backed_up_exit_is_not_chased() -> None:
+    vehicles = [emv("emv1", "E2-s", "P3", 30, 0.0)]
+    decision, _ = decide(
+        snapshot({"E1-s": 9}, emergency=vehicles, spillback=("E2-s",)), aux_phase="P1"
+    )
+    assert decision.phase_id == "P1" and "backing up" in decision.explanation
+
+
+def test_switch_that_strands_a_long_queue_waits_until_the_vehicle_is_imminent() -> None:
+    queues = {"E1-s": 30, "E3-s": 20}
+    early = [emv("emv1", "E2-s", "P3", 150, 10)]
+    decision, _ = decide(snapshot(queues, emergency=early), aux_phase="P1")
+    assert decision.phase_id == "P1" and "strand 50 vehicles" in decision.explanation
+    close = [emv("emv1", "E2-s", "P3", 50, 10)]
+    decision, _ = decide(snapshot(queues, emergency=close), aux_phase="P1")
+    assert decision.phase_id == "P3"
+
+
+def test_a_green_that_does_not_move_the_vehicle_stops_being_held() -> None:
+    reasoner = RuleReasoner()
+    standing = [emv("emv1", "E2-s", "P3", 20, 0.0)]
+    for t, expected in ((100.0, "P3"), (115.0, "P3"), (130.0, "P1"), (140.0, "P1")):
+        decision, _ = decide(
+            snapshot({"E1-s": 5}, emergency=standing, phase="P3", time=t),
+            aux_phase="P1",
+            reasoner=reasoner,
+        )
+        assert decision.phase_id == expected, (t, decision.explanation)
+    assert "did not move" in decision.explanation
 
 
 def test_fully_blocked_phase_is_never_chosen() -> None:
