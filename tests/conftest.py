@@ -11,3 +11,16 @@ needs_cologne1 = pytest.mark.skipif(
     not (COLOGNE1 / "cologne1.sumocfg").is_file(),
     reason="../shared/networks/cologne1 is not present",
 )
+
+SHARED = ROOT.parent / "shared" / "networks"
+REAL_NETWORKS = ("cologne1", "ingolstadt21", "arterial4x4", "grid4x4")
+
+
+def shared_config(name: str) -> Path:
+    return SHARED / name / f"{name}.sumocfg"
+
+
+def needs_shared(name: str) -> pytest.MarkDecorator:
+    return pytest.mark.skipif(
+        not shared_config(name).is_file(), reason=f"../shared/networks/{name} is not present"
+    )

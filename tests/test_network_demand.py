@@ -1,0 +1,113 @@
+"""A network's own demand: emergency vehicles converted from it, events on driven approaches."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from sumo_runtime.demand import EMERGENCY_TYPE
+from sumo_runtime.events import roadblocks, sensor_outages
+from sumo_runtime.network_model import load_network
+from sumo_runtime.route_demand import pick_emergency, read_vehicles, write_converted
+from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.scenarios import BUNDLED
+from sumo_runtime.simulation import SimulationConfig
+
+from .conftest import needs_shared, shared_config
+
+ROUTES = """<routes>
+  <vType id="car" vClass="passenger"/>
+  <vType id="lorry" vClass="truck"/>
+  <route id="r1" edges="E1 -E3"/>
+  {vehicles}
+</routes>
+"""
+
+
+def route_file(tmp_path: Path, count: int = 400) -> Path:
+    rows = []
+    for k in range(count):
+        kind = k % 4
+        if kind == 0:
+            rows.append(f'<vehicle id="v{k}" type="car" depart="{k * 9}" route="r1"/>')
+        elif kind == 1:
+            rows.append(f'<trip id="t{k}" depart="{k * 9}" from="E2" to="-E4"/>')
+        elif kind == 2:
+            rows.append(f'<vehicle id="l{k}" type="lorry" depart="{k * 9}" route="r1"/>')
+        else:
+            rows.append(
+                f'<vehicle id="w{k}" type="car" depart="{k * 9}"><route edges="E4 -E2"/></vehicle>'
+            )
+    rows.append('<vehicle id="late" type="car" depart="triggered" route="r1"/>')
+    path = tmp_path / "own.rou.xml"
+    path.write_text(ROUTES.format(vehicles="\n  ".join(rows)))
+    return path
+
+
+def test_own_vehicles_are_read_with_class_and_route(tmp_path: Path) -> None:
+    vehicles = {v.id: v for v in read_vehicles([route_file(tmp_path)])}
+    assert "late" not in vehicles  # no numeric departure
+    assert vehicles["v0"].edges == ("E1", "-E3") and vehicles["v0"].vclass == "passenger"
+    assert vehicles["t1"].origin == "E2" and vehicles["t1"].edges == ()
+    assert vehicles["l2"].vclass == "truck"
+    assert vehicles["w3"].destination == "-E2"
+
+
+def test_one_percent_of_the_cars_are_picked_spread_over_the_hour(tmp_path: Path) -> None:
+    vehicles = read_vehicles([route_file(tmp_path)])
+    picked = pick_emergency(vehicles, 0.0, 3600.0, seed=1)
+    assert len(picked) == 4  # 1% of the 400 departing in the hour
+    assert all(v.vclass == "passenger" for v in picked)  # never a lorry made an ambulance
+    quarters = {int(v.depart // 900) for v in picked}
+    assert quarters == {0, 1, 2, 3}
+    assert picked == pick_emergency(vehicles, 0.0, 3600.0, seed=1)
+    assert picked != pick_emergency(vehicles, 0.0, 3600.0, seed=2)
+    assert len(pick_emergency(vehicles, 0.0, 1800.0, seed=1)) == 2  # 200 depart in 30 min
+
+
+def test_converted_copy_changes_only_the_picked_vehicles(tmp_path: Path) -> None:
+    own = route_file(tmp_path)
+    other = tmp_path / "other.rou.xml"
+    other.write_text('<routes><vehicle id="z" depart="1" route="r1"/></routes>')
+    out = tmp_path / "out"
+    out.mkdir()
+    files = write_converted([own, other], {"v0", "t1"}, out)
+    assert files[1] == other  # nothing to change: used as it is
+    types = {el.get("id"): el.get("type") for el in ET.parse(files[0]).getroot()}
+    assert types["v0"] == types["t1"] == EMERGENCY_TYPE
+    assert types["v4"] == "car" and types["l2"] == "lorry"
+
+
+def test_events_only_on_driven_approaches() -> None:
+    net = load_network(BUNDLED["four_way"].net_file)
+    for seed in (1, 2, 3):
+        for inc in roadblocks(net, seed, 3600.0, driven={"E1", "E3"}):
+            assert inc.edge in ("E1", "E3")
+        assert {o.edge for o in sensor_outages(net, seed, 3600.0, driven={"E2"})} <= {"E2"}
+    # where every approach is driven the schedules are what they were without the restriction
+    every = {e for j in net.junctions.values() for e in j.incoming_edges}
+    assert roadblocks(net, 1, 3600.0, every) == roadblocks(net, 1, 3600.0)
+    assert sensor_outages(net, 1, 3600.0, every) == sensor_outages(net, 1, 3600.0)
+
+
+@needs_shared("ingolstadt21")
+def test_ingolstadt21_emergency_vehicles_are_its_own(tmp_path: Path) -> None:
+    prepared = prepare_run(
+        str(shared_config("ingolstadt21")), "emv+rbi", 1, tmp_path, SimulationConfig(horizon=600)
+    )
+    events = json.loads((tmp_path / "events.json").read_text())
+    own = {v.id: v for v in read_vehicles(list(prepared.source.route_files))}
+    converted = events["emergency_vehicles"]
+    assert converted and all(e["id"] in own for e in converted)
+    assert all(e["converted_from"] == own[e["id"]].vtype for e in converted)
+    # no made-up trip: the generated file holds the vTypes only
+    assert not ET.parse(tmp_path / "demand.rou.xml").getroot().findall("trip")
+    net = prepared.network
+    for inc in prepared.schedule.incidents:  # never a whole approach, sidewalks aside
+        cars = [
+            lane
+            for lane in net.edge_lanes[inc.edge]
+            if lane in net.junctions[inc.junction].incoming_lanes
+        ]
+        assert 0 < len(inc.lanes) < len(cars)

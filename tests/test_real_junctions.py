@@ -1,0 +1,143 @@
+"""The causes found on real maps (ingolstadt21, arterial4x4), each on a hand-made input."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from advisors.max_pressure import MaxPressure
+from advisors.sotl import SOTL
+from sumo_runtime.detection import detection_layout
+from sumo_runtime.network_model import load_network
+from sumo_runtime.observation import JunctionObservation, MovementObservation
+
+from .conftest import needs_shared, shared_config
+
+# A signal at node c fed by the chain u -> m -> a (nodes p and q have no signal) and by b.
+# Lane a_0 is 40 m long, m_0 60 m, u_0 200 m, so a 150 m zone covers a_0, m_0 and 50 m of u_0.
+# m_0 feeds a_0 and a_1 and counts half towards each; m_1 feeds a_1 alone. One signal index (0)
+# drives all three connections of approach a, as RESCO's ingolstadt21 does.
+CHAIN = """<?xml version="1.0"?>
+<net>
+  <edge id="u" from="n0" to="p"><lane id="u_0" index="0" length="200"/></edge>
+  <edge id="m" from="p" to="q"><lane id="m_0" index="0" length="60"/>
+                               <lane id="m_1" index="1" length="60"/></edge>
+  <edge id="a" from="q" to="c"><lane id="a_0" index="0" length="40"/>
+                               <lane id="a_1" index="1" length="40"/></edge>
+  <edge id="b" from="n2" to="c"><lane id="b_0" index="0" length="300"/></edge>
+  <edge id="x" from="c" to="n3"><lane id="x_0" index="0" length="100"/></edge>
+  <edge id="y" from="c" to="n4"><lane id="y_0" index="0" length="100"/></edge>
+  <tlLogic id="c" type="static" programID="0" offset="0">
+    <phase duration="30" state="Gr"/>
+    <phase duration="3" state="yr"/>
+    <phase duration="30" state="rG"/>
+    <phase duration="3" state="ry"/>
+  </tlLogic>
+  <junction id="c" type="traffic_light"/>
+  <junction id="p" type="priority"/>
+  <junction id="q" type="priority"/>
+  <connection from="u" to="m" fromLane="0" toLane="0"/>
+  <connection from="u" to="m" fromLane="0" toLane="1"/>
+  <connection from="m" to="a" fromLane="0" toLane="0"/>
+  <connection from="m" to="a" fromLane="0" toLane="1"/>
+  <connection from="m" to="a" fromLane="1" toLane="1"/>
+  <connection from="a" to="x" fromLane="0" toLane="0" tl="c" linkIndex="0" dir="s"/>
+  <connection from="a" to="y" fromLane="1" toLane="0" tl="c" linkIndex="0" dir="l"/>
+  <connection from="a" to="x" fromLane="1" toLane="0" tl="c" linkIndex="0" dir="s"/>
+  <connection from="b" to="y" fromLane="0" toLane="0" tl="c" linkIndex="1" dir="s"/>
+</net>
+"""
+
+
+@pytest.fixture
+def chain(tmp_path: Path):
+    path = tmp_path / "chain.net.xml"
+    path.write_text(CHAIN)
+    return load_network(path)
+
+
+def test_every_connection_of_a_shared_signal_index_is_a_movement(chain) -> None:
+    j = chain.junctions["c"]
+    assert [m.id for m in j.movements] == ["a-s", "a-l", "b-s"]
+    assert j.movement("a-s").lanes == ("a_0", "a_1")  # before: only the last connection kept
+    assert [p.movements for p in j.phases] == [("a-s", "a-l"), ("b-s",)]
+
+
+def test_detection_zone_continues_upstream_through_unsignalised_nodes(chain) -> None:
+    layout = detection_layout(chain, 150.0)
+    assert set(layout.zones["a_0"]) == {"a_0", "m_0", "u_0"}
+    assert set(layout.zones["a_1"]) == {"a_1", "m_0", "m_1", "u_0"}
+    assert layout.zones["b_0"] == ("b_0",)  # long enough on its own
+    assert layout.detectors["a_0"] == (0.0, 40.0)
+    assert layout.detectors["m_0"] == (0.0, 60.0)
+    assert layout.detectors["u_0"] == (150.0, 200.0)  # only the 50 m still missing
+    assert layout.detectors["b_0"] == (150.0, 300.0)
+    # m_0 and u_0 feed both signalised lanes of a, m_1 only a_1
+    assert layout.shares["m_0"] == layout.shares["u_0"] == 0.5
+    assert layout.shares["m_1"] == layout.shares["a_0"] == 1.0
+
+
+def test_zone_reading_adds_upstream_queues_with_their_share(chain) -> None:
+    layout = detection_layout(chain, 150.0)
+    raw = {
+        "a_0": (100.0, 6.0, 40.0),
+        "a_1": (0.0, 0.0, 0.0),
+        "m_0": (50.0, 4.0, 30.0),
+        "m_1": (0.0, 0.0, 0.0),
+        "u_0": (0.0, 2.0, 10.0),
+        "b_0": (10.0, 1.0, 5.0),
+    }
+    occupancy, halting, jam = layout.combine("a_0", raw)
+    assert halting == pytest.approx(6 + 4 / 2 + 2 / 2)
+    assert jam == pytest.approx(40 + 30 / 2 + 10 / 2)
+    # length-weighted over 40 + 60 + 50 m
+    assert occupancy == pytest.approx((100 * 40 + 50 * 60) / 150)
+    assert layout.combine("b_0", raw) == (10.0, 1.0, 5.0)
+
+
+def movement(mid: str, lanes: tuple[str, ...], queue: float, down: float = 0.0):
+    return MovementObservation(mid, mid[-1], lanes, 0.0, queue, 0.0, down)
+
+
+def shared_lane_junction(phase_age: float = 30.0) -> JunctionObservation:
+    # E1's one lane carries through, left and right; P1 serves all three, P2 serves E2-s.
+    moves = (
+        movement("E1-s", ("e1",), 6),
+        movement("E1-l", ("e1",), 6),
+        movement("E1-r", ("e1",), 6),
+        movement("E2-s", ("e2a", "e2b"), 10),
+    )
+    return JunctionObservation(
+        "J", 100.0, moves, (("E1-s", "E1-l", "E1-r"), ("E2-s",)), 0, phase_age, False
+    )
+
+
+def test_max_pressure_counts_a_shared_lane_once() -> None:
+    # the 6 vehicles of lane e1 were counted three times (18 > 10): P1 kept the green
+    decision = MaxPressure().decide(shared_lane_junction())
+    assert decision.phase == 1, decision.rationale
+    assert "P1 6" in decision.rationale and "P2 10" in decision.rationale
+
+
+def test_sotl_counts_a_shared_lane_once() -> None:
+    sotl = SOTL(theta=1.0, mu=10.0)
+    obs = shared_lane_junction()
+    sotl.decide(obs)
+    # 6 vehicles on the green's one lane form a platoon of 6 (<= mu): the green is kept;
+    # counted once per movement it was 18 and was cut
+    again = JunctionObservation(obs.junction_id, 110.0, obs.movements, obs.phases, 0, 40.0, False)
+    decision = sotl.decide(again)
+    assert decision.phase == 0 and "platoon of 6" in decision.rationale
+
+
+@needs_shared("ingolstadt21")
+def test_ingolstadt21_junctions_see_their_whole_approaches() -> None:
+    net = load_network(shared_config("ingolstadt21").parent / "ingolstadt21.net.xml")
+    j = net.junctions["243641585"]
+    # all four connections of 23166741#5 share signal index 0
+    assert {"23166741#5-r", "23166741#5-s", "23166741#5-l"} <= {m.id for m in j.movements}
+    layout = detection_layout(net, 150.0)
+    short = [lane for lane in layout.zones if net.lanes[lane].length < 150]
+    extended = [lane for lane in short if len(layout.zones[lane]) > 1]
+    assert len(extended) > 0.8 * len(short)

@@ -1,0 +1,34 @@
+"""Vehicles standing still for 300 s or more are counted and shown, never hidden."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sumo_runtime.episode import run_episode
+from sumo_runtime.metrics import STUCK_AFTER
+from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.simulation import SimulationConfig
+from sumo_runtime.situation import junction_situation
+from sumo_runtime.static_program import StaticProgram
+
+
+def test_a_signal_that_never_changes_leaves_stuck_vehicles(tmp_path: Path) -> None:
+    prepared = prepare_run("four_way", "normal", 1, tmp_path, SimulationConfig(horizon=500))
+    with prepared.simulation() as sim:  # nobody requests a phase: P1 stays green for good
+        sim.step(480)
+        situation = junction_situation(sim, "J")
+        live = sim.live_metrics()
+        metrics = sim.close()
+    assert situation.stuck and all(v.seconds >= STUCK_AFTER for v in situation.stuck)
+    # only movements P1 does not serve hold vehicles that never moved
+    stuck_movements = {v.movement for v in situation.stuck if v.movement}
+    assert stuck_movements and not stuck_movements & {"E1-s", "E3-s"}
+    assert live.stuck_vehicles > 0
+    assert metrics.stuck_vehicles >= len(situation.stuck) and metrics.longest_stop >= 400
+    assert 0 < metrics.stuck_share <= 1 and metrics.stuck_emergency == 0
+
+
+def test_a_cycling_signal_leaves_none(tmp_path: Path) -> None:
+    prepared = prepare_run("four_way", "normal", 1, tmp_path, SimulationConfig(horizon=500))
+    metrics = run_episode(prepared.simulation(), StaticProgram(prepared.network))
+    assert metrics.stuck_vehicles == 0 and metrics.longest_stop == 0 and not metrics.deadlocked
