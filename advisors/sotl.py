@@ -85,7 +85,11 @@ class SOTL:
             m.movement_id: share[m.movement_id] * reading_or_zero(m.queue) for m in obs.movements
         }
         served = set(obs.phases[current])
-        at_red = {mid for phase in obs.phases for mid in phase} - served
+        # an ordered list, not a set: the sum of fractional (shared-lane) counts must not
+        # depend on string hashing, or the same seed could switch at another time
+        at_red = [
+            mid for mid in dict.fromkeys(m for p in obs.phases for m in p) if mid not in served
+        ]
         elapsed = 0.0 if self._last_time is None else max(obs.time - self._last_time, 0.0)
         self._kappa += sum(queue[mid] for mid in at_red) * elapsed
         self._last_time = obs.time

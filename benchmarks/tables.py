@@ -20,6 +20,9 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 METRICS: tuple[str, ...] = ("att", "awt", "aett", "aewt")
+# counts that show a gridlock: trips not finished at the horizon, vehicles stuck >= 300 s
+DEADLOCK_METRICS: tuple[str, ...] = ("unfinished", "stuck_vehicles")
+LABELS = {"unfinished": "unfin.", "stuck_vehicles": "stuck"}
 EMERGENCY_METRICS: frozenset[str] = frozenset({"aett", "aewt"})
 DASH = "–"
 MISSING = "n/a"
@@ -96,7 +99,8 @@ def _column(
         here = [r for r in here if float(r.get("emergency_vehicles") or 0) > 0]
     stats: list[Stat | None] = []
     for c in controllers:
-        values = [float(r[metric]) for r in here if r["controller"] == c]
+        # runs from before a metric existed have it empty: no measurement, not a zero
+        values = [float(r[metric]) for r in here if r["controller"] == c and r.get(metric) != ""]
         stats.append(mean_std(values) if values else None)
     return [_fmt(s, m, full_n) for s, m in zip(stats, _marks(stats), strict=True)]
 
@@ -106,14 +110,15 @@ def scenario_table(
     scenario: str,
     networks: Sequence[str] | None = None,
     controllers: Sequence[str] | None = None,
+    metrics: Sequence[str] = METRICS,
 ) -> str:
     """The markdown table (header, separator, one line per controller) of one scenario."""
     rows = [r for r in ok_rows(rows) if r["scenario"] == scenario]
     networks = list(networks) if networks else _unique(r["network"] for r in rows)
     controllers = list(controllers) if controllers else _unique(r["controller"] for r in rows)
     full_n = max(Counter((r["network"], r["controller"]) for r in rows).values(), default=0)
-    header = ["Controller"] + [f"{n} {m.upper()}" for n in networks for m in METRICS]
-    columns = [_column(rows, n, m, controllers, full_n) for n in networks for m in METRICS]
+    header = ["Controller"] + [f"{n} {LABELS.get(m, m.upper())}" for n in networks for m in metrics]
+    columns = [_column(rows, n, m, controllers, full_n) for n in networks for m in metrics]
     lines = [_line(header), _line(["---"] + ["---:"] * (len(header) - 1))]
     for i, c in enumerate(controllers):
         lines.append(_line([c] + [col[i] for col in columns]))
@@ -190,4 +195,11 @@ def render_tables(
     ]
     for s in scenarios:
         parts += ["", f"## Scenario: {s}", "", scenario_table(rows, s, networks, controllers)]
+        if any(r.get("stuck_vehicles", "") != "" for r in rows):
+            parts += [
+                "",
+                f"Unfinished trips and vehicles stuck (standing >= 300 s at once), {s}:",
+                "",
+                scenario_table(rows, s, networks, controllers, DEADLOCK_METRICS),
+            ]
     return "\n".join(parts) + "\n"

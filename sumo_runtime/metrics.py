@@ -10,6 +10,7 @@ and a large unfinished count rather than disappearing.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Collection
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -62,9 +63,11 @@ def _mean(values: list[float]) -> float:
     return average(sum(values), len(values))
 
 
-def compute_metrics(trips: list[TripRecord]) -> Metrics:
+def compute_metrics(trips: list[TripRecord], emergency: Collection[str] = ()) -> Metrics:
+    """``emergency``: ids of emergency vehicles besides those of the emergency vType (a
+    network's own vehicle that never departed keeps its own type in tripinfo)."""
     trips = [t for t in trips if t.vtype != INCIDENT_TYPE]
-    emv = [t for t in trips if t.vtype == EMERGENCY_TYPE]
+    emv = [t for t in trips if t.vtype == EMERGENCY_TYPE or t.id in emergency]
     return Metrics(
         att=_mean([t.travel_time for t in trips]),
         awt=_mean([t.waiting_time for t in trips]),

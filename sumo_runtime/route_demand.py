@@ -1,11 +1,14 @@
-"""A network's own demand (the route files a user brings): which vehicles it holds, which edges
-they drive, and the copy of those files in which 1% of the vehicles are emergency vehicles.
+"""A network's own demand (the route files a user brings): which vehicles it holds, which of
+them become emergency vehicles, and which edges they drive.
 
-An emergency vehicle on such a network is one of its own vehicles with the emergency vType, its
-route and departure kept, so it never gets a trip that ordinary traffic could not make (new
-random origin-destination pairs on real maps hit lane permissions, dead ends and lane changes
-too short to make, and with teleporting off one such vehicle blocks its lane for good).
-Vehicles that ``<flow>`` elements emit have no id before the run and are not converted.
+An emergency vehicle on such a network is one of its own vehicles, given the emergency vType
+when it departs (the simulation does that), its route and departure kept, so it never gets a
+trip that ordinary traffic could not make: new random origin-destination pairs on real maps hit
+lane permissions, dead ends and lane changes too short to make, and with teleporting off one
+such vehicle blocks its lane for good. Converting at departure rather than in the route file
+also keeps the insertion of every vehicle, and so SUMO's random streams, as they are in
+``normal``. Vehicles that ``<flow>`` elements emit have no id before the run and are not
+converted.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .demand import EMERGENCY_SHARE, EMERGENCY_TYPE
+from .demand import EMERGENCY_SHARE
 
 DEFAULT_VCLASS = "passenger"  # SUMO's class for a vehicle without a vType of its own
 CONVERTIBLE = {"passenger", "private", "taxi", "evehicle"}  # classes that drive where cars do
@@ -98,26 +101,6 @@ def pick_emergency(
         if cars:
             chosen.append(cars[int(rng.integers(0, len(cars)))])
     return chosen
-
-
-def write_converted(paths: Sequence[Path], emergency: set[str], out_dir: Path) -> list[Path]:
-    """The route files with the ``emergency`` vehicles' type set to the emergency vType; files
-    that hold none of them are used as they are."""
-    out = []
-    for k, path in enumerate(paths):
-        tree = ET.parse(path)
-        changed = False
-        for el in tree.getroot().iter():
-            if el.tag in ("vehicle", "trip") and el.get("id") in emergency:
-                el.set("type", EMERGENCY_TYPE)
-                changed = True
-        if not changed:
-            out.append(path)
-            continue
-        target = out_dir / f"emergency_{k}_{path.name}"
-        tree.write(target, encoding="utf-8", xml_declaration=True)
-        out.append(target)
-    return out
 
 
 def driven_edges(

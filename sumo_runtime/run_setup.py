@@ -8,7 +8,7 @@ from pathlib import Path
 from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write_routes
 from .events import EventSchedule, build_schedule, parse_scenario
 from .network_model import NetworkModel, load_network
-from .route_demand import driven_edges, pick_emergency, read_vehicles, write_converted
+from .route_demand import driven_edges, pick_emergency, read_vehicles
 from .scenarios import bundled_demand
 from .simulation import Simulation, SimulationConfig
 from .sources import NetworkSource, resolve_network
@@ -81,9 +81,8 @@ def prepare_run(
         write_routes(generated, trips)
         route_files = [*own_routes, generated]
     else:
-        # the vTypes first, so the network's own files may use them; its vehicles keep theirs
+        # the vTypes only, first; the emergency vehicles are converted when they depart
         write_routes(generated, [])
-        converted = {t.id for t in schedule.emergency_vehicles}
-        route_files = [generated, *write_converted(own_routes, converted, out_dir)]
+        route_files = [generated, *own_routes]
     schedule.write(out_dir / "events.json")
     return PreparedRun(source, model, schedule, route_files, out_dir, config)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import libsumo
 
-from .demand import INCIDENT_TYPE
+from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
 from .events import EventSchedule, Incident
 from .interlock import InterlockConfig, RequestResult, SignalInterlock, Stage
@@ -122,6 +122,7 @@ class Simulation:
         self.departed = 0
         self.emergency_active: set[str] = set()
         self._emv_ids = {t.id for t in schedule.emergency_vehicles}
+        self._emergency_types: set[str] = set()
         self._emv_start: dict[str, float] = {}
         self._emv_delay: dict[str, float] = {}
         self._emv_wait: dict[str, float] = {}
@@ -207,7 +208,7 @@ class Simulation:
                 libsumo.close()
                 self._closed = True
                 _open.remove(self)
-            metrics = compute_metrics(read_tripinfo(self.tripinfo))
+            metrics = compute_metrics(read_tripinfo(self.tripinfo), self._emv_ids)
             return replace(metrics, **self._stuck_fields(metrics.awt * metrics.vehicles))
 
     def __enter__(self) -> Simulation:
@@ -261,6 +262,9 @@ class Simulation:
     def _track_emergency(self) -> None:
         for v in libsumo.simulation.getDepartedIDList():
             if v in self._emv_ids:
+                own = libsumo.vehicle.getTypeID(v)
+                if not own.startswith(EMERGENCY_TYPE):
+                    libsumo.vehicle.setType(v, self._emergency_copy(own))
                 self.emergency_active.add(v)
                 delay = libsumo.vehicle.getDepartDelay(v)
                 self._emv_start[v] = libsumo.vehicle.getDeparture(v) - delay  # wanted depart
@@ -272,6 +276,20 @@ class Simulation:
                 self._emv_done.append((travel, self._emv_waited(v, pop=True)))
         for v in self.emergency_active:
             self._emv_wait[v] = libsumo.vehicle.getAccumulatedWaitingTime(v)
+
+    def _emergency_copy(self, own: str) -> str:
+        """The emergency vType for a network's own vehicle of type ``own``: a copy of it with
+        vClass emergency. Set once the vehicle has departed, so that its insertion, and with
+        it SUMO's random streams, is exactly what it is in `normal`; the copy keeps its length,
+        speeds and driver model, so the run differs from `normal` by the signal control only."""
+        target = f"{EMERGENCY_TYPE}@{own}"
+        if target not in self._emergency_types:
+            libsumo.vehicletype.copy(own, target)
+            libsumo.vehicletype.setVehicleClass(target, "emergency")
+            libsumo.vehicletype.setShapeClass(target, "emergency")
+            libsumo.vehicletype.setColor(target, (255, 0, 0, 255))
+            self._emergency_types.add(target)
+        return target
 
     def _emv_waited(self, v: str, pop: bool = False) -> float:
         """Waiting like the final metrics count it: time halted plus insertion delay."""

@@ -6,10 +6,9 @@ import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from sumo_runtime.demand import EMERGENCY_TYPE
 from sumo_runtime.events import roadblocks, sensor_outages
 from sumo_runtime.network_model import load_network
-from sumo_runtime.route_demand import pick_emergency, read_vehicles, write_converted
+from sumo_runtime.route_demand import pick_emergency, read_vehicles
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.scenarios import BUNDLED
 from sumo_runtime.simulation import SimulationConfig
@@ -64,19 +63,6 @@ def test_one_percent_of_the_cars_are_picked_spread_over_the_hour(tmp_path: Path)
     assert picked == pick_emergency(vehicles, 0.0, 3600.0, seed=1)
     assert picked != pick_emergency(vehicles, 0.0, 3600.0, seed=2)
     assert len(pick_emergency(vehicles, 0.0, 1800.0, seed=1)) == 2  # 200 depart in 30 min
-
-
-def test_converted_copy_changes_only_the_picked_vehicles(tmp_path: Path) -> None:
-    own = route_file(tmp_path)
-    other = tmp_path / "other.rou.xml"
-    other.write_text('<routes><vehicle id="z" depart="1" route="r1"/></routes>')
-    out = tmp_path / "out"
-    out.mkdir()
-    files = write_converted([own, other], {"v0", "t1"}, out)
-    assert files[1] == other  # nothing to change: used as it is
-    types = {el.get("id"): el.get("type") for el in ET.parse(files[0]).getroot()}
-    assert types["v0"] == types["t1"] == EMERGENCY_TYPE
-    assert types["v4"] == "car" and types["l2"] == "lorry"
 
 
 def test_events_only_on_driven_approaches() -> None:
