@@ -14,10 +14,22 @@ Simplified against the published method:
 - Failed readings (-1) are used as 0 vehicles, the raw-reading baseline: under sensor outages it
   degrades, it does not repair its inputs.
 
-Shared lanes: a lane used by k movements (a through+right lane) counts 1/k towards each, so a
-phase serving all of them counts its vehicles once, not k times. Counting them k times made the
-phases that serve every movement of a shared lane win far too often (ingolstadt21, seed 1:
-ATT 416 s with double counting against 207 s without; arterial4x4: 835 s against 790 s).
+On real junctions (measured on ingolstadt21, 21 lights, many of them clusters):
+- Shared lanes: a lane used by k movements (a through+right lane) counts 1/k towards each, so a
+  phase serving all of them counts its vehicles once, not k times. Counting them k times made the
+  phases that serve every movement of a shared lane win far too often (ingolstadt21, seed 1:
+  ATT 416 s with double counting against 207 s without; arterial4x4: 835 s against 790 s).
+- Clusters: a light over several nodes is one junction; its movements are the cluster's incoming
+  edges and its exits the edges leaving the cluster, so pressure never looks at lanes inside it.
+  Queues come from detection zones that reach 150 m upstream across nodes without a signal
+  (``sumo_runtime.detection``); the exit queue is what the exit lanes' own detectors see.
+- Partial phases (a protected left after the permitted one, a phase serving a subset of
+  another's movements) compete on pressure like any other phase: each is a green state of the
+  light's own program. A permitted ('g') movement counts in full; counting it at half weight,
+  tried, changed nothing (ingolstadt21 seed 1: 208.5 s against 206.6 s).
+- Tried and left out: scaling the exit queue by the exit's storage (capacity-aware
+  back-pressure), which made short links between lights cancel whole phases and gridlocked
+  ingolstadt21 (461.8 s).
 """
 
 from __future__ import annotations

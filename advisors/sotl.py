@@ -19,6 +19,11 @@ Simplified against the published method:
 - A lane shared by k movements (a through+right lane) gives 1/k of its vehicles to each, so
   vehicles are counted once wherever movements share lanes (real junctions, clusters); counting
   them once per movement inflated kappa and the platoon test on such junctions.
+- Clusters and partial phases: a light over several nodes is one junction whose movements are
+  the cluster's incoming edges, read over detection zones that reach 150 m upstream. A phase that
+  only serves a subset of the current phase's movements (a protected left after the permitted
+  one) has no vehicles "waiting" that the current green does not already serve, so it is never
+  the next green chosen from its superset phase; it is chosen when its own movements wait at red.
 
 Defaults for 5 s decisions: theta = 40 veh*s (e.g. 8 vehicles waiting one interval, or 2 waiting
 20 s), phi_min = 10 s, mu = 3 vehicles, max_green = 60 s.
