@@ -225,8 +225,14 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
 
     tables = (out / "tables.md").read_text()
     assert "Seeds 1, 2 (n = 2), horizon 300 s" in tables
-    table = tables.split("## Scenario: normal", 1)[1].strip()
+    section = tables.split("## Scenario: normal", 1)[1]
+    table, counts = section.split("Unfinished trips and vehicles stuck", 1)
     header, body = parse(table)
+    count_header, count_body = parse(counts.split("\n", 1)[1])
+    assert count_header == ["Controller", "four_way unfin.", "four_way stuck"]
+    for c in count_body:
+        unfinished = mean_std([float(r["unfinished"]) for r in csv_rows if r["controller"] == c])
+        assert unfinished.cell() in count_body[c][0]
     assert header == [
         "Controller",
         "four_way ATT",
