@@ -306,3 +306,32 @@ def test_failed_run_is_recorded_and_sweep_exits_nonzero(tmp_path: Path, capsys) 
     assert rows["broken"]["status"] == "failed" and "missing.net.xml" in rows["broken"]["error"]
     assert "FAILED broken/normal/static/seed1" in capsys.readouterr().err
     assert json.loads((out / "sweep.json").read_text())["failed"] == 1
+
+
+def test_real_network_checks_are_ratios_of_seed_means() -> None:
+    from benchmarks.real_network_checks import HEADER, check_rows
+
+    def r(scenario: str, controller: str, seed: int, **values: float) -> dict:
+        base = {"network": "net", "scenario": scenario, "controller": controller, "seed": seed}
+        return base | {k: str(v) for k, v in values.items()}
+
+    rows = [
+        r("normal", "static", 1, att=100, unfinished=10, stuck_vehicles=2),
+        r("normal", "static", 2, att=300, unfinished=30, stuck_vehicles=4),
+        r("emv", "static", 1, att=210, stuck_vehicles=3, stuck_emergency=1),
+        r("emv", "static", 2, att=210, stuck_vehicles=5, stuck_emergency=0),
+        r("normal", "max_pressure", 1, att=150, unfinished=5),
+        r("normal", "sotl", 1, att=220, unfinished=40),
+        r("emv", "unitsa", 1, att=100, aewt=40),
+        r("emv", "la-light", 1, att=103, aewt=10),
+    ]
+    (line,) = check_rows(rows)
+    cells = dict(zip(HEADER, line, strict=True))
+    assert cells["static emv: stuck emergency"] == "0.5"
+    assert cells["static emv-normal: stuck"] == "1.0"
+    assert cells["static emv/normal ATT"] == "1.050"
+    assert cells["max_pressure/static ATT"] == "0.750"
+    assert cells["max_pressure / static unfinished"] == "5.0 / 20.0"
+    assert cells["sotl/static ATT"] == "1.100"
+    assert cells["la-light/aux ATT (emv)"] == "1.030"
+    assert cells["la-light/aux AEWT (emv)"] == "0.250"
