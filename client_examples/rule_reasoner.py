@@ -23,10 +23,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 LABEL = "rule (no LLM)"
-SERVE_ETA = 20.0  # s: a moving emergency vehicle is served once it is this close in time
+SERVE_ETA = 30.0  # s: a moving emergency vehicle is served once it is this close in time
 STOPPED = 1.0  # m/s: slower than this it is standing in a queue
 CAR_SPACE = 7.5  # m of queue per standing car (5 m car, 2.5 m gap)
-CLEARABLE = 8  # cars ahead of a stopped emergency vehicle that one green can clear
+STRAND_SLACK = 8  # vehicles a switch may strand on top of twice what it serves
 FUTILE_AFTER = 30.0  # s of green given to one vehicle without progress: stop chasing it
 PROGRESS = 5.0  # m it must move in that time
 IMMINENT = 8.0  # s: this close it is served even if the switch strands a larger queue
@@ -39,6 +39,7 @@ class JunctionMemory:
     last_good: dict[str, float] = field(default_factory=dict)
     partners: dict[str, str] = field(default_factory=dict)
     phases: dict[str, list[str]] = field(default_factory=dict)
+    lanes: dict[str, list[str]] = field(default_factory=dict)  # movement -> its lanes
     # emergency vehicle -> (time its phase was first given for it, its distance then)
     served: dict[str, tuple[float, float]] = field(default_factory=dict)
     futile: set[str] = field(default_factory=set)  # vehicles a green did not move
@@ -70,7 +71,6 @@ def emergency_choice(
         phase = current if green_now else e["phase_id"]
         e = {**e, "phase_id": phase}
         stopped = e["speed"] < STOPPED
-        ahead = int(distance // CAR_SPACE)
         why = None
         if vid in mem.futile:
             why = f"a green for it did not move it within {FUTILE_AFTER:g} s"
@@ -78,13 +78,11 @@ def emergency_choice(
             why = f"the exit of {e['movement']} is backing up: a green would not move it"
         elif stopped and e["movement"] in affected:
             why = f"it stands on {e['movement']}, which an incident partly blocks"
-        elif stopped and ahead > CLEARABLE:
-            why = f"it stands about {ahead} cars back in the queue; the queue is served as such"
         elif not stopped and e["eta_s"] > SERVE_ETA:
             why = f"ETA {e['eta_s']:.0f} s; it is served from ETA {SERVE_ETA:g} s"
         elif phase != current and e["eta_s"] > IMMINENT:
             stranded, served = movable.get(current, 0.0), movable.get(phase, 0.0)
-            if stranded > STRAND_RATIO * (served + 1) + CLEARABLE:
+            if stranded > STRAND_RATIO * (served + 1) + STRAND_SLACK:
                 why = f"switching would strand {stranded:.0f} vehicles on {current}"
         if why is not None:
             skipped.append(
@@ -133,6 +131,7 @@ class RuleReasoner:
             layout = await call("get_intersection_layout", {"junction_id": jid})
             mem = JunctionMemory(phases=structure["phases"])
             directions = {mid: mv["direction"] for mid, mv in layout["movements"].items()}
+            mem.lanes = {mid: list(mv.get("lanes", [])) for mid, mv in layout["movements"].items()}
             for movements in mem.phases.values():
                 for a in movements:
                     for b in movements:
@@ -160,7 +159,9 @@ class RuleReasoner:
         # an emergency vehicle stuck behind a full closure gains nothing from a green
         emergencies = [
             e
-            for e in situation["emergency_vehicles"]
+            for e in map(
+                lambda e: self._phase_that_frees(mem, e, current), situation["emergency_vehicles"]
+            )
             if e["phase_id"] and e["phase_id"] not in fully_blocked
         ]
         emv_note = ""
@@ -212,6 +213,20 @@ class RuleReasoner:
             best,
             f"{best} has the most vehicles able to move ({listing}); " + "; ".join(notes),
         )
+
+    @staticmethod
+    def _phase_that_frees(mem: JunctionMemory, e: dict[str, Any], current: str) -> dict[str, Any]:
+        """An emergency vehicle on a movement no phase lists (a permissive right turn) waits
+        behind whatever shares its lane: the phase serving that movement frees it."""
+        if e["phase_id"] or not e["movement"]:
+            return e
+        own = set(mem.lanes.get(e["movement"], ()))
+        freeing = [
+            p for p, ms in mem.phases.items() if any(own & set(mem.lanes.get(m, ())) for m in ms)
+        ]
+        if not freeing:
+            return e
+        return {**e, "phase_id": current if current in freeing else freeing[0]}
 
     def _repaired_queues(
         self, mem: JunctionMemory, queues: dict[str, Any], situation: dict[str, Any]

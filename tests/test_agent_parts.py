@@ -14,7 +14,8 @@ PHASES = {
     "P3": ["E2-s", "E4-s"],
     "P4": ["E2-l", "E4-l"],
 }
-MOVES = [f"E{k}-{d}" for k in range(1, 5) for d in "sl"]
+MOVES = [f"E{k}-{d}" for k in range(1, 5) for d in "sl"] + ["E1-r"]
+LANES = {m: [f"{m}_0"] for m in MOVES} | {"E1-r": ["E1-s_0"]}  # E1-r shares E1-s's lane
 
 
 def snapshot(
@@ -61,7 +62,7 @@ def decide(snap: dict, aux_phase: str = "P1", reasoner: RuleReasoner | None = No
         if name == "get_signal_phase_structure":
             return {"phases": PHASES}
         if name == "get_intersection_layout":
-            return {"movements": {m: {"direction": m[-1]} for m in MOVES}}
+            return {"movements": {m: {"direction": m[-1], "lanes": LANES[m]} for m in MOVES}}
         if name == "get_junction_snapshot":
             return snap
         if name == "get_auxiliary_decision":
@@ -77,7 +78,7 @@ def test_normal_traffic_follows_the_advisor() -> None:
     assert decision.phase_id == "P3" and "get_auxiliary_decision" in calls
 
 
-def emv(vid: str, movement: str, phase: str, distance: float, speed: float) -> dict:
+def emv(vid: str, movement: str, phase: str | None, distance: float, speed: float) -> dict:
     eta = min(distance / max(speed, 0.1), 999.0)
     return {
         "vehicle": vid,
@@ -90,28 +91,31 @@ def emv(vid: str, movement: str, phase: str, distance: float, speed: float) -> d
 
 
 def test_emergency_vehicle_first() -> None:
-    vehicles = [emv("emv1", "E2-l", "P4", 80, 10), emv("emv2", "E1-s", "P1", 300, 10)]
+    vehicles = [emv("emv1", "E2-l", "P4", 80, 10), emv("emv2", "E1-s", "P1", 400, 10)]
     decision, calls = decide(snapshot({"E2-s": 30}, emergency=vehicles), aux_phase="P3")
     assert decision.phase_id == "P4" and "emv1" in decision.explanation
     assert "get_auxiliary_decision" not in calls
-    assert "emv2" in decision.explanation and "ETA 30 s" in decision.explanation  # why not
+    assert "emv2" in decision.explanation and "ETA 40 s" in decision.explanation  # why not
+
+
+def test_emergency_vehicle_on_a_permissive_turn_gets_the_phase_that_clears_its_lane() -> None:
+    turning = [emv("emv1", "E1-r", None, 40, 0.0)]  # no phase lists E1-r
+    decision, _ = decide(snapshot({"E2-s": 9}, emergency=turning, phase="P3"), aux_phase="P3")
+    assert decision.phase_id == "P1" and "emv1" in decision.explanation
 
 
 def test_emergency_vehicle_far_away_is_left_to_the_advisor() -> None:
     decision, calls = decide(
-        snapshot({"E2-s": 12}, emergency=[emv("emv1", "E1-s", "P1", 300, 10)], phase="P3"),
+        snapshot({"E2-s": 12}, emergency=[emv("emv1", "E1-s", "P1", 400, 10)], phase="P3"),
         aux_phase="P3",
     )
     assert decision.phase_id == "P3" and "get_auxiliary_decision" in calls
     assert "emv1" in decision.explanation and "not served" in decision.explanation
 
 
-def test_emergency_vehicle_deep_in_a_queue_is_left_to_the_advisor() -> None:
+def test_standing_emergency_vehicle_is_served_with_its_queue() -> None:
     standing = [emv("emv1", "E2-l", "P4", 120, 0.0)]
     decision, _ = decide(snapshot({"E2-l": 16}, emergency=standing), aux_phase="P1")
-    assert decision.phase_id == "P1" and "cars back in the queue" in decision.explanation
-    near = [emv("emv1", "E2-l", "P4", 20, 0.0)]
-    decision, _ = decide(snapshot({"E2-l": 3}, emergency=near), aux_phase="P1")
     assert decision.phase_id == "P4" and "standing" in decision.explanation
 
 
@@ -131,7 +135,7 @@ def test_emergency_vehicle_behind_a_backed_up_exit_is_not_chased() -> None:
 
 def test_switch_that_strands_a_long_queue_waits_until_the_vehicle_is_imminent() -> None:
     queues = {"E1-s": 30, "E3-s": 20}
-    early = [emv("emv1", "E2-s", "P3", 150, 10)]
+    early = [emv("emv1", "E2-s", "P3", 250, 10)]
     decision, _ = decide(snapshot(queues, emergency=early), aux_phase="P1")
     assert decision.phase_id == "P1" and "strand 50 vehicles" in decision.explanation
     close = [emv("emv1", "E2-s", "P3", 50, 10)]
