@@ -454,7 +454,7 @@ class Simulation:
             self._raw_cache_time = self.time
         return self._raw_cache
 
-    def _raw_lane_readings(self) -> dict[str, Reading]:
+    def _zone_readings(self) -> dict[str, Reading]:
         """Readings of every signalised lane over its whole detection zone."""
         if self._lane_cache_time != self.time:
             raw = self._detector_readings()
@@ -492,7 +492,7 @@ class Simulation:
         """Readings of every detected lane, failed ones as -1 (the sensors' view)."""
         with SUMO_LOCK:
             self._require_running()
-            readings = self._raw_lane_readings()
+            readings = self._zone_readings()
             return {
                 lane: (FAILED, FAILED, FAILED) if self.sensor_failed(self._lane_edge[lane]) else r
                 for lane, r in readings.items()
@@ -512,7 +512,7 @@ class Simulation:
         with SUMO_LOCK:
             self._require_running()
             junction = self.network.junctions[junction_id]
-            readings = self._raw_lane_readings()
+            readings = self._zone_readings()
             exits = self._detector_readings()
             flows = self._lane_flows()
             movements = tuple(self._movement(m, readings, exits, flows) for m in junction.movements)
