@@ -29,7 +29,11 @@ On real junctions (measured on ingolstadt21, 21 lights, many of them clusters):
   tried, changed nothing (ingolstadt21 seed 1: 208.5 s against 206.6 s).
 - Tried and left out: scaling the exit queue by the exit's storage (capacity-aware
   back-pressure), which made short links between lights cancel whole phases and gridlocked
-  ingolstadt21 (461.8 s).
+  ingolstadt21 (461.8 s); and giving no pressure to a movement whose exit lanes stand full,
+  which gridlocked two of three ingolstadt21 seeds (mean 418.6 s against 249.0 s).
+- MaxPressure is not deadlock-free on ingolstadt21: in seed 3 two lights joined by 12 m links
+  (243641585 and gneJ257), switched independently, lock each other's junction boxes, where the
+  network's coordinated program and UniTSA's program-order cycle do not.
 """
 
 from __future__ import annotations
