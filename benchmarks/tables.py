@@ -203,3 +203,28 @@ def render_tables(
                 scenario_table(rows, s, networks, controllers, DEADLOCK_METRICS),
             ]
     return "\n".join(parts) + "\n"
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m benchmarks.tables A/results.csv [B/results.csv ...]``: the tables of the
+    sweeps together (e.g. a classical sweep and an agent sweep over the same seeds)."""
+    import argparse
+    import csv
+    import sys
+
+    parser = argparse.ArgumentParser(description="tables.md from one or more results.csv")
+    parser.add_argument("results", nargs="+", help="results.csv files of sweeps")
+    args = parser.parse_args(argv)
+    rows: list[dict] = []
+    for path in args.results:
+        with open(path, newline="") as f:
+            rows += list(csv.DictReader(f))
+    if not rows:
+        parser.error("the results files hold no runs")
+    seeds = sorted({int(r["seed"]) for r in rows})
+    horizon = float(rows[0]["horizon"])
+    sys.stdout.write(render_tables(rows, seeds, horizon))
+
+
+if __name__ == "__main__":
+    main()

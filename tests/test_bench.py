@@ -335,3 +335,16 @@ def test_real_network_checks_are_ratios_of_seed_means() -> None:
     assert cells["sotl/static ATT"] == "1.100"
     assert cells["la-light/aux ATT (emv)"] == "1.030"
     assert cells["la-light/aux AEWT (emv)"] == "0.250"
+
+
+def test_tables_of_several_sweeps_render_together(tmp_path: Path, capsys) -> None:
+    from benchmarks.tables import main
+
+    header = "network,scenario,controller,seed,horizon,status,att,awt,aett,aewt\n"
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    a.write_text(header + "net,normal,static,1,600,ran,50,10,0,0\n")
+    b.write_text(header + "net,normal,la-light,1,600,ran,40,8,0,0\n")
+    main([str(a), str(b)])
+    out = capsys.readouterr().out
+    assert "Seeds 1 (n = 1), horizon 600 s" in out
+    assert "| la-light | **40.0** |" in out and "| static | <u>50.0</u> |" in out
