@@ -137,6 +137,14 @@ class Simulation:
         self.detection = detection_layout(network, config.detector_length)
         self._detected = set(self.detection.zones)  # signalised lanes
         self._lane_edge = {lane: network.lanes[lane].edge for lane in self.detection.detectors}
+        self._zone_edges = {
+            jid: {
+                self._lane_edge[part]
+                for lane in j.incoming_lanes
+                for part in self.detection.zones.get(lane, (lane,))
+            }
+            for jid, j in network.junctions.items()
+        }
         self._raw_cache_time = -1.0
         self._raw_cache: dict[str, Reading] = {}
         self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
@@ -328,22 +336,37 @@ class Simulation:
                         out.append((v, lane, waited))
         return out
 
-    def emergency_on(self, edges: set[str]) -> list[tuple[str, str, str | None, float, float]]:
-        """Emergency vehicles on ``edges``: (id, edge, next edge, metres to its end, speed)."""
+    def emergency_approaching(
+        self, junction_id: str
+    ) -> list[tuple[str, str, str | None, float, float]]:
+        """Emergency vehicles on a junction's approaches, upstream detection zones included
+        (on real maps the stop-line edge is often a few metres long): (id, incoming edge,
+        the edge after it, metres to the stop line, speed)."""
+        incoming = set(self.network.junctions[junction_id].incoming_edges)
+        watched = self._zone_edges[junction_id]
         out = []
         with SUMO_LOCK:
             self._require_running()
             for vid in sorted(self.emergency_active):
                 road = libsumo.vehicle.getRoadID(vid)
-                if road not in edges:
+                if road not in watched:
                     continue
                 route = libsumo.vehicle.getRoute(vid)
-                index = libsumo.vehicle.getRouteIndex(vid)
-                nxt = route[index + 1] if index + 1 < len(route) else None
+                k = libsumo.vehicle.getRouteIndex(vid)
                 length = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid))
                 distance = max(0.0, length - libsumo.vehicle.getLanePosition(vid))
-                out.append((vid, road, nxt, distance, libsumo.vehicle.getSpeed(vid)))
+                # walk the route down to the junction (each edge in between adds its length)
+                while route[k] not in incoming and k + 1 < len(route) and route[k + 1] in watched:
+                    k += 1
+                    distance += self._edge_length(route[k])
+                if route[k] not in incoming:
+                    continue  # it turns off before reaching this junction
+                nxt = route[k + 1] if k + 1 < len(route) else None
+                out.append((vid, route[k], nxt, distance, libsumo.vehicle.getSpeed(vid)))
         return out
+
+    def _edge_length(self, edge: str) -> float:
+        return max(self.network.lanes[lane].length for lane in self.network.edge_lanes[edge])
 
     def live_metrics(self) -> Metrics:
         """Metrics so far: finished trips plus running ones with the time spent until now.

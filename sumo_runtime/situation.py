@@ -55,7 +55,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
     with SUMO_LOCK:
         emergency = []
         movement_by = {(m.edge, out): m.id for m in junction.movements for out in m.out_edges}
-        for vid, road, nxt, distance, speed in sim.emergency_on(set(junction.incoming_edges)):
+        for vid, road, nxt, distance, speed in sim.emergency_approaching(junction_id):
             emergency.append(
                 ApproachingEmergency(
                     vehicle=vid,

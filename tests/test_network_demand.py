@@ -97,3 +97,27 @@ def test_ingolstadt21_emergency_vehicles_are_its_own(tmp_path: Path) -> None:
             if lane in net.junctions[inc.junction].incoming_lanes
         ]
         assert 0 < len(inc.lanes) < len(cars)
+
+
+@needs_shared("ingolstadt21")
+def test_emergency_vehicles_are_seen_on_the_whole_approach(tmp_path: Path) -> None:
+    from sumo_runtime.situation import junction_situation
+
+    prepared = prepare_run(
+        str(shared_config("ingolstadt21")), "emv", 1, tmp_path, SimulationConfig(horizon=900)
+    )
+    net = prepared.network
+    upstream = []
+    with prepared.simulation() as sim:
+        while not sim.done:
+            sim.step(5)
+            for jid, junction in net.junctions.items():
+                for e in junction_situation(sim, jid).emergency:
+                    assert e.movement is None or e.movement in {m.id for m in junction.movements}
+                    stop_edge = {m.id: m.edge for m in junction.movements}.get(e.movement)
+                    if stop_edge and e.distance > max(
+                        net.lanes[lane].length for lane in net.edge_lanes[stop_edge]
+                    ):
+                        upstream.append(e.vehicle)
+    # on this map most stop-line edges are short: vehicles are seen before they reach them
+    assert upstream
