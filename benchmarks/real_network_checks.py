@@ -1,6 +1,6 @@
 """Checks of a sweep on real networks, as ratios of seed means, from its results.csv.
 
-    python -m benchmarks.real_network_checks runs/real/results.csv [--aux unitsa]
+    python -m benchmarks.real_network_checks runs/real/results.csv [MORE.csv ...] [--aux unitsa]
 
 Per network: whether `emv` leaves emergency vehicles stuck beyond what `normal` leaves (an
 emergency vehicle caught in a gridlock that `normal` has too is not the emergency trip's
@@ -88,11 +88,13 @@ def render(lines: list[list[str]]) -> str:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("results", type=Path, help="a sweep's results.csv")
+    parser.add_argument("results", type=Path, nargs="+", help="results.csv files of sweeps")
     parser.add_argument("--aux", default="unitsa", help="the agent's auxiliary advisor")
     args = parser.parse_args(argv)
-    with args.results.open() as f:
-        rows = list(csv.DictReader(f))
+    rows: list[dict] = []
+    for path in args.results:
+        with path.open() as f:
+            rows += list(csv.DictReader(f))
     print(render(check_rows(rows, args.aux)))
 
 
