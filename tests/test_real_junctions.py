@@ -141,3 +141,41 @@ def test_ingolstadt21_junctions_see_their_whole_approaches() -> None:
     short = [lane for lane in layout.zones if net.lanes[lane].length < 150]
     extended = [lane for lane in short if len(layout.zones[lane]) > 1]
     assert len(extended) > 0.8 * len(short)
+
+
+@needs_shared("ingolstadt21")
+def test_same_seed_same_numbers_under_any_hash_seed(tmp_path: Path) -> None:
+    import json
+    import os
+    import subprocess
+    import sys
+
+    # fractional shared-lane counts summed in a hash-dependent order once gave two results
+    # for one seed (seen over a whole hour); this guards the short run against that kind
+    summaries = []
+    for hash_seed in ("1", "2"):
+        out = tmp_path / f"hash{hash_seed}"
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "lalight.cli",
+                "run",
+                "--network",
+                str(shared_config("ingolstadt21")),
+                "--controller",
+                "sotl",
+                "--horizon",
+                "900",
+                "--seed",
+                "1",
+                "--out",
+                str(out),
+            ],
+            check=True,
+            capture_output=True,
+            env={**os.environ, "PYTHONHASHSEED": hash_seed},
+        )
+        summary = json.loads((out / "summary.json").read_text())
+        summaries.append({k: v for k, v in summary.items() if k != "wall_seconds"})
+    assert summaries[0] == summaries[1]
