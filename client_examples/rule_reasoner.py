@@ -76,9 +76,6 @@ def emergency_choice(
             why = f"a green for it did not move it within {FUTILE_AFTER:g} s"
         elif e["movement"] in spillback:
             why = f"the exit of {e['movement']} is backing up: a green would not move it"
-        elif phase != current and (backed := spillback & set(mem.phases.get(phase, ()))):
-            # releasing traffic into a full exit fills the junction box: a gridlock risk
-            why = f"{phase} would release {', '.join(sorted(backed))} into a backed-up exit"
         elif stopped and e["movement"] in affected:
             why = f"it stands on {e['movement']}, which an incident partly blocks"
         elif not stopped and e["eta_s"] > SERVE_ETA:

@@ -133,16 +133,6 @@ def test_emergency_vehicle_behind_a_backed_up_exit_is_not_chased() -> None:
     assert decision.phase_id == "P1" and "backing up" in decision.explanation
 
 
-def test_no_switch_that_releases_traffic_into_a_backed_up_exit() -> None:
-    vehicles = [emv("emv1", "E2-s", "P3", 30, 8.0)]
-    decision, _ = decide(
-        snapshot({"E1-s": 4}, emergency=vehicles, spillback=("E4-s",)), aux_phase="P1"
-    )
-    assert (
-        decision.phase_id == "P1" and "release E4-s into a backed-up exit" in decision.explanation
-    )
-
-
 def test_switch_that_strands_a_long_queue_waits_until_the_vehicle_is_imminent() -> None:
     queues = {"E1-s": 30, "E3-s": 20}
     early = [emv("emv1", "E2-s", "P3", 250, 10)]
