@@ -2,9 +2,10 @@
 
 It follows the reasoning of the paper's case studies:
 1. an approaching emergency vehicle's phase is served first where a green helps it (see
-   ``emergency_choice``: imminent, moving or near the head of its queue, not held by an
-   incident or a backed-up exit, not already served in vain); otherwise it is left to the
-   auxiliary decision, and the reason is logged either way;
+   ``emergency_choice``: within an ETA of 30 s or standing in its queue, not held by an
+   incident or a backed-up exit, not already served in vain, not stranding a long queue; one
+   on a permissive turn gets the phase that clears its shared lane); otherwise it is left to
+   the auxiliary decision, and the reason is logged either way;
 2. a movement whose lanes are all blocked by an incident cannot discharge, so its queue
    counts for nothing, and a partly blocked one counts in proportion to its open lanes;
 3. a failed sensor (-1, shown as -100%) is unknown, not empty: its queue is estimated from
@@ -62,7 +63,7 @@ def emergency_choice(
     for vid in [v for v in mem.served if v not in present]:
         del mem.served[vid]
     mem.futile &= present
-    serve: list[tuple[float, dict[str, Any], str]] = []
+    serve: list[tuple[int, float, dict[str, Any]]] = []
     skipped = []
     for e in emergencies:
         vid, distance = e["vehicle"], e["distance_m"]
