@@ -160,8 +160,8 @@ class RuleReasoner:
         # an emergency vehicle stuck behind a full closure gains nothing from a green
         emergencies = [
             e
-            for e in map(
-                lambda e: self._phase_that_frees(mem, e, current), situation["emergency_vehicles"]
+            for e in (
+                self._phase_that_frees(mem, e, current) for e in situation["emergency_vehicles"]
             )
             if e["phase_id"] and e["phase_id"] not in fully_blocked
         ]

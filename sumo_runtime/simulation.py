@@ -137,13 +137,17 @@ class Simulation:
         self.detection = detection_layout(network, config.detector_length)
         self._detected = set(self.detection.zones)  # signalised lanes
         self._lane_edge = {lane: network.lanes[lane].edge for lane in self.detection.detectors}
-        self._zone_edges = {
-            jid: {
-                self._lane_edge[part]
-                for lane in j.incoming_lanes
-                for part in self.detection.zones.get(lane, (lane,))
-            }
+        # per junction, every lane its detection zones cover: stop-line lanes and upstream ones
+        self.zone_lanes = {
+            jid: tuple(
+                dict.fromkeys(
+                    part for lane in j.incoming_lanes for part in self.detection.zones[lane]
+                )
+            )
             for jid, j in network.junctions.items()
+        }
+        self._zone_edges = {
+            jid: {self._lane_edge[lane] for lane in lanes} for jid, lanes in self.zone_lanes.items()
         }
         self._raw_cache_time = -1.0
         self._raw_cache: dict[str, Reading] = {}
@@ -305,9 +309,9 @@ class Simulation:
             return self._emv_wait.pop(v, 0.0) + self._emv_delay.pop(v, 0.0)
         return self._emv_wait.get(v, 0.0) + self._emv_delay.get(v, 0.0)
 
-    def _scan_standstills(self) -> None:
+    def _scan_standstills(self, vehicles: Iterable[str] | None = None) -> None:
         # a vehicle's waiting time is its current standstill; only long ones are kept
-        for v in libsumo.vehicle.getIDList():
+        for v in libsumo.vehicle.getIDList() if vehicles is None else vehicles:
             waited = libsumo.vehicle.getWaitingTime(v)
             if waited >= STUCK_AFTER and libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
                 self._longest_stop[v] = max(self._longest_stop.get(v, 0.0), waited)
@@ -393,7 +397,7 @@ class Simulation:
             emv = list(self._emv_done)
             emv += [(now - self._emv_start[v], self._emv_waited(v)) for v in self.emergency_active]
             total = count + len(running)
-            self._scan_standstills()
+            self._scan_standstills(running)
             return Metrics(
                 att=average(travel, total),
                 awt=average(waiting, total),

@@ -3,6 +3,7 @@ spillback. Reads the running simulation; used by the server's situation tools.""
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass
 
 from .simulation import SUMO_LOCK, Simulation
@@ -83,16 +84,10 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
             if occ and max(occ) >= SPILLBACK_OCCUPANCY:
                 spill.append(m.id)
         stuck = []
-        zone_lanes = {
-            part: lane
-            for lane in junction.incoming_lanes
-            for part in sim.detection.zones.get(lane, (lane,))
-        }
-        lane_movement = {lane: m.id for m in junction.movements for lane in m.lanes}
-        for vid, lane, seconds in sim.standing_on(zone_lanes):
-            stop_lane = zone_lanes[lane]
-            shared = sum(stop_lane in m.lanes for m in junction.movements) > 1
-            movement = None if shared or lane != stop_lane else lane_movement.get(lane)
-            stuck.append(StuckVehicle(vid, movement, round(seconds)))
+        # a vehicle on a lane of one movement is that movement's; upstream or shared: unknown
+        users = Counter(lane for m in junction.movements for lane in m.lanes)
+        own_lane = {lane: m.id for m in junction.movements for lane in m.lanes if users[lane] == 1}
+        for vid, lane, seconds in sim.standing_on(sim.zone_lanes[junction_id]):
+            stuck.append(StuckVehicle(vid, own_lane.get(lane), round(seconds)))
         stuck.sort(key=lambda s: -s.seconds)
     return JunctionSituation(sim.time, emergency, blocked, failed, spill, stuck)
