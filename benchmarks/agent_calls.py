@@ -19,12 +19,13 @@ from pathlib import Path
 
 import anyio
 
+from benchmarks.fake_llm import FakeLLM, last, reply_text, reply_tools
 from client_examples.agent_loop import AgentConfig, run_agent
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import OpenAIBackend
 from server.app import build_server
-from server.live_run import LoadOptions
-from tests.fake_llm import FakeLLM, last, reply_text, reply_tools
+from server.settings import ServerSettings
+from sumo_runtime.run_spec import RunSpec
 
 OBSERVE_ONE = ("get_junction_snapshot",)
 OBSERVE_MANY = (
@@ -57,7 +58,9 @@ def measure(
 ) -> dict:
     tmp = Path(tempfile.mkdtemp(prefix="lalight-agent-"))
     with FakeLLM(scripted(observe)) as fake:
-        server = build_server(LoadOptions(scenario=scenario, horizon=horizon, out_dir=tmp))
+        server = build_server(
+            RunSpec(scenario=scenario, horizon=horizon), ServerSettings(out_dir=tmp)
+        )
         backend = OpenAIBackend("fake", base_url=fake.base_url, api_key="k", retries=0)
         trace = TraceWriter(None)
         config = AgentConfig(mode=mode, use_snapshot=use_snapshot)

@@ -20,15 +20,17 @@ from pathlib import Path
 import anyio
 import libsumo
 
+from advisors.controller import AdvisorController
 from client_examples.agent_loop import AgentConfig, run_agent
 from client_examples.decision_trace import TraceWriter
-from lalight.controllers import AdvisorController
 from server.app import build_server
-from server.live_run import LiveRun, LoadOptions
+from server.live_run import LiveRun
 from server.session import Session
+from server.settings import ServerSettings
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
-from sumo_runtime.simulation import Simulation, SimulationConfig
+from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.simulation import Simulation
 
 
 @dataclass
@@ -57,7 +59,7 @@ class WastedGreen:
 
 
 def max_pressure(network: str, seed: int, tmp: Path) -> WastedGreen:
-    prepared = prepare_run(network, "rbi", seed, tmp, SimulationConfig(seed=seed))
+    prepared = prepare_run(RunSpec(network=network, scenario="rbi", seed=seed), tmp)
     sim = prepared.simulation()
     counter = WastedGreen()
     sim.on_second.append(counter)
@@ -67,14 +69,14 @@ def max_pressure(network: str, seed: int, tmp: Path) -> WastedGreen:
 
 def la_light(network: str, seed: int, tmp: Path) -> WastedGreen:
     counter = WastedGreen()
-    options = LoadOptions(network=network, scenario="rbi", seed=seed, out_dir=tmp)
-    session = Session(options)
+    spec = RunSpec(network=network, scenario="rbi", seed=seed)
+    session = Session(spec, ServerSettings(out_dir=tmp))
 
     def attach(run: LiveRun) -> None:
         run.sim.on_second.append(counter)
 
     session.on_load.append(attach)
-    server = build_server(options, session, log_level="WARNING")
+    server = build_server(spec, session=session, log_level="WARNING")
     anyio.run(run_agent, server, AgentConfig(), None, TraceWriter(None))
     return counter
 

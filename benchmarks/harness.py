@@ -25,11 +25,14 @@ from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
 from tqdm import tqdm
+
+from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.run_summary import SUMMARY_FILE, RunSummary
 
 from .tables import render_tables
 
@@ -60,31 +63,32 @@ COLUMNS: tuple[str, ...] = (
     "error",
 )
 STATUSES = ("ran", "resumed", "failed")
-SUMMARY_FILE = "summary.json"
 TIMING_FILE = "bench_timing.json"  # run() does not store its wall time in summary.json
 LOG_FILE = "worker.log"  # the worker's stdout/stderr, so SUMO chatter stays off the bar
 
 
+Runner = Callable[[RunSpec, str, Path], RunSummary]  # (spec, controller, folder)
+
+
 @dataclass(frozen=True)
-class RunSpec:
-    network: str  # as ``lalight run --network`` takes it: a bundled name or a .sumocfg
-    scenario: str
+class BenchRun:
+    """One run of a sweep: a controller on a spec."""
+
+    spec: RunSpec
     controller: str
-    seed: int
-    horizon: float
 
     @property
     def label(self) -> str:
-        return network_label(self.network)
+        return network_label(self.spec.network)
 
     def folder(self, out_dir: Path) -> Path:
         return (
             Path(out_dir)
             / "runs"
             / self.label
-            / self.scenario
+            / self.spec.scenario
             / self.controller
-            / f"seed{self.seed}"
+            / f"seed{self.spec.seed}"
         )
 
 
@@ -97,21 +101,12 @@ def network_label(network: str) -> str:
     return network
 
 
-def validate_names(
-    networks: Sequence[str], scenarios: Sequence[str], controllers: Sequence[str]
-) -> None:
-    """Raise ValueError naming the valid choices for any unknown name."""
-    from lalight.controllers import controller_names
-    from sumo_runtime.events import SCENARIOS_HELP, parse_scenario
+def check_networks(networks: Sequence[str]) -> None:
+    """Raise ValueError naming the valid choices for a network that cannot be run."""
     from sumo_runtime.scenarios import bundled_names
 
-    for label, values in (
-        ("network", networks),
-        ("scenario", scenarios),
-        ("controller", controllers),
-    ):
-        if not values:
-            raise ValueError(f"no {label} given")
+    if not networks:
+        raise ValueError("no network given")
     bundled = bundled_names()
     for n in networks:
         if n in bundled:
@@ -125,15 +120,6 @@ def validate_names(
     labels = [network_label(n) for n in networks]
     if len(set(labels)) != len(labels):
         raise ValueError(f"two networks share a name, their run folders would clash: {labels}")
-    for s in scenarios:
-        try:
-            parse_scenario(s)
-        except ValueError:
-            raise ValueError(f"unknown scenario {s!r}; valid: {SCENARIOS_HELP}") from None
-    valid = controller_names()
-    for c in controllers:
-        if c not in valid:
-            raise ValueError(f"unknown controller {c!r}; valid: {', '.join(valid)}")
 
 
 def plan(
@@ -141,10 +127,15 @@ def plan(
     scenarios: Sequence[str],
     controllers: Sequence[str],
     seeds: Sequence[int],
-    horizon: float,
-) -> list[RunSpec]:
+    base: RunSpec,
+) -> list[BenchRun]:
+    """Every combination, on ``base``'s horizon and timings; RunSpecError for a bad scenario
+    or seed."""
+    for label, values in (("scenario", scenarios), ("controller", controllers), ("seed", seeds)):
+        if not values:
+            raise ValueError(f"no {label} given")
     return [
-        RunSpec(n, s, c, int(k), float(horizon))
+        BenchRun(replace(base, network=n, routes=(), scenario=s, seed=int(k)), c)
         for n in networks
         for s in scenarios
         for c in controllers
@@ -155,28 +146,18 @@ def plan(
 # --- one run, inside the worker process -------------------------------------------------
 
 
-def execute_run(spec: RunSpec, folder: str) -> dict:
+def execute_run(runner: Runner, run: BenchRun, folder: str) -> dict:
     """Run one simulation; never raises, returns the summary or {'error': message}."""
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     _redirect_output(out / LOG_FILE)
     try:
-        from lalight.run_command import RunRequest, run
-
-        req = RunRequest(
-            network=spec.network,
-            scenario=spec.scenario,
-            controller=spec.controller,
-            seed=spec.seed,
-            horizon=spec.horizon,
-            out=out,
-        )
-        summary = run(req)
+        summary = runner(run.spec, run.controller, out)
     except Exception as exc:
         traceback.print_exc()  # into worker.log
         return {"error": f"{type(exc).__name__}: {exc}"}
-    (out / TIMING_FILE).write_text(json.dumps({"wall_seconds": summary.get("wall_seconds")}))
-    return summary
+    (out / TIMING_FILE).write_text(json.dumps({"wall_seconds": summary.wall_seconds}))
+    return {**summary.as_dict(), "wall_seconds": summary.wall_seconds}
 
 
 def _redirect_output(path: Path) -> None:
@@ -192,33 +173,20 @@ def _redirect_output(path: Path) -> None:
 # --- resume -------------------------------------------------------------------------------
 
 
-def load_done(spec: RunSpec, out_dir: Path) -> dict | None:
-    """The stored summary of a finished run matching ``spec`` (horizon included), or None."""
-    folder = spec.folder(out_dir)
+def load_done(run: BenchRun, out_dir: Path) -> dict | None:
+    """The stored summary of a finished run of exactly ``run`` (its whole spec), or None."""
+    folder = run.folder(out_dir)
     try:
-        summary = json.loads((folder / SUMMARY_FILE).read_text())
+        summary = RunSummary.read(folder / SUMMARY_FILE)
     except (OSError, ValueError):
         return None
-    if not _matches(summary, spec):
+    if summary.spec != run.spec or summary.controller != run.controller:
         return None
     try:
-        summary["wall_seconds"] = json.loads((folder / TIMING_FILE).read_text())["wall_seconds"]
+        wall = json.loads((folder / TIMING_FILE).read_text())["wall_seconds"]
     except (OSError, ValueError, KeyError, TypeError):
-        summary["wall_seconds"] = ""
-    return summary
-
-
-def _matches(summary: dict, spec: RunSpec) -> bool:
-    try:
-        return (
-            summary["network"] == spec.label
-            and summary["scenario"] == spec.scenario
-            and summary["controller"] == spec.controller
-            and int(summary["seed"]) == spec.seed
-            and float(summary["horizon"]) == spec.horizon
-        )
-    except (KeyError, TypeError, ValueError):
-        return False
+        wall = ""
+    return {**summary.as_dict(), "wall_seconds": wall}
 
 
 # --- scheduling ---------------------------------------------------------------------------
@@ -234,18 +202,22 @@ def _outcome(future: Future) -> dict:
 
 
 def execute_all(
-    specs: Iterable[RunSpec], out_dir: Path, jobs: int, on_done: Callable[[RunSpec, dict], None]
+    runs: Iterable[BenchRun],
+    out_dir: Path,
+    jobs: int,
+    runner: Runner,
+    on_done: Callable[[BenchRun, dict], None],
 ) -> None:
-    """Run ``specs``, at most ``jobs`` at a time, each in a fresh spawned process."""
+    """Run ``runs``, at most ``jobs`` at a time, each in a fresh spawned process."""
     context = multiprocessing.get_context("spawn")
-    queue = deque(specs)
-    in_flight: dict[Future, tuple[RunSpec, ProcessPoolExecutor]] = {}
+    queue = deque(runs)
+    in_flight: dict[Future, tuple[BenchRun, ProcessPoolExecutor]] = {}
     try:
         while queue or in_flight:
             while queue and len(in_flight) < jobs:
                 spec = queue.popleft()
                 pool = ProcessPoolExecutor(max_workers=1, mp_context=context)
-                future = pool.submit(execute_run, spec, str(spec.folder(out_dir)))
+                future = pool.submit(execute_run, runner, spec, str(spec.folder(out_dir)))
                 in_flight[future] = (spec, pool)
             done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
             for future in done:
@@ -260,14 +232,14 @@ def execute_all(
 # --- rows and outputs ---------------------------------------------------------------------
 
 
-def make_row(spec: RunSpec, status: str, data: dict) -> dict:
+def make_row(run: BenchRun, status: str, data: dict) -> dict:
     row = {c: data.get(c, "") for c in COLUMNS}
     row.update(
-        network=spec.label,
-        scenario=spec.scenario,
-        controller=spec.controller,
-        seed=spec.seed,
-        horizon=spec.horizon,
+        network=run.label,
+        scenario=run.spec.scenario,
+        controller=run.controller,
+        seed=run.spec.seed,
+        horizon=run.spec.horizon,
         status=status,
         error=data.get("error", ""),
     )
@@ -294,33 +266,23 @@ def read_csv(path: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
-@dataclass(frozen=True)
-class SweepArgs:
-    networks: list[str]
-    scenarios: list[str]
-    controllers: list[str]
-    seeds: list[int]
-    horizon: float
-    jobs: int
-    out_dir: str
-
-
 def write_outputs(
-    rows: list[dict], args: SweepArgs, wall: float, command: Sequence[str] | None
+    rows: list[dict], sweep: dict, wall: float, command: Sequence[str] | None
 ) -> None:
     from .charts import write_charts  # matplotlib is slow to import; workers never need it
 
-    out = Path(args.out_dir)
-    labels = [network_label(n) for n in args.networks]
+    out = Path(sweep["out_dir"])
+    labels = [network_label(n) for n in sweep["networks"]]
+    scenarios, controllers = sweep["scenarios"], sweep["controllers"]
     write_csv(rows, out / "results.csv")
-    text = render_tables(rows, args.seeds, args.horizon, labels, args.scenarios, args.controllers)
+    text = render_tables(rows, sweep["seeds"], sweep["horizon"], labels, scenarios, controllers)
     (out / "tables.md").write_text(text)
-    write_charts(rows, out, labels, args.scenarios, args.controllers)
+    write_charts(rows, out, labels, scenarios, controllers)
     counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
-    sweep = {
+    record = {
         "wall_seconds": round(wall, 2),
         "finished_at": datetime.now(UTC).isoformat(timespec="seconds"),
-        "arguments": asdict(args),
+        "arguments": sweep,
         "command": list(command) if command is not None else None,
         "runs": len(rows),
         **counts,
@@ -329,7 +291,7 @@ def write_outputs(
             for r in failed_rows(rows)
         ],
     }
-    (out / "sweep.json").write_text(json.dumps(sweep, indent=1))
+    (out / "sweep.json").write_text(json.dumps(record, indent=1))
 
 
 def run_sweep(
@@ -337,58 +299,65 @@ def run_sweep(
     scenarios: Sequence[str],
     controllers: Sequence[str],
     seeds: Sequence[int],
-    horizon: float,
+    base: RunSpec,
     jobs: int,
     out_dir: Path | str,
+    runner: Runner,
     progress: bool = True,
     command: Sequence[str] | None = None,
 ) -> list[dict]:
     """Run (or resume) the whole sweep and write its outputs; returns the sorted rows.
 
-    Each row has a ``status``: 'ran' (executed now), 'resumed' (summary reused) or
-    'failed' (``error`` says why). Failures do not stop the sweep; callers decide the
-    exit status from them (see ``failed_rows``).
+    ``runner`` runs one controller on one spec into a folder (``lalight bench`` passes
+    ``lalight.run_command.run_controller``); it must be importable by name, as each run is
+    a spawned process. Each row has a ``status``: 'ran' (executed now), 'resumed' (summary
+    reused) or 'failed' (``error`` says why). Failures do not stop the sweep; callers
+    decide the exit status from them (see ``failed_rows``).
     """
     if jobs < 1:
         raise ValueError(f"jobs must be >= 1, got {jobs}")
-    validate_names(networks, scenarios, controllers)
-    args = SweepArgs(
-        list(networks),
-        list(scenarios),
-        list(controllers),
-        [int(s) for s in seeds],
-        float(horizon),
-        int(jobs),
-        str(out_dir),
-    )
+    check_networks(networks)
+    runs = plan(networks, scenarios, controllers, seeds, base)
+    sweep = {
+        "networks": list(networks),
+        "scenarios": list(scenarios),
+        "controllers": list(controllers),
+        "seeds": [int(s) for s in seeds],
+        **{
+            k: v
+            for k, v in asdict(base).items()
+            if k not in ("network", "routes", "scenario", "seed")
+        },
+        "jobs": int(jobs),
+        "out_dir": str(out_dir),
+    }
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    specs = plan(networks, scenarios, controllers, seeds, horizon)
-    results: dict[RunSpec, dict] = {}
-    bar = tqdm(total=len(specs), file=sys.stderr, disable=not progress, unit="run", desc="bench")
+    results: dict[BenchRun, dict] = {}
+    bar = tqdm(total=len(runs), file=sys.stderr, disable=not progress, unit="run", desc="bench")
     pending = []
-    for spec in specs:
-        summary = load_done(spec, out)
+    for run in runs:
+        summary = load_done(run, out)
         if summary is not None:
-            results[spec] = make_row(spec, "resumed", summary)
+            results[run] = make_row(run, "resumed", summary)
             bar.update()
             continue
         # a stale or mismatched summary must not survive a rerun that then fails
-        (spec.folder(out) / SUMMARY_FILE).unlink(missing_ok=True)
-        pending.append(spec)
+        (run.folder(out) / SUMMARY_FILE).unlink(missing_ok=True)
+        pending.append(run)
 
-    def finished(spec: RunSpec, outcome: dict) -> None:
-        results[spec] = make_row(spec, "failed" if "error" in outcome else "ran", outcome)
+    def finished(run: BenchRun, outcome: dict) -> None:
+        results[run] = make_row(run, "failed" if "error" in outcome else "ran", outcome)
         bar.update()
         failed = len(failed_rows(results.values()))
         if failed:
             bar.set_postfix(failed=failed)
 
     try:
-        execute_all(pending, out, jobs, finished)
+        execute_all(pending, out, jobs, runner, finished)
     finally:
         bar.close()
     rows = sorted(results.values(), key=sort_key)
-    write_outputs(rows, args, time.perf_counter() - started, command)
+    write_outputs(rows, sweep, time.perf_counter() - started, command)
     return rows

@@ -22,12 +22,12 @@ from pathlib import Path
 import anyio
 from mcp import Client, StdioServerParameters
 
-from lalight.controllers import AdvisorController
+from advisors.controller import AdvisorController
 from server.app import build_server
-from server.live_run import LoadOptions
+from server.settings import ServerSettings
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
-from sumo_runtime.simulation import SimulationConfig
+from sumo_runtime.run_spec import RunSpec
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -78,7 +78,7 @@ async def _driven_hour(target) -> tuple[float, dict]:
 
 
 def _in_process_hour(horizon: float, out: Path) -> tuple[float, dict]:
-    prepared = prepare_run("four_way", "normal", 1, out, SimulationConfig(horizon=horizon, seed=1))
+    prepared = prepare_run(RunSpec(horizon=horizon), out)
     started = time.perf_counter()
     metrics = run_episode(
         prepared.simulation(), AdvisorController("max_pressure", prepared.network)
@@ -95,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     tmp = Path(tempfile.mkdtemp(prefix="lalight-bench-"))
 
     def memory(h: float):
-        return build_server(LoadOptions(horizon=h, out_dir=tmp / f"mem{h:g}"))
+        return build_server(RunSpec(horizon=h), ServerSettings(out_dir=tmp / f"mem{h:g}"))
 
     result: dict = {
         "get_occupancy_in_memory": anyio.run(_latency, memory(3600.0), args.calls),

@@ -20,10 +20,10 @@ from pathlib import Path
 
 def _observation():
     from sumo_runtime.run_setup import prepare_run
-    from sumo_runtime.simulation import SimulationConfig
+    from sumo_runtime.run_spec import RunSpec
 
     with tempfile.TemporaryDirectory() as out:
-        prepared = prepare_run("four_way", "normal", 1, Path(out), SimulationConfig(horizon=600))
+        prepared = prepare_run(RunSpec(horizon=600), Path(out))
         sim = prepared.simulation()
         sim.start()
         sim.step(300)  # traffic on the detectors

@@ -7,36 +7,39 @@ from __future__ import annotations
 
 import tempfile
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from multiprocessing import get_context
 from pathlib import Path
+
+from sumo_runtime.run_spec import RunSpec
 
 VALIDATION_SEEDS = (1001, 1002)  # apart from the seeds results are reported on (1-3)
 
 
-def episode_att(advisor: str, weights: str, network: str, scenario: str, seed: int) -> float:
-    from lalight.controllers import AdvisorController
+def episode_att(advisor: str, weights: str, spec: RunSpec) -> float:
+    from advisors.controller import AdvisorController
     from sumo_runtime.episode import run_episode
     from sumo_runtime.run_setup import prepare_run
-    from sumo_runtime.simulation import SimulationConfig
 
     with tempfile.TemporaryDirectory(prefix="lalight-eval-") as out:
-        prepared = prepare_run(
-            network, scenario, seed, Path(out), SimulationConfig(horizon=3600.0, seed=seed)
+        prepared = prepare_run(spec, Path(out))
+        controller = AdvisorController(
+            advisor, prepared.network, spec.interval, params={"weights": weights}
         )
-        controller = AdvisorController(advisor, prepared.network, params={"weights": weights})
-        return float(run_episode(prepared.simulation(), controller).as_dict()["att"])
+        return float(run_episode(prepared.simulation(), controller).att)
 
 
 def mean_att(
     advisor: str,
     weights: Path,
-    network: str = "four_way",
+    spec: RunSpec,
     seeds: tuple[int, ...] = VALIDATION_SEEDS,
     workers: int = 2,
 ) -> float:
+    """Mean ATT over ``seeds`` of ``spec`` (its own seed is not used)."""
     context = get_context("spawn")
     with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
         futures = [
-            pool.submit(episode_att, advisor, str(weights), network, "normal", s) for s in seeds
+            pool.submit(episode_att, advisor, str(weights), replace(spec, seed=s)) for s in seeds
         ]
         return sum(f.result() for f in futures) / len(futures)

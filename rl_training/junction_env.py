@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -23,7 +23,8 @@ from advisors.rl.junction_matrix import (
 )
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.run_setup import prepare_run
-from sumo_runtime.simulation import Simulation, SimulationConfig
+from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.simulation import Simulation
 
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 
@@ -45,18 +46,15 @@ class JunctionEnv(gym.Env):
 
     def __init__(
         self,
-        network: str = "four_way",
-        scenario: str = "normal",
-        horizon: float = 3600.0,
+        spec: RunSpec | None = None,
         seed: int = 0,
-        interval: int = 5,
         augmentation: Augmentation | None = None,
         encoding: Encoding | None = None,
     ):
-        self.network = network
-        self.scenario = scenario
-        self.horizon = horizon
-        self.interval = interval
+        """``spec``: the network, scenario, horizon and timings of every episode; each
+        episode draws its own simulation seed from ``seed``."""
+        self.spec = spec or RunSpec()
+        self.interval = self.spec.steps_per_decision
         self.encoding = encoding or UniTSAEncoding()
         # UniTSA's augmentations belong to UniTSA; the other methods train as published
         universal = isinstance(self.encoding, UniTSAEncoding)
@@ -90,12 +88,7 @@ class JunctionEnv(gym.Env):
         episode_seed = int(self.rng.integers(1_000, 1_000_000))
         scale = float(self.rng.uniform(*aug.scale))
         prepared = prepare_run(
-            self.network,
-            self.scenario,
-            episode_seed,
-            self.tmp / "run",
-            SimulationConfig(horizon=self.horizon, seed=episode_seed),
-            demand_scale=scale,
+            replace(self.spec, seed=episode_seed), self.tmp / "run", demand_scale=scale
         )
         self.sim = prepared.simulation()
         self.sim.start()

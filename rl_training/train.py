@@ -26,6 +26,7 @@ from advisors import ADVISORS
 from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import PhaseAttention, build_network
 from advisors.rl.unitsa import WEIGHTS
+from sumo_runtime.run_spec import RunSpec
 
 from .encodings import BaselineEncoding, UniTSAEncoding
 from .evaluation import VALIDATION_SEEDS, mean_att
@@ -71,10 +72,10 @@ def ppo_policy_kwargs(advisor: str, own_critic: bool = False) -> dict:
     }
 
 
-def _make_env(rank: int, seed: int, network: str, advisor: str):
+def _make_env(rank: int, spec: RunSpec, advisor: str):
     def build() -> JunctionEnv:
         encoding = UniTSAEncoding() if advisor == "unitsa" else BaselineEncoding(advisor)
-        return JunctionEnv(network=network, seed=seed * 1000 + rank, encoding=encoding)
+        return JunctionEnv(spec, seed=spec.seed * 1000 + rank, encoding=encoding)
 
     return build
 
@@ -145,9 +146,9 @@ class BestCheckpoint(BaseCallback):
     the reported ones) and keeps the best; training curves of these methods are noisy, and
     the last policy is not always the best one seen."""
 
-    def __init__(self, advisor: str, network: str, path: Path, every: int):
+    def __init__(self, advisor: str, spec: RunSpec, path: Path, every: int):
         super().__init__()
-        self.advisor, self.network, self.path, self.every = advisor, network, path, every
+        self.advisor, self.spec, self.path, self.every = advisor, spec, path, every
         # candidates are scored from a scratch file: the weights at ``path`` stay as they
         # were until training ends, even if it is interrupted
         self.scratch = Path(tempfile.mkdtemp(prefix="lalight-train-")) / f"{advisor}.pt"
@@ -158,7 +159,7 @@ class BestCheckpoint(BaseCallback):
     def score(self, model, steps: int) -> None:
         net = inference_network(self.advisor, model)
         torch.save(net.state_dict(), self.scratch)
-        att = mean_att(self.advisor, self.scratch, self.network)
+        att = mean_att(self.advisor, self.scratch, self.spec)
         self.scores.append((steps, round(att, 2)))
         print(f"{self.advisor}: {steps} steps, validation ATT {att:.1f} s", file=sys.stderr)
         if self.best is None or att < self.best[0]:
@@ -181,15 +182,16 @@ def train(
     advisor: str,
     steps: int,
     jobs: int,
-    seed: int,
-    network: str = "four_way",
+    spec: RunSpec,
     out_dir: Path = WEIGHTS,
     tensorboard: str | None = None,
     imitate: str | None = None,
     eval_every: int = 10_000,
 ) -> dict:
-    """``imitate``: the teacher of the warm start; None means the advisor's default
-    (``DEFAULT_TEACHER``), "none" none at all."""
+    """``spec``: the network, scenario, horizon and timings of the training hours, and the
+    training seed. ``imitate``: the teacher of the warm start; None means the advisor's
+    default (``DEFAULT_TEACHER``), "none" none at all."""
+    seed = spec.seed
     if advisor not in TRAINABLE:
         raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(TRAINABLE)}")
     if steps < 1 or jobs < 1 or eval_every < 1:
@@ -203,17 +205,17 @@ def train(
     # the environments already keep the cores busy: more torch threads only contend
     torch.set_num_threads(1)
     started = time.perf_counter()
-    envs = [_make_env(k, seed, network, advisor) for k in range(jobs)]
+    envs = [_make_env(k, spec, advisor) for k in range(jobs)]
     vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
     model = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
     imitation = None
     if imitate:
         if not isinstance(model, PPO):
             raise ValueError("imitation warm start is for the policy-gradient advisors")
-        teacher_env = _make_env(99, seed, network, advisor)()
+        teacher_env = _make_env(99, spec, advisor)()
         imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
     weights = out_dir / f"{advisor}.pt"
-    checkpoints = BestCheckpoint(advisor, network, weights, eval_every)
+    checkpoints = BestCheckpoint(advisor, spec, weights, eval_every)
     if imitation:
         checkpoints.score(model, 0)
     model.learn(total_timesteps=steps, progress_bar=False, callback=checkpoints)
@@ -226,7 +228,7 @@ def train(
     record = {
         "advisor": advisor,
         "command": " ".join(["lalight", "train", *sys.argv[2:]]) if len(sys.argv) > 1 else "",
-        "network": network,
+        "network": spec.network,
         "seed": seed,
         "steps": steps,
         "jobs": jobs,

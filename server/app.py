@@ -14,12 +14,14 @@ from mcp.server.mcpserver.exceptions import ToolError
 from mcp.types import CallToolResult, TextContent, ToolAnnotations
 from pydantic import BaseModel, Field
 
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.simulation import SimulationError
 
 from . import models as m
-from .live_run import MAX_STEP, LiveRun, LoadOptions, UserError
+from .live_run import MAX_STEP, LiveRun, UserError
 from .prompt import system_prompt
 from .session import Session
+from .settings import ServerSettings
 from .tool_docs import DOCS
 
 log = logging.getLogger("lalight.server")
@@ -65,10 +67,13 @@ def _result(model: BaseModel) -> CallToolResult:
 
 
 def build_server(
-    options: LoadOptions, session: Session | None = None, log_level: str = "INFO"
+    spec: RunSpec,
+    settings: ServerSettings | None = None,
+    session: Session | None = None,
+    log_level: str = "INFO",
 ) -> MCPServer:
-    """The server over ``session`` (a new one from ``options`` unless given)."""
-    session = session or Session(options)
+    """The server over ``session`` (a new one over ``spec`` unless given)."""
+    session = session or Session(spec, settings)
 
     @asynccontextmanager
     async def lifespan(_: MCPServer) -> AsyncIterator[Session]:
@@ -118,12 +123,12 @@ def build_server(
         seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = 1,
         horizon: Annotated[float, Field(ge=1, le=86400)] = 3600.0,
     ) -> Annotated[CallToolResult, m.ScenarioLoaded]:
-        allowed = {"three_way", "four_way", "shanghai", options.network}
+        allowed = {"three_way", "four_way", "shanghai", spec.network}
         if network not in allowed:
             raise ToolError(
                 f"network {network!r} is not available; valid: {', '.join(sorted(allowed))}"
             )
-        routes = options.routes if network == options.network else ()
+        routes = spec.routes if network == spec.network else ()
 
         def work() -> BaseModel:
             return session.load(
@@ -223,7 +228,7 @@ def build_server(
                 anyio.from_thread.run(_report, ctx.report_progress, done, total)
 
         # a few seconds of simulation take milliseconds: only long steps leave the loop thread
-        long_step = (seconds or session.options.interval) > 60
+        long_step = (seconds or session.spec.interval) > 60
         report = progress if long_step else None  # progress is sent from the worker thread
         return await on_run(lambda r: r.step(seconds, report), slow=long_step)
 

@@ -8,26 +8,14 @@ import sys
 from pathlib import Path
 
 from advisors import ADVISORS
-from sumo_runtime.interlock import InterlockConfig
+from sumo_runtime.run_spec import add_run_arguments, from_args
 
-from .live_run import LoadOptions, UserError, validate_options
+from .live_run import UserError, check_network
+from .settings import ServerSettings
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--network",
-        default="four_way",
-        help="three_way, four_way, shanghai, a .sumocfg, or a .net.xml with --routes",
-    )
-    p.add_argument("--routes", default="", help="route files (comma separated) for a .net.xml")
-    p.add_argument("--scenario", default="normal", help="normal, emv, rbi, so, or e.g. emv+so")
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--horizon", type=float, default=3600.0)
-    p.add_argument("--interval", type=float, default=5.0, help="decision interval (s)")
-    p.add_argument("--min-green", type=float, default=5.0)
-    p.add_argument("--yellow", type=float, default=3.0)
-    p.add_argument("--all-red", type=float, default=0.0)
-    p.add_argument("--max-green", type=float, default=None)
+    add_run_arguments(p, network_default="four_way")
     p.add_argument(
         "--autopilot",
         default="max_pressure",
@@ -57,24 +45,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default=None, help="folder for SUMO outputs (default: a temp dir)")
 
 
-def options_from(args: argparse.Namespace) -> LoadOptions:
-    try:
-        interlock = InterlockConfig(
-            yellow=args.yellow,
-            all_red=args.all_red,
-            min_green=args.min_green,
-            max_green=args.max_green,
-        )
-    except ValueError as exc:
-        raise UserError(str(exc)) from None
-    return LoadOptions(
-        network=args.network,
-        scenario=args.scenario,
-        seed=args.seed,
-        horizon=args.horizon,
-        routes=tuple(r for r in args.routes.split(",") if r),
-        interval=args.interval,
-        interlock=interlock,
+def settings_from(args: argparse.Namespace) -> ServerSettings:
+    return ServerSettings(
         autopilot=args.autopilot,
         default_advisor=args.advisor,
         out_dir=Path(args.out) if args.out else None,
@@ -87,9 +59,9 @@ def serve(args: argparse.Namespace) -> int:
     from .app import build_server  # the MCP SDK loads only when a server is wanted
     from .http_transport import load_token, serve_http
 
-    options = options_from(args)
-    validate_options(options)
-    server = build_server(options)
+    spec = from_args(args)
+    check_network(spec)
+    server = build_server(spec, settings_from(args))
     if args.transport == "stdio":
         server.run("stdio")
     else:

@@ -13,21 +13,22 @@ import re
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from advisors import ADVISORS, Advisor, make_advisor
 from advisors.base import phase_label
-from sumo_runtime.events import parse_scenario
-from sumo_runtime.interlock import InterlockConfig, Stage
+from sumo_runtime.interlock import Stage
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.network_model import Junction, NetworkError, load_network
 from sumo_runtime.run_setup import PreparedRun, prepare_run
-from sumo_runtime.simulation import Simulation, SimulationConfig, SimulationError
+from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.simulation import Simulation, SimulationError
 from sumo_runtime.situation import junction_situation
 from sumo_runtime.sources import resolve_network
 
 from . import models as m
+from .settings import ServerSettings
 
 MAX_STEP = 3600
 PHASE_RE = re.compile(r"^\s*[Pp]?\s*(\d{1,3})\s*$")
@@ -35,20 +36,6 @@ PHASE_RE = re.compile(r"^\s*[Pp]?\s*(\d{1,3})\s*$")
 
 class UserError(ValueError):
     """A caller mistake; the message names what was wrong and what is valid."""
-
-
-@dataclass(frozen=True)
-class LoadOptions:
-    network: str = "four_way"
-    scenario: str = "normal"
-    seed: int = 1
-    horizon: float = 3600.0
-    routes: tuple[str, ...] = ()
-    interval: float = 5.0
-    interlock: InterlockConfig = field(default_factory=InterlockConfig)
-    autopilot: str = "max_pressure"
-    default_advisor: str = "unitsa"
-    out_dir: Path | None = None
 
 
 @dataclass
@@ -63,45 +50,32 @@ class LogEntry:
     explanation: str = ""
 
 
-def validate_options(options: LoadOptions) -> None:
-    """Check a load request without touching the running simulation."""
-    for kind, name in (("autopilot", options.autopilot), ("advisor", options.default_advisor)):
-        if name not in ADVISORS:
-            raise UserError(f"unknown {kind} {name!r}; valid: {_advisor_names()}")
-    if not 1 <= options.horizon <= 86400:
-        raise UserError(f"horizon must be between 1 and 86400 s, got {options.horizon:g}")
-    if options.interval != int(options.interval) or not 1 <= options.interval <= 600:
-        raise UserError(
-            f"the decision interval must be a whole number of seconds from 1 to 600 (SUMO "
-            f"steps 1 s), got {options.interval:g}"
-        )
+def check_network(spec: RunSpec) -> None:
+    """Load the network of ``spec`` without touching the running simulation."""
     try:
-        parse_scenario(options.scenario)
-        load_network(resolve_network(options.network, list(options.routes)).net_file)
+        load_network(resolve_network(spec.network, list(spec.routes)).net_file)
     except (NetworkError, ValueError) as exc:
         raise UserError(str(exc)) from None
 
 
-def prepare(options: LoadOptions) -> PreparedRun:
+def prepare(spec: RunSpec, settings: ServerSettings) -> PreparedRun:
     """Everything a run needs before SUMO starts; any mistake surfaces here, while the
     current run is still untouched."""
-    validate_options(options)
-    out = options.out_dir or Path(tempfile.mkdtemp(prefix="lalight-serve-"))
-    config = SimulationConfig(
-        horizon=options.horizon, seed=options.seed, interlock=options.interlock
-    )
+    check_network(spec)
+    out = settings.out_dir or Path(tempfile.mkdtemp(prefix="lalight-serve-"))
     try:
-        return prepare_run(
-            options.network, options.scenario, options.seed, out, config, list(options.routes)
-        )
+        return prepare_run(spec, out)
     except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
-        raise UserError(f"cannot prepare {options.network}/{options.scenario}: {exc}") from None
+        raise UserError(f"cannot prepare {spec.network}/{spec.scenario}: {exc}") from None
 
 
 class LiveRun:
-    def __init__(self, options: LoadOptions, prepared: PreparedRun | None = None):
-        self.options = options
-        self.prepared = prepared or prepare(options)
+    def __init__(
+        self, spec: RunSpec, settings: ServerSettings, prepared: PreparedRun | None = None
+    ):
+        self.spec = spec
+        self.settings = settings
+        self.prepared = prepared or prepare(spec, settings)
         self.network = self.prepared.network
         self.sim: Simulation = self.prepared.simulation()
         try:
@@ -109,7 +83,7 @@ class LiveRun:
         except SimulationError as exc:
             raise UserError(f"{exc}; no scenario is loaded now") from None
         self.autopilot: dict[str, Advisor] = {
-            jid: make_advisor(options.autopilot) for jid in self.network.junctions
+            jid: make_advisor(settings.autopilot) for jid in self.network.junctions
         }
         self.consulted: dict[tuple[str, str], Advisor] = {}
         self.manual: set[str] = set()  # junctions a client set a phase on this interval
@@ -133,7 +107,7 @@ class LiveRun:
     def _running(self) -> None:
         if self.final is not None:
             raise UserError(
-                f"the simulation reached its horizon (t={self.options.horizon:g} s); "
+                f"the simulation reached its horizon (t={self.spec.horizon:g} s); "
                 "read get_metrics or call load_scenario to start a new run"
             )
 
@@ -159,9 +133,9 @@ class LiveRun:
         desc = src.bundled.description if src.bundled else f"user network {src.net_file.name}"
         return m.ScenarioLoaded(
             network=src.label,
-            scenario=self.options.scenario,
-            seed=self.options.seed,
-            horizon=self.options.horizon,
+            scenario=self.spec.scenario,
+            seed=self.spec.seed,
+            horizon=self.spec.horizon,
             junctions=list(self.network.junctions),
             synthetic_network=bool(src.bundled and src.bundled.synthetic),
             description=desc,
@@ -179,7 +153,7 @@ class LiveRun:
     def list_junctions(self) -> m.JunctionList:
         return m.JunctionList(
             network=self.prepared.source.label,
-            scenario=self.options.scenario,
+            scenario=self.spec.scenario,
             time=self.sim.time,
             junctions=[
                 m.JunctionSummary(
@@ -211,7 +185,7 @@ class LiveRun:
 
     def phase_structure(self, junction_id: str) -> m.PhaseStructure:
         j = self.junction(junction_id)
-        cfg = self.options.interlock
+        cfg = self.spec.interlock
         return m.PhaseStructure(
             junction_id=j.id,
             phases={p.label: list(p.movements) for p in j.phases},
@@ -308,7 +282,7 @@ class LiveRun:
     # decision support -----------------------------------------------------------------
     def auxiliary(self, junction_id: str, advisor: str | None) -> m.AuxiliaryDecision:
         self._live(junction_id)
-        name = advisor or self.options.default_advisor
+        name = advisor or self.settings.default_advisor
         if name not in ADVISORS:
             raise UserError(f"unknown advisor {name!r}; valid: {_advisor_names()}")
         key = (junction_id, name)
@@ -331,7 +305,7 @@ class LiveRun:
         blocked = {b.movement: b.fully_blocked for b in situation.blocked_movements}
         il = self.sim.interlocks[junction_id]
         now = self.sim.time
-        cfg = self.options.interlock
+        cfg = self.spec.interlock
         options = []
         for p in j.phases:
             current = p.index == il.phase
@@ -398,7 +372,7 @@ class LiveRun:
         )
 
     def _clearance(self) -> float:
-        cfg = self.options.interlock
+        cfg = self.spec.interlock
         return cfg.yellow + cfg.all_red
 
     def justify(self, junction_id: str, phase_id: str, explanation: str) -> m.Justification:
@@ -494,8 +468,8 @@ class LiveRun:
         self, seconds: int | None, progress: Callable[[float, float], None] | None = None
     ) -> m.StepResult:
         self._running()
-        interval = int(self.options.interval)
-        remaining = math.ceil(self.options.horizon - self.sim.time)
+        interval = int(self.spec.interval)
+        remaining = math.ceil(self.spec.horizon - self.sim.time)
         # the default step never overshoots: the last one may be shorter than an interval
         seconds = min(interval, remaining) if seconds is None else int(seconds)
         if not 1 <= seconds <= MAX_STEP:
@@ -503,7 +477,7 @@ class LiveRun:
         if seconds > remaining:
             raise UserError(
                 f"cannot step {seconds} s: only {remaining} s remain until the horizon "
-                f"(t={self.options.horizon:g} s)"
+                f"(t={self.spec.horizon:g} s)"
             )
         arrived = departed = 0
         events: list[str] = []

@@ -11,7 +11,10 @@ from typing import TypeVar
 import anyio
 import anyio.to_thread
 
-from .live_run import LiveRun, LoadOptions, UserError, prepare
+from sumo_runtime.run_spec import RunSpec, RunSpecError
+
+from .live_run import LiveRun, UserError, prepare
+from .settings import ServerSettings
 
 T = TypeVar("T")
 log = logging.getLogger("lalight.server")
@@ -25,8 +28,9 @@ class Session:
     other requests; quick reads run inline, which saves a thread hop on every tool call.
     """
 
-    def __init__(self, options: LoadOptions):
-        self.options = options
+    def __init__(self, spec: RunSpec, settings: ServerSettings | None = None):
+        self.spec = spec
+        self.settings = settings or ServerSettings()
         self.run: LiveRun | None = None
         # called with each new run before any tool sees it (tests attach safety monitors)
         self.on_load: list[Callable[[LiveRun], None]] = []
@@ -51,16 +55,19 @@ class Session:
 
     def load(self, **changes: object) -> LiveRun:
         """Replace the current run (runs in the worker thread via ``call``)."""
-        options = replace(self.options, **changes) if changes else self.options
-        prepared = prepare(options)  # a bad request leaves the current run untouched
+        try:
+            spec = replace(self.spec, **changes) if changes else self.spec
+        except RunSpecError as exc:
+            raise UserError(str(exc)) from None
+        prepared = prepare(spec, self.settings)  # a bad request leaves the current run as is
         if self.run is not None:
             self.run.close()
             self.run = None
-        self.run = LiveRun(options, prepared)
-        self.options = options
+        self.run = LiveRun(spec, self.settings, prepared)
+        self.spec = spec
         for hook in self.on_load:
             hook(self.run)
-        log.info("loaded %s/%s seed %s", options.network, options.scenario, options.seed)
+        log.info("loaded %s/%s seed %s", spec.network, spec.scenario, spec.seed)
         return self.run
 
     def close(self) -> None:

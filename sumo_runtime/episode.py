@@ -17,7 +17,12 @@ class Controller(Protocol):
 
 def run_episode(sim: Simulation, controller: Controller) -> Metrics:
     """Call the controller every ``interval`` seconds until the horizon, then close."""
-    step = max(1, int(round(controller.interval)))
+    step = int(controller.interval)
+    if step != controller.interval or step < 1:
+        # SUMO steps 1 s: any other interval would silently become a different one
+        raise ValueError(
+            f"the decision interval must be a whole number of seconds, got {controller.interval}"
+        )
     with sim:
         while not sim.done:
             controller.act(sim)

@@ -7,6 +7,7 @@ optional maximum green, and defers early requests instead of executing them.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from enum import Enum
 
@@ -19,10 +20,26 @@ class InterlockConfig:
     max_green: float | None = None
 
     def __post_init__(self) -> None:
+        # refused here whatever the caller: a NaN or infinite timing would switch the
+        # minimum green off or freeze the signals
+        timings = {"yellow": self.yellow, "all_red": self.all_red, "min_green": self.min_green}
+        if self.max_green is not None:
+            timings["max_green"] = self.max_green
+        for name, value in timings.items():
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise ValueError(f"{name} must be a number of seconds, got {value!r}")
+            if not math.isfinite(value):
+                raise ValueError(f"{name} must be a finite number of seconds, got {value}")
         if self.yellow < 1 or self.all_red < 0 or self.min_green < 1:
-            raise ValueError("yellow and min_green must be >= 1 s and all_red >= 0 s")
+            raise ValueError(
+                f"yellow and min_green must be >= 1 s and all_red >= 0 s, got yellow "
+                f"{self.yellow:g}, min_green {self.min_green:g}, all_red {self.all_red:g}"
+            )
         if self.max_green is not None and self.max_green < self.min_green:
-            raise ValueError("max_green must be at least min_green")
+            raise ValueError(
+                f"max_green ({self.max_green:g} s) must be at least min_green "
+                f"({self.min_green:g} s)"
+            )
 
 
 class Stage(Enum):

@@ -9,8 +9,9 @@ from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write
 from .events import EventSchedule, build_schedule, parse_scenario
 from .network_model import NetworkModel, load_network
 from .route_demand import driven_edges, pick_emergency, read_vehicles
+from .run_spec import RunSpec
 from .scenarios import bundled_demand
-from .simulation import Simulation, SimulationConfig
+from .simulation import Simulation
 from .sources import NetworkSource, resolve_network
 
 
@@ -21,13 +22,13 @@ class PreparedRun:
     schedule: EventSchedule
     route_files: list[Path]
     out_dir: Path
-    config: SimulationConfig
+    spec: RunSpec
 
     def simulation(self) -> Simulation:
         return Simulation(
             self.network,
             self.schedule,
-            self.config,
+            self.spec,
             self.route_files,
             self.out_dir,
             self.source.additional_files,
@@ -35,27 +36,20 @@ class PreparedRun:
         )
 
 
-def prepare_run(
-    network: str,
-    scenario: str,
-    seed: int,
-    out_dir: Path,
-    config: SimulationConfig,
-    routes: list[str] | None = None,
-    demand_scale: float = 1.0,
-) -> PreparedRun:
+def prepare_run(spec: RunSpec, out_dir: Path, demand_scale: float = 1.0) -> PreparedRun:
     """``demand_scale`` multiplies the bundled demand (RL training varies it)."""
-    kinds = parse_scenario(scenario)  # fail on a bad scenario before touching any file
-    source = resolve_network(network, routes)
+    seed = spec.seed
+    kinds = parse_scenario(spec.scenario)
+    source = resolve_network(spec.network, list(spec.routes))
     model = load_network(source.net_file)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     own_routes = list(source.route_files)
     driven = None
     if source.bundled is not None:
-        spec = replace(bundled_demand(model, source.bundled), scale=demand_scale)
-        base = generate_trips(spec, seed)
-        emv = emergency_trips(spec, len(base), seed)
+        demand = replace(bundled_demand(model, source.bundled), scale=demand_scale)
+        base = generate_trips(demand, seed)
+        emv = emergency_trips(demand, len(base), seed)
     else:
         vehicles = read_vehicles(own_routes)
         base = []
@@ -68,11 +62,11 @@ def prepare_run(
                 EMERGENCY_TYPE,
                 converted_from=v.vtype,
             )
-            for v in pick_emergency(vehicles, source.begin, config.horizon, seed)
+            for v in pick_emergency(vehicles, source.begin, spec.horizon, seed)
         ]
         if kinds & {"rbi", "so"}:
             driven = driven_edges(source.net_file, own_routes, vehicles)
-    schedule = build_schedule(model, scenario, seed, config.horizon, emv, driven)
+    schedule = build_schedule(model, spec.scenario, seed, spec.horizon, emv, driven)
     generated = out_dir / "demand.rou.xml"
     if source.bundled is not None:
         trips = base + schedule.emergency_vehicles
@@ -85,4 +79,4 @@ def prepare_run(
         write_routes(generated, [])
         route_files = [generated, *own_routes]
     schedule.write(out_dir / "events.json")
-    return PreparedRun(source, model, schedule, route_files, out_dir, config)
+    return PreparedRun(source, model, schedule, route_files, out_dir, spec)

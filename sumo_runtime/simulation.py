@@ -11,7 +11,7 @@ import contextlib
 import threading
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import libsumo
@@ -19,35 +19,22 @@ import libsumo
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
 from .events import EventSchedule, Incident
-from .interlock import InterlockConfig, RequestResult, SignalInterlock, Stage
+from .interlock import RequestResult, SignalInterlock, Stage
 from .metrics import STUCK_AFTER, Metrics, average, compute_metrics, read_tripinfo
 from .network_model import Movement, NetworkModel
 from .observation import FAILED, JunctionObservation, MovementObservation
+from .run_spec import RunSpec
 
 SUMO_LOCK = threading.RLock()
 _open: list[Simulation] = []
 FLOW_SAMPLE = 60.0  # s between snapshots of the cumulative arrival counters
 STUCK_CHECK = 10.0  # s between scans for vehicles standing still
+FLOW_WINDOW = 300.0  # s of arrivals behind a measured flow
+TELEPORT_AFTER = -1.0  # teleporting disabled: a gridlock must stay visible in the metrics
 
 
 class SimulationError(RuntimeError):
     """SUMO refused to start or failed while running."""
-
-
-@dataclass(frozen=True)
-class SimulationConfig:
-    horizon: float = 3600.0
-    seed: int = 1
-    interlock: InterlockConfig = field(default_factory=InterlockConfig)
-    detector_length: float = 150.0
-    flow_window: float = 300.0
-    teleport_after: float = -1.0  # disabled: a gridlock must stay visible in the metrics
-
-    def __post_init__(self) -> None:
-        if self.horizon <= 0:
-            raise ValueError(f"horizon must be a positive number of seconds, got {self.horizon:g}")
-        if self.detector_length <= 0:
-            raise ValueError("detector length must be positive")
 
 
 def _det_id(kind: str, lane: str) -> str:
@@ -99,7 +86,7 @@ class Simulation:
         self,
         network: NetworkModel,
         schedule: EventSchedule,
-        config: SimulationConfig,
+        config: RunSpec,
         route_files: Iterable[Path],
         out_dir: Path,
         additional_files: Iterable[Path] = (),
@@ -186,7 +173,7 @@ class Simulation:
                 "--tripinfo-output.write-undeparted",
                 "true",
                 "--time-to-teleport",
-                f"{self.config.teleport_after:g}",
+                f"{TELEPORT_AFTER:g}",
                 # remember all waiting so live metrics can read each vehicle's total
                 "--waiting-time-memory",
                 f"{self.config.horizon + 1:g}",
@@ -462,7 +449,7 @@ class Simulation:
             for lane in self._detected
         }
         self._flow_snapshots.append((self.time, counts))
-        horizon = self.time - self.config.flow_window - FLOW_SAMPLE
+        horizon = self.time - FLOW_WINDOW - FLOW_SAMPLE
         while len(self._flow_snapshots) > 2 and self._flow_snapshots[1][0] <= horizon:
             self._flow_snapshots.pop(0)
 
@@ -492,7 +479,7 @@ class Simulation:
     def _lane_flows(self) -> dict[str, float]:
         """Arrival flow (veh/h over the rolling window) per detected lane, read once per step."""
         if self._flow_cache_time != self.time:
-            target = self.time - self.config.flow_window
+            target = self.time - FLOW_WINDOW
             base_time, base = self._flow_snapshots[0]
             for t, counts in self._flow_snapshots:
                 if t <= target:

@@ -6,20 +6,22 @@ from __future__ import annotations
 import libsumo
 
 from server.app import build_server
-from server.live_run import LiveRun, LoadOptions
+from server.live_run import LiveRun
 from server.session import Session
+from server.settings import ServerSettings
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.safety_monitor import SafetyMonitor
 
 
 class MonitoredServer:
-    def __init__(self, options: LoadOptions):
-        self.session = Session(options)
+    def __init__(self, spec: RunSpec, settings: ServerSettings):
+        self.session = Session(spec, settings)
         self.session.on_load.append(self._attach)
-        self.server = build_server(options, self.session)
+        self.server = build_server(spec, session=self.session)
         self.monitors: dict[str, SafetyMonitor] = {}
 
     def _attach(self, run: LiveRun) -> None:
-        cfg = run.options.interlock
+        cfg = run.spec.interlock
         self.monitors = {
             jid: SafetyMonitor([p.state for p in j.phases], cfg.yellow, cfg.min_green, cfg.all_red)
             for jid, j in run.network.junctions.items()

@@ -7,13 +7,13 @@ from pathlib import Path
 import anyio
 import pytest
 
+from benchmarks.fake_llm import FakeLLM, last, reply_text, reply_tools
 from client_examples.agent_loop import AgentConfig, run_agent
 from client_examples.decision_trace import TraceWriter, read_trace
 from client_examples.llm_backends import OpenAIBackend
 from server.app import build_server
-from server.live_run import LoadOptions
-
-from .fake_llm import FakeLLM, last, reply_text, reply_tools
+from server.settings import ServerSettings
+from sumo_runtime.run_spec import RunSpec
 
 
 def _previous_tool(body: dict) -> str | None:
@@ -35,7 +35,9 @@ def run_with(
     deadline: float = 20.0,
     use_snapshot: bool = True,
 ):
-    server = build_server(LoadOptions(scenario=scenario, horizon=horizon, out_dir=tmp / "sim"))
+    server = build_server(
+        RunSpec(scenario=scenario, horizon=horizon), ServerSettings(out_dir=tmp / "sim")
+    )
     backend = OpenAIBackend(
         "fake-model", base_url=fake.base_url, api_key="k", timeout=10, retries=0
     )
@@ -140,7 +142,7 @@ def test_event_triggered_asks_the_llm_only_in_trouble(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("use_snapshot, expected", [(True, 5), (False, 8)])
 def test_rule_reasoner_round_trips(use_snapshot: bool, expected: int, tmp_path: Path) -> None:
-    server = build_server(LoadOptions(horizon=30, out_dir=tmp_path / "sim"))
+    server = build_server(RunSpec(horizon=30), ServerSettings(out_dir=tmp_path / "sim"))
     trace = TraceWriter(None)
     config = AgentConfig(use_snapshot=use_snapshot)
     metrics, agent = anyio.run(run_agent, server, config, None, trace)

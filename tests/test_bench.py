@@ -8,10 +8,13 @@ from pathlib import Path
 
 import pytest
 
-from benchmarks import cli_bench
 from benchmarks.harness import read_csv, run_sweep
 from benchmarks.sim_speed import METHODS, Sample, schedule, summarise
 from benchmarks.tables import DASH, mean_std, overview_table, render_tables, scenario_table
+from lalight import bench_command
+from lalight.cli import main as lalight_main
+from lalight.run_command import run_controller
+from sumo_runtime.run_spec import RunSpec
 
 # --- tables on hand-made rows ---------------------------------------------------------------
 
@@ -132,7 +135,7 @@ def test_render_tables_header_names_seeds_and_horizon() -> None:
 def bench_args(**over: str) -> argparse.Namespace:
     parser = argparse.ArgumentParser()
     sub = parser.add_subparsers(dest="command")
-    cli_bench.add_parser(sub)
+    bench_command.add_parser(sub)
     argv = ["bench"]
     for k, v in over.items():
         argv += [f"--{k}", v]
@@ -149,21 +152,21 @@ def bench_args(**over: str) -> argparse.Namespace:
 )
 def test_unknown_names_name_the_valid_ones(option: str, value: str, named: str) -> None:
     with pytest.raises(ValueError, match=named) as err:
-        cli_bench.parse_config(bench_args(**{option: value}))
+        bench_command.parse_config(bench_args(**{option: value}))
     assert value.split(",")[1] in str(err.value)
 
 
 def test_jobs_must_be_positive() -> None:
     with pytest.raises(ValueError, match="jobs"):
-        cli_bench.parse_config(bench_args(jobs="0"))
+        bench_command.parse_config(bench_args(jobs="0"))
 
 
 def test_config_parses_lists() -> None:
-    cfg = cli_bench.parse_config(
+    cfg = bench_command.parse_config(
         bench_args(networks="four_way, three_way,four_way", seeds="3,1", horizon="600", jobs="2")
     )
     assert cfg.networks == ["four_way", "three_way"]
-    assert (cfg.seeds, cfg.horizon, cfg.jobs) == ([3, 1], 600.0, 2)
+    assert (cfg.seeds, cfg.base.horizon, cfg.jobs) == ([3, 1], 600.0, 2)
     assert cfg.controllers[0] == "static" and "max_pressure" in cfg.controllers
 
 
@@ -201,8 +204,9 @@ SWEEP = dict(
     scenarios=["normal"],
     controllers=["static", "max_pressure"],
     seeds=[1, 2],
-    horizon=300,
+    base=RunSpec(horizon=300),
     jobs=2,
+    runner=run_controller,
 )
 
 
@@ -271,6 +275,7 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
     # a stored run of another horizon does not count as done: only that one is redone
     stale = out / "runs/four_way/normal/static/seed1/summary.json"
     data = json.loads(stale.read_text())
+    data["spec"]["horizon"] = 120
     stale.write_text(json.dumps({**data, "horizon": 120}))
     third = run_sweep(**SWEEP, out_dir=out, progress=False)
     assert [(r["controller"], r["seed"]) for r in third if r["status"] == "ran"] == [("static", 1)]
@@ -300,7 +305,7 @@ def test_failed_run_is_recorded_and_sweep_exits_nonzero(tmp_path: Path, capsys) 
         str(out),
         "--no-progress",
     ]
-    assert cli_bench.main(argv) == 1
+    assert lalight_main(["bench", *argv]) == 1
     rows = {r["network"]: r for r in read_csv(out / "results.csv")}
     assert rows["four_way"]["status"] == "ran"
     assert rows["broken"]["status"] == "failed" and "missing.net.xml" in rows["broken"]["error"]

@@ -7,8 +7,8 @@ import pytest
 
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage, transition_states
 from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.safety_monitor import SafetyMonitor
-from sumo_runtime.simulation import SimulationConfig
 
 GREENS = ["GGrrg", "rrGGg", "rGrGg"]
 
@@ -74,7 +74,7 @@ def test_random_requests_never_violate_safety_in_sumo(network: str, tmp_path: Pa
     cfg = InterlockConfig(yellow=3, min_green=5, all_red=1)
     horizon = 3000 if network == "four_way" else 600
     prepared = prepare_run(
-        network, "normal", 7, tmp_path, SimulationConfig(horizon=horizon, seed=7, interlock=cfg)
+        RunSpec(network=network, seed=7, horizon=horizon, interlock=cfg), tmp_path
     )
     sim = prepared.simulation()
     monitors = {

@@ -10,8 +10,8 @@ from sumo_runtime.events import roadblocks, sensor_outages
 from sumo_runtime.network_model import load_network
 from sumo_runtime.route_demand import pick_emergency, read_vehicles
 from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.scenarios import BUNDLED
-from sumo_runtime.simulation import SimulationConfig
 
 from .conftest import needs_shared, shared_config
 
@@ -80,7 +80,8 @@ def test_events_only_on_driven_approaches() -> None:
 @needs_shared("ingolstadt21")
 def test_ingolstadt21_emergency_vehicles_are_its_own(tmp_path: Path) -> None:
     prepared = prepare_run(
-        str(shared_config("ingolstadt21")), "emv+rbi", 1, tmp_path, SimulationConfig(horizon=600)
+        RunSpec(network=str(shared_config("ingolstadt21")), scenario="emv+rbi", horizon=600),
+        tmp_path,
     )
     events = json.loads((tmp_path / "events.json").read_text())
     own = {v.id: v for v in read_vehicles(list(prepared.source.route_files))}
@@ -104,7 +105,7 @@ def test_emergency_vehicles_are_seen_on_the_whole_approach(tmp_path: Path) -> No
     from sumo_runtime.situation import junction_situation
 
     prepared = prepare_run(
-        str(shared_config("ingolstadt21")), "emv", 1, tmp_path, SimulationConfig(horizon=900)
+        RunSpec(network=str(shared_config("ingolstadt21")), scenario="emv", horizon=900), tmp_path
     )
     net = prepared.network
     upstream = []

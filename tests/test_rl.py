@@ -11,6 +11,7 @@ from advisors.rl.junction_matrix import FEATURES, MAX_MOVEMENTS, MatrixHistory, 
 from advisors.rl.unitsa import UniTSA
 from rl_training.train import train
 from sumo_runtime.observation import FAILED, JunctionObservation, MovementObservation
+from sumo_runtime.run_spec import RunSpec
 
 
 def obs(movements: int = 8, failed: tuple[str, ...] = (), uturns: int = 0) -> JunctionObservation:
@@ -63,7 +64,7 @@ def test_baseline_states_describe_the_phases() -> None:
 
 
 def test_training_runs_end_to_end(tmp_path: Path) -> None:
-    record = train("intellilight", 1_100, 1, 5, out_dir=tmp_path)
+    record = train("intellilight", 1_100, 1, RunSpec(seed=5), out_dir=tmp_path)
     assert record["steps"] == 1_100 and record["weights_bytes"] > 0
     policy = ShippedPolicy("intellilight", tmp_path / "intellilight.pt")
     assert policy.decide(obs()).phase in (0, 1)
@@ -76,7 +77,7 @@ def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
     from rl_training.junction_env import JunctionEnv
     from rl_training.train import export_policy, ppo_policy_kwargs
 
-    env = JunctionEnv(horizon=60)
+    env = JunctionEnv(RunSpec(horizon=60))
     model = PPO(
         "MlpPolicy",
         env,

@@ -11,6 +11,7 @@ from rl_training.junction_env import JunctionEnv
 from rl_training.teacher import CyclicPressure
 from rl_training.train import ppo_policy_kwargs
 from sumo_runtime.observation import JunctionObservation, MovementObservation
+from sumo_runtime.run_spec import RunSpec
 
 
 def junction(queues: dict[str, float], age: float = 20.0, transition: bool = False):
@@ -52,7 +53,7 @@ def _ppo(env: JunctionEnv) -> PPO:
 
 
 def test_cloning_reproduces_the_labels(tmp_path) -> None:
-    env = JunctionEnv(horizon=60)
+    env = JunctionEnv(RunSpec(horizon=60))
     policy = _ppo(env).policy
     rng = np.random.default_rng(0)
     data = Dataset()
@@ -69,7 +70,7 @@ def test_cloning_reproduces_the_labels(tmp_path) -> None:
 
 
 def test_dagger_labels_states_and_fits_the_value_head() -> None:
-    env = JunctionEnv(horizon=120)
+    env = JunctionEnv(RunSpec(horizon=120))
     policy = _ppo(env).policy
     before = [p.detach().clone() for p in policy.value_net.parameters()]
     report = dagger(policy, env, "cyclic_pressure", rounds=2, episodes=1, epochs=1)

@@ -8,12 +8,12 @@ from pathlib import Path
 import pytest
 
 from advisors import make_advisor
+from advisors.controller import AdvisorController
 from advisors.registry import RL_ADVISORS
 from advisors.rl.unitsa import WEIGHTS
-from lalight.controllers import AdvisorController
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
-from sumo_runtime.simulation import SimulationConfig
+from sumo_runtime.run_spec import RunSpec
 
 from .conftest import COLOGNE1, needs_cologne1
 
@@ -31,9 +31,7 @@ def test_weights_ship_small_with_the_record_that_made_them() -> None:
 
 
 def _short_run(network: str, controller: str, tmp_path: Path, horizon: float = 300.0):
-    prepared = prepare_run(
-        network, "normal", 1, tmp_path, SimulationConfig(horizon=horizon, seed=1)
-    )
+    prepared = prepare_run(RunSpec(network=network, horizon=horizon), tmp_path)
     ctl = AdvisorController(controller, prepared.network)
     return ctl, run_episode(prepared.simulation(), ctl)
 
@@ -50,7 +48,7 @@ def test_unitsa_runs_zero_shot_on_every_shanghai_junction(tmp_path: Path) -> Non
 
 
 def test_unitsa_switches_phases_and_explains_why(tmp_path: Path) -> None:
-    prepared = prepare_run("four_way", "normal", 2, tmp_path, SimulationConfig(horizon=600))
+    prepared = prepare_run(RunSpec(seed=2, horizon=600), tmp_path)
     sim = prepared.simulation()
     advisor = make_advisor("unitsa")
     phases, reasons = set(), set()

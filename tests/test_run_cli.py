@@ -99,8 +99,8 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
         (["--network", "atlantis"], "valid: a bundled network (three_way, four_way, shanghai)"),
         (["--network", "four_way", "--scenario", "fog"], "valid: normal, emv, rbi, so"),
         (["--network", "four_way", "--controller", "magic"], "valid: static, fixed_time"),
-        (["--network", "four_way", "--horizon", "-10"], "horizon must be positive"),
-        (["--network", "four_way", "--horizon", "abc"], "horizon must be a number"),
+        (["--network", "four_way", "--horizon", "-10"], "horizon must be from 1 to 86400 s"),
+        (["--network", "four_way", "--horizon", "abc"], "--horizon: invalid float value"),
         (["--network", "missing.sumocfg"], "configuration file not found"),
     ],
 )

@@ -6,7 +6,8 @@ from pathlib import Path
 import anyio
 from mcp import Client
 
-from server.live_run import LoadOptions
+from server.settings import ServerSettings
+from sumo_runtime.run_spec import RunSpec
 
 from .server_helpers import MonitoredServer
 
@@ -100,7 +101,9 @@ def random_call(rng: random.Random) -> tuple[str, dict]:
 
 def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
     horizon = 1800
-    srv = MonitoredServer(LoadOptions(scenario="emv+rbi+so", horizon=horizon, out_dir=tmp_path))
+    srv = MonitoredServer(
+        RunSpec(scenario="emv+rbi+so", horizon=horizon), ServerSettings(out_dir=tmp_path)
+    )
     rng = random.Random(2024)
     calls = [random_call(rng) for _ in range(2400)]
     answered = {"ok": 0, "error": 0}

@@ -6,11 +6,11 @@ import anyio
 import pytest
 from mcp import Client
 
-from lalight.controllers import AdvisorController
-from server.live_run import LoadOptions
+from advisors.controller import AdvisorController
+from server.settings import ServerSettings
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
-from sumo_runtime.simulation import SimulationConfig
+from sumo_runtime.run_spec import RunSpec
 
 from .server_helpers import MonitoredServer
 
@@ -53,7 +53,7 @@ def run_async(fn):
 
 
 def test_tool_list_is_complete_and_described(tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(horizon=60, out_dir=tmp_path))
+    srv = MonitoredServer(RunSpec(horizon=60), ServerSettings(out_dir=tmp_path))
 
     async def go():
         async with Client(srv.server) as c:
@@ -75,7 +75,9 @@ def test_tool_list_is_complete_and_described(tmp_path: Path) -> None:
 
 
 def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(scenario="emv+rbi+so", horizon=900, out_dir=tmp_path))
+    srv = MonitoredServer(
+        RunSpec(scenario="emv+rbi+so", horizon=900), ServerSettings(out_dir=tmp_path)
+    )
 
     async def go():
         out = {}
@@ -174,7 +176,7 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
     ],
 )
 def test_user_mistakes_are_clear_tool_errors(name, args, expected, tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(horizon=60, out_dir=tmp_path))
+    srv = MonitoredServer(RunSpec(horizon=60), ServerSettings(out_dir=tmp_path))
 
     async def go():
         async with Client(srv.server) as c:
@@ -192,10 +194,10 @@ def test_user_mistakes_are_clear_tool_errors(name, args, expected, tmp_path: Pat
 def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
     """Ten simulated minutes driven purely by MCP calls equal the in-process advisor run."""
     horizon = 600
-    options = LoadOptions(
-        scenario="emv+so", seed=3, horizon=horizon, out_dir=tmp_path / "mcp", autopilot="fixed_time"
+    srv = MonitoredServer(
+        RunSpec(scenario="emv+so", seed=3, horizon=horizon),
+        ServerSettings(out_dir=tmp_path / "mcp", autopilot="fixed_time"),
     )
-    srv = MonitoredServer(options)
 
     async def go():
         async with Client(srv.server) as c:
@@ -210,9 +212,7 @@ def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
             return (await c.call_tool("get_metrics", {})).structured_content
 
     via_mcp = run_async(go)
-    prepared = prepare_run(
-        "four_way", "emv+so", 3, tmp_path / "direct", SimulationConfig(horizon=horizon, seed=3)
-    )
+    prepared = prepare_run(RunSpec(scenario="emv+so", seed=3, horizon=horizon), tmp_path / "direct")
     direct = run_episode(prepared.simulation(), AdvisorController("max_pressure", prepared.network))
     assert via_mcp.pop("final") is True and via_mcp.pop("time") == horizon
     assert via_mcp == direct.as_dict()
@@ -220,7 +220,7 @@ def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
 
 
 def test_default_steps_end_exactly_at_an_odd_horizon(tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(horizon=62, out_dir=tmp_path))
+    srv = MonitoredServer(RunSpec(horizon=62), ServerSettings(out_dir=tmp_path))
 
     async def go():
         async with Client(srv.server) as c:
@@ -239,13 +239,10 @@ def test_default_steps_end_exactly_at_an_odd_horizon(tmp_path: Path) -> None:
 def test_autopilot_keeps_a_deferred_client_request(tmp_path: Path) -> None:
     from sumo_runtime.interlock import InterlockConfig
 
-    options = LoadOptions(
-        horizon=120,
-        out_dir=tmp_path,
-        autopilot="fixed_time",
-        interlock=InterlockConfig(min_green=15),
+    srv = MonitoredServer(
+        RunSpec(horizon=120, interlock=InterlockConfig(min_green=15)),
+        ServerSettings(out_dir=tmp_path, autopilot="fixed_time"),
     )
-    srv = MonitoredServer(options)
 
     async def go():
         async with Client(srv.server) as c:
@@ -261,7 +258,7 @@ def test_autopilot_keeps_a_deferred_client_request(tmp_path: Path) -> None:
 
 
 def test_feasibility_survives_deeply_nested_json(tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(horizon=60, out_dir=tmp_path))
+    srv = MonitoredServer(RunSpec(horizon=60), ServerSettings(out_dir=tmp_path))
     decision = '{"phase_id": ' + "[" * 3000 + "]" * 3000 + "}"
 
     async def go():
@@ -276,7 +273,7 @@ def test_feasibility_survives_deeply_nested_json(tmp_path: Path) -> None:
 
 
 def test_live_metrics_agree_with_the_final_ones(tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(scenario="emv", horizon=1200, out_dir=tmp_path))
+    srv = MonitoredServer(RunSpec(scenario="emv", horizon=1200), ServerSettings(out_dir=tmp_path))
 
     async def go():
         async with Client(srv.server) as c:

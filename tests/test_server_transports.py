@@ -13,7 +13,8 @@ import pytest
 from mcp import Client, StdioServerParameters
 from mcp.client.streamable_http import streamable_http_client
 
-from server.live_run import LoadOptions
+from server.settings import ServerSettings
+from sumo_runtime.run_spec import RunSpec
 
 from .conftest import COLOGNE1, ROOT, needs_cologne1
 from .server_helpers import MonitoredServer
@@ -64,7 +65,9 @@ def test_stdio_subprocess_cologne1() -> None:
 
 
 def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
-    srv = MonitoredServer(LoadOptions(network="shanghai", horizon=1200, out_dir=tmp_path))
+    srv = MonitoredServer(
+        RunSpec(network="shanghai", horizon=1200), ServerSettings(out_dir=tmp_path)
+    )
 
     async def go():
         async with Client(srv.server) as c:

@@ -7,13 +7,13 @@ from pathlib import Path
 from sumo_runtime.episode import run_episode
 from sumo_runtime.metrics import STUCK_AFTER
 from sumo_runtime.run_setup import prepare_run
-from sumo_runtime.simulation import SimulationConfig
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.situation import junction_situation
 from sumo_runtime.static_program import StaticProgram
 
 
 def test_a_signal_that_never_changes_leaves_stuck_vehicles(tmp_path: Path) -> None:
-    prepared = prepare_run("four_way", "normal", 1, tmp_path, SimulationConfig(horizon=500))
+    prepared = prepare_run(RunSpec(horizon=500), tmp_path)
     with prepared.simulation() as sim:  # nobody requests a phase: P1 stays green for good
         sim.step(480)
         situation = junction_situation(sim, "J")
@@ -29,6 +29,6 @@ def test_a_signal_that_never_changes_leaves_stuck_vehicles(tmp_path: Path) -> No
 
 
 def test_a_cycling_signal_leaves_none(tmp_path: Path) -> None:
-    prepared = prepare_run("four_way", "normal", 1, tmp_path, SimulationConfig(horizon=500))
+    prepared = prepare_run(RunSpec(horizon=500), tmp_path)
     metrics = run_episode(prepared.simulation(), StaticProgram(prepared.network))
     assert metrics.stuck_vehicles == 0 and metrics.longest_stop == 0 and not metrics.deadlocked

@@ -1,9 +1,4 @@
-"""``lalight bench``: the controller sweep from the command line.
-
-``add_parser(subparsers)`` registers the sub-command on ``lalight``'s parser and
-``cmd_bench(args)`` runs it. ``python -m benchmarks.cli_bench ...`` runs the same
-sub-command standalone.
-"""
+"""``lalight bench``: the controller sweep of ``benchmarks.harness`` from the command line."""
 
 from __future__ import annotations
 
@@ -13,6 +8,10 @@ import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+
+from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
+
+from .controllers import check_controller, controller_names
 
 DEFAULT_NETWORKS = "three_way,four_way,shanghai"
 DEFAULT_SCENARIOS = "normal,emv,rbi,so"
@@ -25,7 +24,7 @@ class BenchConfig:
     scenarios: list[str]
     controllers: list[str]
     seeds: list[int]
-    horizon: float
+    base: RunSpec  # horizon and timings of every run
     jobs: int
     out: Path
     progress: bool
@@ -34,8 +33,6 @@ class BenchConfig:
 def _default_controllers() -> str:
     """The conventional controllers plus the rule-based LA-Light agent: all runnable without
     an LLM (vanilla-llm needs one and is only run when asked for)."""
-    from lalight.controllers import controller_names
-
     return ",".join(c for c in controller_names() if c not in ("vanilla-llm", "event-triggered"))
 
 
@@ -59,7 +56,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         help="comma separated (default: all but vanilla-llm and event-triggered)",
     )
     p.add_argument("--seeds", default=DEFAULT_SEEDS, help="comma separated integers")
-    p.add_argument("--horizon", default="3600", help="seconds per run")
+    add_run_arguments(p, single_run=False)
     p.add_argument(
         "--jobs",
         default=str(os.cpu_count() or 1),
@@ -85,7 +82,7 @@ def _number(kind: str, text: str, cast: type) -> float | int:
 
 def parse_config(args: argparse.Namespace) -> BenchConfig:
     """Turn the parsed arguments into a validated config; ValueError says what is wrong."""
-    from .harness import validate_names
+    from benchmarks.harness import check_networks, plan
 
     networks = split_list(args.networks)
     scenarios = split_list(args.scenarios)
@@ -93,19 +90,20 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
     seeds = [int(_number("seed", s, int)) for s in split_list(args.seeds)]
     if not seeds:
         raise ValueError("no seed given; e.g. --seeds 1,2,3")
-    horizon = float(_number("horizon", str(args.horizon), float))
-    if horizon <= 0:
-        raise ValueError(f"horizon must be positive, got {args.horizon}")
+    base = from_args(args)
     jobs = int(_number("jobs", str(args.jobs), int))
     if jobs < 1:
         raise ValueError(f"jobs must be at least 1, got {jobs}")
-    validate_names(networks, scenarios, controllers)
+    check_networks(networks)
+    for c in controllers:
+        check_controller(c)
+    plan(networks, scenarios, controllers, seeds, base)  # a bad scenario or seed fails here
     return BenchConfig(
         networks,
         scenarios,
         controllers,
         seeds,
-        horizon,
+        base,
         jobs,
         Path(args.out),
         not args.no_progress,
@@ -114,7 +112,9 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
 
 def cmd_bench(args: argparse.Namespace, argv: Sequence[str] | None = None) -> int:
     """Run the sweep; 0 when every run succeeded, 1 when any failed."""
-    from .harness import failed_rows, run_sweep
+    from benchmarks.harness import failed_rows, run_sweep
+
+    from .run_command import run_controller
 
     cfg = parse_config(args)
     rows = run_sweep(
@@ -122,9 +122,10 @@ def cmd_bench(args: argparse.Namespace, argv: Sequence[str] | None = None) -> in
         cfg.scenarios,
         cfg.controllers,
         cfg.seeds,
-        cfg.horizon,
+        cfg.base,
         cfg.jobs,
         cfg.out,
+        run_controller,
         progress=cfg.progress,
         command=list(argv if argv is not None else sys.argv),
     )
@@ -140,21 +141,3 @@ def cmd_bench(args: argparse.Namespace, argv: Sequence[str] | None = None) -> in
             file=sys.stderr,
         )
     return 1 if failed else 0
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Standalone entry: ``python -m benchmarks.cli_bench --networks four_way ...``."""
-    parser = argparse.ArgumentParser(prog="lalight")
-    sub = parser.add_subparsers(dest="command", required=True)
-    add_parser(sub)
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = parser.parse_args(["bench", *argv])
-    try:
-        return cmd_bench(args, ["lalight", "bench", *argv])
-    except ValueError as exc:
-        print(f"lalight: error: {exc}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

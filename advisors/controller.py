@@ -1,0 +1,48 @@
+"""Signal controllers for whole runs: the network's own program, or one advisor per junction.
+
+Used by ``lalight run`` / ``bench`` and by RL training and evaluation, so it sits below all
+of them.
+"""
+
+from __future__ import annotations
+
+from sumo_runtime.network_model import NetworkModel
+from sumo_runtime.simulation import Simulation
+from sumo_runtime.static_program import StaticProgram
+
+from . import ADVISORS, Advisor, make_advisor
+
+
+class AdvisorController:
+    """One advisor instance per junction, consulted every decision interval."""
+
+    def __init__(
+        self,
+        name: str,
+        network: NetworkModel,
+        interval: float = 5.0,
+        params: dict | None = None,
+    ):
+        self.name = name
+        self.interval = interval
+        self.advisors: dict[str, Advisor] = {
+            jid: make_advisor(name, **(params or {})) for jid in network.junctions
+        }
+
+    def act(self, sim: Simulation) -> None:
+        for jid, advisor in self.advisors.items():
+            decision = advisor.decide(sim.observe(jid))
+            sim.request_phase(jid, decision.phase)
+
+
+def signal_controller_names() -> list[str]:
+    """``static`` (the network's own program), then the advisors."""
+    return ["static", *ADVISORS]
+
+
+def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
+    if name == "static":
+        return StaticProgram(network)
+    if name in ADVISORS:
+        return AdvisorController(name, network, interval)
+    raise ValueError(f"unknown controller {name!r}; valid: {', '.join(signal_controller_names())}")

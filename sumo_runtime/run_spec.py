@@ -1,0 +1,170 @@
+"""One run specification: what a simulation run is, validated once for every entry point.
+
+``lalight run``, ``bench``, ``agent``, ``serve``, ``train`` and the MCP ``load_scenario`` tool
+all build a ``RunSpec``; a new run option is one field here, one argument in
+``add_run_arguments`` and one pair of lines in ``from_args`` / ``to_argv``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass, field, replace
+
+from .events import SCENARIOS_HELP, parse_scenario
+from .interlock import InterlockConfig
+
+MAX_HORIZON = 86400.0  # one simulated day
+MAX_INTERVAL = 600
+MAX_DETECTOR = 1000.0
+
+
+class RunSpecError(ValueError):
+    """A run parameter out of range; the message names it and what is valid."""
+
+
+def finite(name: str, value: float) -> float:
+    """``value`` as a float, or RunSpecError naming ``name`` when it is not a finite number."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise RunSpecError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(number):
+        raise RunSpecError(f"{name} must be a finite number, got {value}")
+    return number
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """A network (bundled name, .sumocfg, or .net.xml with ``routes``), a scenario and its
+    seed, how long to run, the decision interval, the interlock timings and the detector
+    length. Constructing one validates it."""
+
+    network: str = "four_way"
+    routes: tuple[str, ...] = ()
+    scenario: str = "normal"
+    seed: int = 1
+    horizon: float = 3600.0
+    interval: float = 5.0
+    interlock: InterlockConfig = field(default_factory=InterlockConfig)
+    detector_length: float = 150.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.network, str) or not self.network.strip():
+            raise RunSpecError("network must be a bundled name or a network file path")
+        object.__setattr__(self, "routes", tuple(self.routes))
+        try:
+            parse_scenario(self.scenario)
+        except ValueError:
+            raise RunSpecError(
+                f"unknown scenario {self.scenario!r}; valid: {SCENARIOS_HELP}"
+            ) from None
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise RunSpecError(f"seed must be a non-negative integer, got {self.seed!r}")
+        horizon = finite("horizon", self.horizon)
+        if not 1 <= horizon <= MAX_HORIZON:
+            raise RunSpecError(f"horizon must be from 1 to {MAX_HORIZON:g} s, got {horizon:g}")
+        interval = finite("interval", self.interval)
+        if interval != int(interval) or not 1 <= interval <= MAX_INTERVAL:
+            raise RunSpecError(
+                f"the decision interval must be a whole number of seconds from 1 to "
+                f"{MAX_INTERVAL} (SUMO steps 1 s), got {interval:g}"
+            )
+        length = finite("detector length", self.detector_length)
+        if not 0 < length <= MAX_DETECTOR:
+            raise RunSpecError(
+                f"detector length must be above 0 and at most {MAX_DETECTOR:g} m, got {length:g}"
+            )
+        object.__setattr__(self, "horizon", horizon)
+        object.__setattr__(self, "interval", interval)
+        object.__setattr__(self, "detector_length", length)
+
+    @property
+    def steps_per_decision(self) -> int:
+        return int(self.interval)
+
+    def with_seed(self, seed: int) -> RunSpec:
+        return replace(self, seed=seed)
+
+    def to_argv(self) -> list[str]:
+        """The command-line arguments that ``from_args`` turns back into this spec."""
+        cfg = self.interlock
+        argv = [
+            "--network", self.network,
+            "--scenario", self.scenario,
+            "--seed", str(self.seed),
+            "--horizon", repr(self.horizon),
+            "--interval", repr(self.interval),
+            "--yellow", repr(cfg.yellow),
+            "--all-red", repr(cfg.all_red),
+            "--min-green", repr(cfg.min_green),
+            "--detector-length", repr(self.detector_length),
+        ]  # fmt: skip
+        if cfg.max_green is not None:
+            argv += ["--max-green", repr(cfg.max_green)]
+        if self.routes:
+            argv += ["--routes", ",".join(self.routes)]
+        return argv
+
+
+def add_run_arguments(
+    parser: argparse.ArgumentParser,
+    *,
+    network_default: str | None = None,
+    single_run: bool = True,
+) -> None:
+    """Add the run options to ``parser``. ``single_run=False`` leaves out network, routes,
+    scenario and seed, for commands that take lists of them (``bench``)."""
+    if single_run:
+        parser.add_argument(
+            "--network",
+            required=network_default is None,
+            default=network_default,
+            help="three_way, four_way, shanghai, a .sumocfg file, or a .net.xml with --routes",
+        )
+        parser.add_argument("--routes", default="", help="route files (comma separated)")
+        parser.add_argument("--scenario", default="normal", help=SCENARIOS_HELP)
+        parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--horizon", type=float, default=3600.0, help="simulated seconds")
+    parser.add_argument(
+        "--interval", type=float, default=5.0, help="decision interval (whole seconds)"
+    )
+    parser.add_argument("--yellow", type=float, default=3.0, help="seconds")
+    parser.add_argument("--all-red", type=float, default=0.0, help="seconds")
+    parser.add_argument("--min-green", type=float, default=5.0, help="seconds")
+    parser.add_argument("--max-green", type=float, default=None, help="seconds (default: none)")
+    parser.add_argument(
+        "--detector-length", type=float, default=150.0, help="metres of detection per approach"
+    )
+
+
+def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
+    try:
+        return InterlockConfig(
+            yellow=args.yellow,
+            all_red=args.all_red,
+            min_green=args.min_green,
+            max_green=args.max_green,
+        )
+    except ValueError as exc:
+        raise RunSpecError(str(exc)) from None
+
+
+def from_args(args: argparse.Namespace, **overrides) -> RunSpec:
+    """The spec of parsed ``add_run_arguments`` options; ``overrides`` fill what a
+    ``single_run=False`` parser left out."""
+    fields = {
+        "horizon": args.horizon,
+        "interval": args.interval,
+        "interlock": interlock_from_args(args),
+        "detector_length": args.detector_length,
+    }
+    if hasattr(args, "network"):
+        fields.update(
+            network=args.network,
+            routes=tuple(r for r in args.routes.split(",") if r),
+            scenario=args.scenario,
+            seed=args.seed,
+        )
+    fields.update(overrides)
+    return RunSpec(**fields)

@@ -1,0 +1,178 @@
+"""What every runner writes: one ``summary.json`` per run, and its one-screen text."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+from .interlock import InterlockConfig
+from .metrics import DEADLOCK_SHARE, Metrics
+from .run_setup import PreparedRun
+from .run_spec import RunSpec
+
+SUMMARY_FILE = "summary.json"
+
+
+@dataclass(frozen=True)
+class AgentFigures:
+    """The agent controllers' own counts (absent for the signal controllers)."""
+
+    llm: str
+    decisions: int
+    fallbacks: int
+    blocked_phase_greens: int
+    llm_calls: int
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    network: str  # the network's label: a bundled name or the file stem
+    scenario: str
+    controller: str
+    seed: int
+    horizon: float
+    metrics: Metrics
+    junctions: int
+    incidents: int
+    sensor_outage_share: float
+    synthetic_network: bool
+    agent: AgentFigures | None = None
+    spec: RunSpec | None = None  # what was asked for; None when a remote server chose
+    wall_seconds: float | None = None  # not written: it differs between identical runs
+
+    @classmethod
+    def of_run(
+        cls,
+        prepared: PreparedRun,
+        controller: str,
+        metrics: Metrics,
+        agent: AgentFigures | None = None,
+        wall_seconds: float | None = None,
+    ) -> RunSummary:
+        network = prepared.network
+        approaches = sum(len(j.incoming_edges) for j in network.junctions.values())
+        bundled = prepared.source.bundled
+        return cls(
+            network=prepared.source.label,
+            scenario=prepared.spec.scenario,
+            controller=controller,
+            seed=prepared.spec.seed,
+            horizon=prepared.spec.horizon,
+            metrics=metrics,
+            junctions=len(network.junctions),
+            incidents=len(prepared.schedule.incidents),
+            sensor_outage_share=round(prepared.schedule.outage_share(approaches), 4),
+            synthetic_network=bool(bundled and bundled.synthetic),
+            agent=agent,
+            spec=prepared.spec,
+            wall_seconds=wall_seconds,
+        )
+
+    def as_dict(self) -> dict:
+        """The flat record of summary.json (and of a benchmark row)."""
+        data = {
+            "network": self.network,
+            "scenario": self.scenario,
+            "controller": self.controller,
+            "seed": self.seed,
+            "horizon": self.horizon,
+            **self.metrics.as_dict(),
+            "junctions": self.junctions,
+            "incidents": self.incidents,
+            "sensor_outage_share": self.sensor_outage_share,
+            "synthetic_network": self.synthetic_network,
+        }
+        if self.agent is not None:
+            data.update(asdict(self.agent))
+        if self.spec is not None:
+            data["spec"] = asdict(self.spec)
+        return data
+
+    def write(self, folder: Path) -> Path:
+        path = Path(folder) / SUMMARY_FILE
+        path.write_text(json.dumps(self.as_dict(), indent=1, sort_keys=True))
+        return path
+
+    @classmethod
+    def read(cls, path: Path) -> RunSummary:
+        """A summary.json as written by ``write``; ValueError names the file and the field
+        that is missing or malformed."""
+        try:
+            data = json.loads(Path(path).read_text())
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"{path}: not JSON ({exc.msg})") from None
+        if not isinstance(data, dict):
+            raise ValueError(f"{path}: not a run summary (expected a JSON object)")
+        try:
+            metrics = Metrics(**{f.name: _number(data, f.name) for f in fields(Metrics)})
+            agent = None
+            if "llm" in data:
+                agent = AgentFigures(
+                    llm=str(data["llm"]),
+                    **{
+                        f.name: int(_number(data, f.name))
+                        for f in fields(AgentFigures)
+                        if f.name != "llm"
+                    },
+                )
+            return cls(
+                network=str(data["network"]),
+                scenario=str(data["scenario"]),
+                controller=str(data["controller"]),
+                seed=int(_number(data, "seed")),
+                horizon=_number(data, "horizon"),
+                metrics=metrics,
+                junctions=int(_number(data, "junctions")),
+                incidents=int(_number(data, "incidents")),
+                sensor_outage_share=_number(data, "sensor_outage_share"),
+                synthetic_network=bool(data["synthetic_network"]),
+                agent=agent,
+                spec=_spec(data["spec"]) if "spec" in data else None,
+            )
+        except KeyError as exc:
+            raise ValueError(f"{path}: field {exc.args[0]!r} is missing") from None
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{path}: {exc}") from None
+
+    def text(self) -> str:
+        """The few lines ``lalight run`` and ``lalight agent`` print."""
+        m = self.metrics
+        lines = [
+            f"{self.network} / {self.scenario} / {self.controller} / seed {self.seed}: "
+            f"{m.vehicles} vehicles ({m.emergency_vehicles} emergency), "
+            f"{m.unfinished} unfinished at t={self.horizon:g} s",
+            f"  ATT {m.att:.1f} s   AWT {m.awt:.1f} s   AETT {m.aett:.1f} s   AEWT {m.aewt:.1f} s",
+        ]
+        if m.stuck_vehicles:
+            lines.append(
+                f"  {m.stuck_vehicles} vehicles stuck (stood still >= 300 s at once; "
+                f"{m.stuck_emergency} emergency), longest stop {m.longest_stop:.0f} s"
+            )
+            if m.stuck_share >= DEADLOCK_SHARE:
+                lines.append(
+                    f"  DEADLOCK: stuck vehicles account for {m.stuck_share:.0%} of all "
+                    "waiting; these metrics measure a gridlock more than the signal control"
+                )
+        if self.agent is not None:
+            a = self.agent
+            lines.append(
+                f"  decisions {a.decisions} by {a.llm}, fallbacks {a.fallbacks}, "
+                f"LLM calls {a.llm_calls}"
+            )
+        if self.synthetic_network:
+            lines.append("  (shanghai is a synthetic reconstruction of the paper's network)")
+        return "\n".join(lines)
+
+
+def _number(data: dict, name: str) -> float:
+    value = data[name]
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"field {name!r} must be a number, got {value!r}")
+    return value
+
+
+def _spec(data: dict) -> RunSpec:
+    fields_ = {**data, "routes": tuple(data.get("routes", ()))}
+    fields_["interlock"] = InterlockConfig(**data["interlock"])
+    return RunSpec(**fields_)

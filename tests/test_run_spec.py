@@ -1,0 +1,89 @@
+"""One run specification: every entry point refuses the same bad timings the same way."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from lalight.cli import main
+from sumo_runtime.interlock import InterlockConfig
+from sumo_runtime.run_spec import RunSpec, RunSpecError, add_run_arguments, from_args
+
+BAD = [
+    (["--interval", "2.5"], "whole number of seconds"),
+    (["--min-green", "nan"], "min_green must be a finite number"),
+    (["--min-green", "inf"], "min_green must be a finite number"),
+    (["--yellow", "nan"], "yellow must be a finite number"),
+    (["--all-red", "inf"], "all_red must be a finite number"),
+    (["--horizon", "nan"], "horizon must be a finite number"),
+    (["--horizon", "inf"], "horizon must be a finite number"),
+    (["--horizon", "1e7"], "horizon must be from 1 to 86400 s"),
+]
+ENTRY_POINTS = {
+    "run": ["run", "--network", "four_way"],
+    "bench": ["bench", "--networks", "four_way", "--no-progress"],
+    "agent": ["agent", "--network", "four_way"],
+    "serve": ["serve"],
+    "train": ["train"],
+}
+
+
+@pytest.mark.parametrize("entry", list(ENTRY_POINTS))
+@pytest.mark.parametrize(("bad", "message"), BAD)
+def test_every_entry_point_refuses_bad_timings_in_one_line(
+    entry: str, bad: list[str], message: str, tmp_path, capsys
+) -> None:
+    argv = [*ENTRY_POINTS[entry], *bad, "--out", str(tmp_path / "out")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    assert err[0].startswith("lalight: error: ") and message in err[0], err[0]
+    assert not (tmp_path / "out").exists()  # refused before anything was written
+
+
+def test_argv_round_trip_gives_the_same_spec() -> None:
+    import argparse
+
+    spec = RunSpec(
+        network="shanghai",
+        routes=("a.rou.xml", "b.rou.xml"),
+        scenario="emv+so",
+        seed=7,
+        horizon=1234.5,
+        interval=3,
+        interlock=InterlockConfig(yellow=4, all_red=1.5, min_green=7, max_green=60),
+        detector_length=80,
+    )
+    parser = argparse.ArgumentParser()
+    add_run_arguments(parser)
+    assert from_args(parser.parse_args(spec.to_argv())) == spec
+
+
+@pytest.mark.parametrize(
+    ("fields", "message"),
+    [
+        ({"seed": -1}, "seed must be a non-negative integer, got -1"),
+        ({"scenario": "fog"}, "valid: normal, emv, rbi, so"),
+        ({"detector_length": math.nan}, "detector length must be a finite number"),
+        ({"interval": 0}, "from 1 to 600"),
+    ],
+)
+def test_spec_names_the_bad_field(fields: dict, message: str) -> None:
+    with pytest.raises(RunSpecError, match=message):
+        RunSpec(**fields)
+
+
+@pytest.mark.parametrize(
+    "timings",
+    [
+        {"min_green": math.nan},
+        {"yellow": math.inf},
+        {"all_red": math.nan},
+        {"max_green": math.inf},
+        {"min_green": 0.5},
+    ],
+)
+def test_interlock_refuses_unsafe_timings_whatever_the_caller(timings: dict) -> None:
+    with pytest.raises(ValueError, match="yellow|min_green|all_red|max_green"):
+        InterlockConfig(**timings)
