@@ -1,4 +1,5 @@
-"""Rule-based traffic-signal advisors (fixed time, Webster, SOTL, max pressure), pure Python."""
+"""Traffic-signal advisors: the classical ones (fixed time, Webster, SOTL, max pressure) and
+the RL ones (UniTSA, IntelliLight, PressLight, AttendLight) with their shipped weights."""
 
 from advisors.base import Advisor, Decision
 from advisors.registry import ADVISORS, make_advisor

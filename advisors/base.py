@@ -1,10 +1,11 @@
-"""Interface of the rule-based advisors: the baselines of "LLM-Assisted Light" (Wang et al.).
+"""Interface of the advisors: the baselines of "LLM-Assisted Light" (Wang et al.).
 
 One advisor instance serves one junction. Every decision interval (5 s by default) the runtime
 hands it a ``JunctionObservation`` and it answers with the green phase it wants next, a 0-based
-index into ``obs.phases`` (shown to LLMs and in rationales as P1..Pn). Advisors are pure Python and
-see nothing of SUMO. Minimum green is also enforced by the runtime's interlock, which defers
-requests that come too early, so advisors only honour it where their own rule does.
+index into ``obs.phases`` (shown to LLMs and in rationales as P1..Pn). Advisors see nothing of
+SUMO: the classical ones are plain Python, the RL ones run their network with PyTorch.
+Minimum green is also enforced by the runtime's interlock, which defers requests that come
+too early, so advisors only honour it where their own rule does.
 """
 
 from __future__ import annotations

@@ -20,6 +20,7 @@ from pathlib import Path
 import anyio
 
 from benchmarks.fake_llm import FakeLLM, last, reply_text, reply_tools
+from benchmarks.result_file import report
 from client_examples.agent_loop import AgentConfig, run_agent
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import OpenAIBackend
@@ -87,10 +88,7 @@ def main(argv: list[str] | None = None) -> int:
         measure("la-light", OBSERVE_MANY, args.scenario, args.horizon, False),
         measure("event-triggered", OBSERVE_ONE, args.scenario, args.horizon, True),
     ]
-    print(json.dumps(rows, indent=1))
-    if args.out:
-        Path(args.out).write_text(json.dumps(rows, indent=1))
-    return 0
+    return report(rows, args.out)
 
 
 if __name__ == "__main__":

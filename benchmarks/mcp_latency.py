@@ -11,7 +11,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import statistics
 import sys
@@ -23,6 +22,7 @@ import anyio
 from mcp import Client, StdioServerParameters
 
 from advisors.controller import AdvisorController
+from benchmarks.result_file import report
 from server.app import build_server
 from server.settings import ServerSettings
 from sumo_runtime.episode import run_episode
@@ -114,10 +114,7 @@ def main(argv: list[str] | None = None) -> int:
         "ratio_stdio": round(stdio_wall / direct_wall, 2),
         "same_metrics": mem_metrics == direct and stdio_metrics == direct,
     }
-    print(json.dumps(result, indent=1))
-    if args.out:
-        Path(args.out).write_text(json.dumps(result, indent=1))
-    return 0
+    return report(result, args.out)
 
 
 if __name__ == "__main__":

@@ -1,3 +1,5 @@
 """LA-Light MCP: the command line that ties the runtime, advisors, server and agent together."""
 
-__version__ = "0.1.0"
+from importlib.metadata import version
+
+__version__ = version("lalight-mcp")

@@ -53,8 +53,8 @@ class JunctionEnv(gym.Env):
     ):
         """``spec``: the network, scenario, horizon and timings of every episode; each
         episode draws its own simulation seed from ``seed``."""
-        self.spec = spec or RunSpec()
-        self.interval = self.spec.steps_per_decision
+        self.run_spec = spec or RunSpec()
+        self.interval = self.run_spec.steps_per_decision
         self.encoding = encoding or UniTSAEncoding()
         # UniTSA's augmentations belong to UniTSA; the other methods train as published
         universal = isinstance(self.encoding, UniTSAEncoding)
@@ -88,7 +88,7 @@ class JunctionEnv(gym.Env):
         episode_seed = int(self.rng.integers(1_000, 1_000_000))
         scale = float(self.rng.uniform(*aug.scale))
         prepared = prepare_run(
-            replace(self.spec, seed=episode_seed), self.tmp / "run", demand_scale=scale
+            replace(self.run_spec, seed=episode_seed), self.tmp / "run", demand_scale=scale
         )
         self.sim = prepared.simulation()
         self.sim.start()

@@ -1,4 +1,5 @@
-"""``lalight train``: PPO with stable-baselines3 over vectorised SUMO environments.
+"""``lalight train``: stable-baselines3 over vectorised SUMO environments (PPO for UniTSA and
+AttendLight, DQN for IntelliLight and PressLight, as their papers train them).
 
 Every environment runs in its own process (libsumo holds one simulation per process). The
 trained policy is exported as a small state dict that ``advisors.rl`` loads with PyTorch
@@ -134,11 +135,6 @@ def inference_network(advisor: str, model) -> nn.Module:
         net = build_network(advisor)
         net.load_state_dict(policy.q_net.q_net.state_dict())
     return net
-
-
-def export_policy(advisor: str, model, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    torch.save(inference_network(advisor, model).state_dict(), path)
 
 
 class BestCheckpoint(BaseCallback):

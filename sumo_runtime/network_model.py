@@ -94,10 +94,6 @@ class NetworkModel:
     # car lane -> car lanes feeding it through a node without a signal (the approach upstream)
     lane_predecessors: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
-    @property
-    def junction_ids(self) -> list[str]:
-        return list(self.junctions)
-
     def fringe_origins(self) -> list[str]:
         """Edges entering the network from a node that is not a junction of its interior."""
         return [e for e, n in self.edge_from.items() if self._is_fringe(n)]

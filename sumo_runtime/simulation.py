@@ -581,8 +581,3 @@ class Simulation:
             # an applied request changes the display now, before the next step
             libsumo.trafficlight.setRedYellowGreenState(junction_id, il.state)
             return result
-
-    def displayed_state(self, junction_id: str) -> str:
-        with SUMO_LOCK:
-            self._require_running()
-            return libsumo.trafficlight.getRedYellowGreenState(junction_id)

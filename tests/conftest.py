@@ -24,3 +24,20 @@ def needs_shared(name: str) -> pytest.MarkDecorator:
     return pytest.mark.skipif(
         not shared_config(name).is_file(), reason=f"../shared/networks/{name} is not present"
     )
+
+
+def small_unitsa_ppo(env, own_critic: bool):
+    """A UniTSA-shaped PPO over ``env`` that updates after 16 steps (SB3 loads lazily)."""
+    from stable_baselines3 import PPO
+
+    from rl_training.train import ppo_policy_kwargs
+
+    return PPO(
+        "MlpPolicy",
+        env,
+        n_steps=16,
+        batch_size=16,
+        device="cpu",
+        seed=0,
+        policy_kwargs=ppo_policy_kwargs("unitsa", own_critic=own_critic),
+    )

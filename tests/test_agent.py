@@ -59,6 +59,7 @@ def cooperative(body: dict) -> tuple[dict, float]:
     return reply_text(json.dumps({"phase_id": phase, "explanation": "advisor agrees"})), 0.0
 
 
+@pytest.mark.slow
 def test_normal_multi_tool_cycle(tmp_path: Path) -> None:
     with FakeLLM(cooperative) as fake:
         metrics, agent, records = run_with(fake, tmp_path)
@@ -81,6 +82,7 @@ def test_normal_multi_tool_cycle(tmp_path: Path) -> None:
     assert "advisor agrees" in fake.requests[3]["messages"][1]["content"]
 
 
+@pytest.mark.slow
 def test_malformed_answer_is_revised(tmp_path: Path) -> None:
     def respond(body: dict) -> tuple[dict, float]:
         if "not feasible" in last(body)["content"]:
@@ -95,6 +97,7 @@ def test_malformed_answer_is_revised(tmp_path: Path) -> None:
     assert "no JSON object found" in revision_prompt
 
 
+@pytest.mark.slow
 def test_hallucinated_phase_is_rejected_then_falls_back(tmp_path: Path) -> None:
     with FakeLLM(lambda body: (reply_text('{"phase_id": "P7", "explanation": "x"}'), 0.0)) as f:
         _, agent, records = run_with(f, tmp_path, horizon=20)
@@ -107,6 +110,7 @@ def test_hallucinated_phase_is_rejected_then_falls_back(tmp_path: Path) -> None:
     assert agent.llm_calls == 3 * len(records)
 
 
+@pytest.mark.slow
 def test_slow_reply_hits_the_deadline(tmp_path: Path) -> None:
     with FakeLLM(lambda body: (reply_text('{"phase_id": "P1", "explanation": "x"}'), 2.0)) as f:
         _, _, records = run_with(f, tmp_path, horizon=10, deadline=0.5)
@@ -117,6 +121,7 @@ def test_slow_reply_hits_the_deadline(tmp_path: Path) -> None:
         assert r["phase_id"] and r["status"]
 
 
+@pytest.mark.slow
 def test_vanilla_llm_gets_the_observation_and_no_tools(tmp_path: Path) -> None:
     with FakeLLM(lambda body: (reply_text('{"phase_id": "P3", "explanation": "v"}'), 0.0)) as f:
         _, _, records = run_with(f, tmp_path, horizon=15, mode="vanilla-llm")
@@ -126,6 +131,7 @@ def test_vanilla_llm_gets_the_observation_and_no_tools(tmp_path: Path) -> None:
     assert {r["phase_id"] for r in records} == {"P3"} and not any(r["fallback"] for r in records)
 
 
+@pytest.mark.slow
 def test_event_triggered_asks_the_llm_only_in_trouble(tmp_path: Path) -> None:
     with FakeLLM(cooperative) as fake:
         _, agent, records = run_with(
@@ -140,6 +146,7 @@ def test_event_triggered_asks_the_llm_only_in_trouble(tmp_path: Path) -> None:
     assert agent.llm_calls == 3 * len(records)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("use_snapshot, expected", [(True, 5), (False, 8)])
 def test_rule_reasoner_round_trips(use_snapshot: bool, expected: int, tmp_path: Path) -> None:
     server = build_server(RunSpec(horizon=30), ServerSettings(out_dir=tmp_path / "sim"))
@@ -152,6 +159,7 @@ def test_rule_reasoner_round_trips(use_snapshot: bool, expected: int, tmp_path: 
     assert metrics["final"]
 
 
+@pytest.mark.slow
 def test_llm_failures_and_long_answers_never_stop_the_run(tmp_path: Path) -> None:
     calls = {"n": 0}
 

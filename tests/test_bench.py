@@ -214,6 +214,7 @@ def mtimes(out: Path) -> dict[str, int]:
     return {str(p): p.stat().st_mtime_ns for p in sorted(out.glob("runs/**/summary.json"))}
 
 
+@pytest.mark.slow
 def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
     out = tmp_path / "sweep"
     rows = run_sweep(**SWEEP, out_dir=out, progress=False)
@@ -282,6 +283,7 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
     assert json.loads(stale.read_text())["horizon"] == 300
 
 
+@pytest.mark.slow
 def test_failed_run_is_recorded_and_sweep_exits_nonzero(tmp_path: Path, capsys) -> None:
     broken = tmp_path / "broken.sumocfg"
     broken.write_text(

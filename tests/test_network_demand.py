@@ -6,6 +6,8 @@ import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import pytest
+
 from sumo_runtime.events import roadblocks, sensor_outages
 from sumo_runtime.network_model import load_network
 from sumo_runtime.route_demand import pick_emergency, read_vehicles
@@ -77,6 +79,7 @@ def test_events_only_on_driven_approaches() -> None:
     assert sensor_outages(net, 1, 3600.0, every) == sensor_outages(net, 1, 3600.0)
 
 
+@pytest.mark.slow
 @needs_shared("ingolstadt21")
 def test_ingolstadt21_emergency_vehicles_are_its_own(tmp_path: Path) -> None:
     prepared = prepare_run(
@@ -100,6 +103,7 @@ def test_ingolstadt21_emergency_vehicles_are_its_own(tmp_path: Path) -> None:
         assert 0 < len(inc.lanes) < len(cars)
 
 
+@pytest.mark.slow
 @needs_shared("ingolstadt21")
 def test_emergency_vehicles_are_seen_on_the_whole_approach(tmp_path: Path) -> None:
     from sumo_runtime.situation import junction_situation

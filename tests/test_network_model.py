@@ -77,6 +77,7 @@ def test_three_way_and_shanghai_structure() -> None:
     assert min(three.lanes[lane].length for lane in j.incoming_lanes) >= 280
 
 
+@pytest.mark.slow
 def test_generator_regenerates_committed_networks_identically(tmp_path: Path) -> None:
     generate_all(tmp_path)
     for name, spec in BUNDLED.items():

@@ -143,6 +143,7 @@ def test_ingolstadt21_junctions_see_their_whole_approaches() -> None:
     assert len(extended) > 0.8 * len(short)
 
 
+@pytest.mark.slow
 @needs_shared("ingolstadt21")
 def test_same_seed_same_numbers_under_any_hash_seed(tmp_path: Path) -> None:
     import json

@@ -3,15 +3,24 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 import torch
 
 from advisors.rl.attention_model import PolicyHead
 from advisors.rl.baseline_models import ShippedPolicy, attendlight_state, presslight_state
-from advisors.rl.junction_matrix import FEATURES, MAX_MOVEMENTS, MatrixHistory, junction_matrix
+from advisors.rl.junction_matrix import (
+    FEATURES,
+    MAX_MOVEMENTS,
+    MatrixHistory,
+    junction_matrix,
+    next_phase,
+)
 from advisors.rl.unitsa import UniTSA
 from rl_training.train import train
 from sumo_runtime.observation import FAILED, JunctionObservation, MovementObservation
 from sumo_runtime.run_spec import RunSpec
+
+from .conftest import small_unitsa_ppo
 
 
 def obs(movements: int = 8, failed: tuple[str, ...] = (), uturns: int = 0) -> JunctionObservation:
@@ -63,31 +72,28 @@ def test_baseline_states_describe_the_phases() -> None:
     assert presslight_state(obs()).shape == (MAX_MOVEMENTS * 2 + 8,)
 
 
+@pytest.mark.slow
 def test_training_runs_end_to_end(tmp_path: Path) -> None:
     record = train("intellilight", 1_100, 1, RunSpec(seed=5), out_dir=tmp_path)
     assert record["steps"] == 1_100 and record["weights_bytes"] > 0
     policy = ShippedPolicy("intellilight", tmp_path / "intellilight.pt")
-    assert policy.decide(obs()).phase in (0, 1)
+    # IntelliLight keeps or moves on in program order: from P3 of four, only P3 or P4
+    base = obs()
+    ids = [m.movement_id for m in base.movements]
+    four = tuple((ids[k], ids[k + 1]) for k in range(0, 8, 2))
+    at_p3 = JunctionObservation("J", 100.0, base.movements, four, 2, 30.0, False)
+    assert policy.decide(at_p3).phase in (2, 3)
 
 
+@pytest.mark.slow
 def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
     """The exported inference network acts exactly like the SB3 policy it came from."""
-    from stable_baselines3 import PPO
-
     from rl_training.junction_env import JunctionEnv
-    from rl_training.train import export_policy, ppo_policy_kwargs
+    from rl_training.train import inference_network
 
     env = JunctionEnv(RunSpec(horizon=60))
-    model = PPO(
-        "MlpPolicy",
-        env,
-        n_steps=16,
-        batch_size=16,
-        device="cpu",
-        seed=0,
-        policy_kwargs=ppo_policy_kwargs("unitsa", own_critic=False),
-    )
-    export_policy("unitsa", model, tmp_path / "unitsa.pt")
+    model = small_unitsa_ppo(env, own_critic=False)
+    torch.save(inference_network("unitsa", model).state_dict(), tmp_path / "unitsa.pt")
     head = PolicyHead()
     head.load_state_dict(torch.load(tmp_path / "unitsa.pt", weights_only=True))
     frame, _ = env.reset(seed=3)
@@ -96,12 +102,16 @@ def test_unitsa_export_matches_the_trained_policy(tmp_path: Path) -> None:
     with torch.no_grad():
         expected = model.policy.get_distribution(x).distribution.logits
         assert torch.allclose(torch.log_softmax(head(x), dim=1), expected, atol=1e-5)
-    advisor = UniTSA(tmp_path / "unitsa.pt")
-    assert advisor.decide(obs()).phase in (0, 1)
+    # the advisor acts as the SB3 policy would on the same (first) frame
+    o = obs()
+    first = MatrixHistory().push(junction_matrix(o))
+    with torch.no_grad():
+        move = int(model.policy.get_distribution(torch.as_tensor(first).unsqueeze(0)).mode())
+    expected = next_phase(o) if move == 1 else o.current_phase
+    assert UniTSA(tmp_path / "unitsa.pt").decide(o).phase == expected
 
 
 def test_next_skips_a_phase_that_only_keeps_current_movements_green() -> None:
-    from advisors.rl.junction_matrix import next_phase
 
     base = obs(movements=4)
     ids = [m.movement_id for m in base.movements]
@@ -110,3 +120,19 @@ def test_next_skips_a_phase_that_only_keeps_current_movements_green() -> None:
     at = {k: JunctionObservation("J", 0.0, base.movements, phases, k, 9.0, False) for k in range(4)}
     assert [next_phase(at[k]) for k in range(4)] == [2, 2, 0, 0]
     assert next_phase(obs()) == 1  # disjoint phases: plain program order
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("advisor", ["unitsa", "presslight"])
+def test_training_environment_passes_gymnasium_checks(advisor: str) -> None:
+    from gymnasium.utils.env_checker import check_env
+
+    from rl_training.encodings import BaselineEncoding, UniTSAEncoding
+    from rl_training.junction_env import JunctionEnv
+
+    encoding = UniTSAEncoding() if advisor == "unitsa" else BaselineEncoding(advisor)
+    env = JunctionEnv(RunSpec(horizon=60), encoding=encoding)
+    try:
+        check_env(env, skip_render_check=True)
+    finally:
+        env.close()

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import torch
-from stable_baselines3 import PPO
 
 from rl_training.imitation import Dataset, clone, dagger, discounted
 from rl_training.junction_env import JunctionEnv
 from rl_training.teacher import CyclicPressure
-from rl_training.train import ppo_policy_kwargs
 from sumo_runtime.observation import JunctionObservation, MovementObservation
 from sumo_runtime.run_spec import RunSpec
+
+from .conftest import small_unitsa_ppo
 
 
 def junction(queues: dict[str, float], age: float = 20.0, transition: bool = False):
@@ -40,21 +40,9 @@ def test_discounted_returns() -> None:
     assert discounted([1.0, 1.0, 1.0], 0.5) == [1.75, 1.5, 1.0]
 
 
-def _ppo(env: JunctionEnv) -> PPO:
-    return PPO(
-        "MlpPolicy",
-        env,
-        n_steps=16,
-        batch_size=16,
-        device="cpu",
-        seed=0,
-        policy_kwargs=ppo_policy_kwargs("unitsa", own_critic=True),
-    )
-
-
 def test_cloning_reproduces_the_labels(tmp_path) -> None:
     env = JunctionEnv(RunSpec(horizon=60))
-    policy = _ppo(env).policy
+    policy = small_unitsa_ppo(env, own_critic=True).policy
     rng = np.random.default_rng(0)
     data = Dataset()
     for k in range(64):
@@ -71,7 +59,7 @@ def test_cloning_reproduces_the_labels(tmp_path) -> None:
 
 def test_dagger_labels_states_and_fits_the_value_head() -> None:
     env = JunctionEnv(RunSpec(horizon=120))
-    policy = _ppo(env).policy
+    policy = small_unitsa_ppo(env, own_critic=True).policy
     before = [p.detach().clone() for p in policy.value_net.parameters()]
     report = dagger(policy, env, "cyclic_pressure", rounds=2, episodes=1, epochs=1)
     assert report["labelled_states"] > 30  # 2 episodes x 24 decisions, less transitions

@@ -36,17 +36,20 @@ def _short_run(network: str, controller: str, tmp_path: Path, horizon: float = 3
     return ctl, run_episode(prepared.simulation(), ctl)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", RL_ADVISORS)
 def test_every_rl_advisor_drives_four_way(name: str, tmp_path: Path) -> None:
     _, metrics = _short_run("four_way", name, tmp_path)
     assert metrics.finished > 0
 
 
+@pytest.mark.slow
 def test_unitsa_runs_zero_shot_on_every_shanghai_junction(tmp_path: Path) -> None:
     ctl, metrics = _short_run("shanghai", "unitsa", tmp_path, horizon=200.0)
     assert len(ctl.advisors) == 18 and metrics.finished > 0
 
 
+@pytest.mark.slow
 def test_unitsa_switches_phases_and_explains_why(tmp_path: Path) -> None:
     prepared = prepare_run(RunSpec(seed=2, horizon=600), tmp_path)
     sim = prepared.simulation()

@@ -17,6 +17,7 @@ def run_cli(tmp: Path, *args: str) -> dict:
     return json.loads((tmp / "summary.json").read_text())
 
 
+@pytest.mark.slow
 def test_emv_run_reports_emergency_vehicles(tmp_path: Path) -> None:
     s = run_cli(tmp_path, "--network", "four_way", "--scenario", "emv", "--seed", "1")
     assert s["emergency_vehicles"] >= 5
@@ -40,6 +41,7 @@ def test_emv_run_reports_emergency_vehicles(tmp_path: Path) -> None:
     assert 90 <= s["att"] <= 150
 
 
+@pytest.mark.slow
 def test_same_seed_same_summary_other_seed_differs(tmp_path: Path) -> None:
     args = (
         "--network",
@@ -63,6 +65,7 @@ def test_same_seed_same_summary_other_seed_differs(tmp_path: Path) -> None:
     assert ev_a != (tmp_path / "c" / "events.json").read_text()
 
 
+@pytest.mark.slow
 def test_roadblocks_cost_travel_time_and_outages_cover_a_tenth(tmp_path: Path) -> None:
     normal = run_cli(tmp_path / "n", "--network", "four_way", "--scenario", "normal")
     rbi = run_cli(tmp_path / "r", "--network", "four_way", "--scenario", "rbi")
@@ -74,6 +77,7 @@ def test_roadblocks_cost_travel_time_and_outages_cover_a_tenth(tmp_path: Path) -
     assert 0.07 <= so["sensor_outage_share"] <= 0.13
 
 
+@pytest.mark.slow
 @needs_cologne1
 def test_cologne1_runs_its_hour(tmp_path: Path) -> None:
     s = run_cli(tmp_path, "--network", str(COLOGNE1 / "cologne1.sumocfg"), "--scenario", "emv")
@@ -104,6 +108,7 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
         (["--network", "missing.sumocfg"], "configuration file not found"),
     ],
 )
+@pytest.mark.slow
 def test_bad_input_gives_one_clear_line(args: list[str], expected: str, tmp_path: Path) -> None:
     proc = _cli("run", *args, "--out", str(tmp_path))
     assert proc.returncode == 2
@@ -112,6 +117,7 @@ def test_bad_input_gives_one_clear_line(args: list[str], expected: str, tmp_path
     assert len(lines) == 1 and expected in lines[0], proc.stderr
 
 
+@pytest.mark.slow
 def test_bad_files_give_one_clear_line(tmp_path: Path) -> None:
     broken = tmp_path / "broken.net.xml"
     broken.write_text("<net><edge")
