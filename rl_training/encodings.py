@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Protocol
 
 import gymnasium as gym
@@ -19,8 +19,40 @@ from advisors.rl.baseline_models import (
     action_count,
     next_in_program,
 )
-from advisors.rl.junction_matrix import FEATURES, HISTORY, MAX_MOVEMENTS, next_phase
+from advisors.rl.junction_matrix import (
+    FEATURES,
+    HISTORY,
+    MAX_MOVEMENTS,
+    MatrixHistory,
+    junction_matrix,
+    next_phase,
+)
 from sumo_runtime.observation import JunctionObservation
+
+
+@dataclass(frozen=True)
+class Augmentation:
+    """UniTSA's traffic-state augmentations, drawn per episode."""
+
+    shuffle: bool = True  # a random movement-row order
+    mask_probability: float = 0.1  # per movement row and episode
+    scale: tuple[float, float] = (0.6, 1.25)  # demand multiplier per episode
+    noise: float = 0.02  # std of Gaussian noise on every feature
+
+    @staticmethod
+    def none() -> Augmentation:
+        return Augmentation(False, 0.0, (1.0, 1.0), 0.0)
+
+
+@dataclass
+class Episode:
+    """What one episode has drawn: the row order and masked rows, and its frame history."""
+
+    rng: np.random.Generator
+    noise: float = 0.0
+    order: list[int] | None = None
+    masked: np.ndarray = field(default_factory=lambda: np.zeros(MAX_MOVEMENTS, dtype=bool))
+    history: MatrixHistory = field(default_factory=MatrixHistory)
 
 
 def queue_sum(obs: JunctionObservation) -> float:
@@ -30,6 +62,9 @@ def queue_sum(obs: JunctionObservation) -> float:
 class Encoding(Protocol):
     observation_space: gym.spaces.Box
     action_space: gym.spaces.Discrete
+    augmentation: Augmentation  # what the training episodes vary
+
+    def frame(self, obs: JunctionObservation, episode: Episode) -> np.ndarray: ...
 
     def target(self, obs: JunctionObservation, action: int) -> int | None: ...
 
@@ -52,6 +87,15 @@ def chosen_phase(obs: JunctionObservation, action: int) -> int | None:
 class UniTSAEncoding:
     observation_space = gym.spaces.Box(0.0, 4.0, (HISTORY, MAX_MOVEMENTS, FEATURES), np.float32)
     action_space = gym.spaces.Discrete(2)
+    augmentation: Augmentation = field(default_factory=Augmentation)
+
+    def frame(self, obs: JunctionObservation, episode: Episode) -> np.ndarray:
+        matrix = junction_matrix(obs, episode.order)
+        matrix[episode.masked] = 0.0
+        if episode.noise:
+            noise = episode.rng.normal(0.0, episode.noise, matrix.shape)
+            matrix = np.where(matrix[:, -1:] > 0, np.clip(matrix + noise, 0.0, 4.0), 0.0)
+        return episode.history.push(matrix.astype(np.float32))
 
     def target(self, obs: JunctionObservation, action: int) -> int | None:
         return keep_or_next(obs, action)
@@ -62,9 +106,11 @@ class UniTSAEncoding:
 
 @dataclass
 class BaselineEncoding:
-    """IntelliLight, PressLight or AttendLight (see advisors.rl.baseline_models)."""
+    """IntelliLight, PressLight or AttendLight (see advisors.rl.baseline_models); they train
+    as published, without UniTSA's augmentations."""
 
     name: str
+    augmentation: Augmentation = field(default_factory=Augmentation.none)
 
     def __post_init__(self) -> None:
         if self.name == "attendlight":
@@ -74,7 +120,7 @@ class BaselineEncoding:
         self.observation_space = gym.spaces.Box(-4.0, 4.0, shape, np.float32)
         self.action_space = gym.spaces.Discrete(action_count(self.name))
 
-    def state(self, obs: JunctionObservation) -> np.ndarray:
+    def frame(self, obs: JunctionObservation, episode: Episode) -> np.ndarray:
         return STATES[self.name](obs)
 
     def target(self, obs: JunctionObservation, action: int) -> int | None:

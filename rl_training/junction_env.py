@@ -10,35 +10,19 @@ from __future__ import annotations
 
 import shutil
 import tempfile
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
 
-from advisors.rl.junction_matrix import (
-    MAX_MOVEMENTS,
-    MatrixHistory,
-    junction_matrix,
-)
+from advisors.rl.junction_matrix import MAX_MOVEMENTS
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.simulation import Simulation
 
-from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
-
-
-@dataclass(frozen=True)
-class Augmentation:
-    shuffle: bool = True
-    mask_probability: float = 0.1  # per movement row and episode
-    scale: tuple[float, float] = (0.6, 1.25)  # demand multiplier per episode
-    noise: float = 0.02  # std of Gaussian noise on every feature
-
-    @staticmethod
-    def none() -> Augmentation:
-        return Augmentation(False, 0.0, (1.0, 1.0), 0.0)
+from .encodings import Augmentation, Encoding, Episode, UniTSAEncoding
 
 
 class JunctionEnv(gym.Env):
@@ -56,28 +40,17 @@ class JunctionEnv(gym.Env):
         self.run_spec = spec or RunSpec()
         self.interval = self.run_spec.steps_per_decision
         self.encoding = encoding or UniTSAEncoding()
-        # UniTSA's augmentations belong to UniTSA; the other methods train as published
-        universal = isinstance(self.encoding, UniTSAEncoding)
-        self.augmentation = augmentation or (Augmentation() if universal else Augmentation.none())
+        self.augmentation = augmentation or self.encoding.augmentation
         self.rng = np.random.default_rng(seed)
         self.observation_space = self.encoding.observation_space
         self.action_space = self.encoding.action_space
         self.sim: Simulation | None = None
         self.junction = ""
-        self.history = MatrixHistory()
-        self.order: list[int] | None = None
-        self.masked: np.ndarray = np.zeros(MAX_MOVEMENTS, dtype=bool)
+        self.episode = Episode(self.rng)
         self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))
 
     def _frame(self, obs: JunctionObservation) -> np.ndarray:
-        if isinstance(self.encoding, BaselineEncoding):
-            return self.encoding.state(obs)
-        matrix = junction_matrix(obs, self.order)
-        matrix[self.masked] = 0.0
-        if self.augmentation.noise:
-            noise = self.rng.normal(0.0, self.augmentation.noise, matrix.shape)
-            matrix = np.where(matrix[:, -1:] > 0, np.clip(matrix + noise, 0.0, 4.0), 0.0)
-        return self.history.push(matrix.astype(np.float32))
+        return self.encoding.frame(obs, self.episode)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -95,10 +68,10 @@ class JunctionEnv(gym.Env):
         ids = sorted(prepared.network.junctions)
         self.junction = ids[int(self.rng.integers(0, len(ids)))]
         count = min(len(prepared.network.junctions[self.junction].movements), MAX_MOVEMENTS)
-        self.order = list(self.rng.permutation(count)) if aug.shuffle else None
-        self.masked = np.zeros(MAX_MOVEMENTS, dtype=bool)
-        self.masked[:count] = self.rng.random(count) < aug.mask_probability
-        self.history.reset()
+        episode = Episode(self.rng, aug.noise)
+        episode.order = list(self.rng.permutation(count)) if aug.shuffle else None
+        episode.masked[:count] = self.rng.random(count) < aug.mask_probability
+        self.episode = episode
         return self._frame(self.sim.observe(self.junction)), {"junction": self.junction}
 
     def step(self, action: int):

@@ -13,6 +13,9 @@ import shutil
 import sys
 import tempfile
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import torch
@@ -29,15 +32,10 @@ from advisors.rl.baseline_models import PhaseAttention, build_network
 from advisors.rl.unitsa import WEIGHTS
 from sumo_runtime.run_spec import RunSpec
 
-from .encodings import BaselineEncoding, UniTSAEncoding
+from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 from .evaluation import VALIDATION_SEEDS, mean_att
 from .imitation import TEACHERS, dagger
 from .junction_env import JunctionEnv
-
-TRAINABLE = ("unitsa", "intellilight", "presslight", "attendlight")
-# UniTSA is warm-started by imitation unless told otherwise; the baselines learn from
-# scratch, as their papers do
-DEFAULT_TEACHER = {"unitsa": "cyclic_pressure"}
 
 
 class _NetworkExtractor(BaseFeaturesExtractor):
@@ -62,11 +60,59 @@ class AttendLightExtractor(_NetworkExtractor):
     network = PhaseAttention
 
 
+def _unitsa_network(policy) -> nn.Module:
+    net = PolicyHead()
+    net.features.load_state_dict(policy.features_extractor.net.state_dict())
+    net.policy[0].load_state_dict(policy.mlp_extractor.policy_net[0].state_dict())
+    net.action.load_state_dict(policy.action_net.state_dict())
+    return net
+
+
+def _attendlight_network(policy) -> nn.Module:
+    net = build_network("attendlight")
+    net[0].load_state_dict(policy.features_extractor.net.state_dict())
+    net[1][0].load_state_dict(policy.mlp_extractor.policy_net[0].state_dict())
+    net[2].load_state_dict(policy.action_net.state_dict())
+    return net
+
+
+def _q_network(advisor: str) -> Callable[[object], nn.Module]:
+    def export(policy) -> nn.Module:
+        net = build_network(advisor)
+        net.load_state_dict(policy.q_net.q_net.state_dict())
+        return net
+
+    return export
+
+
+@dataclass(frozen=True)
+class Recipe:
+    """How one RL advisor trains, as its paper does."""
+
+    encoding: Callable[[], Encoding]  # what it sees, does and is rewarded for
+    algorithm: type[PPO] | type[DQN]
+    export: Callable[[object], nn.Module]  # the SB3 policy's acting part -> inference network
+    extractor: type[_NetworkExtractor] | None = None  # the PPO front end
+    teacher: str | None = None  # imitation warm start unless told otherwise
+
+
+RECIPES = {
+    "unitsa": Recipe(UniTSAEncoding, PPO, _unitsa_network, UniTSAExtractor, "cyclic_pressure"),
+    # both papers train a deep Q-network
+    "intellilight": Recipe(
+        partial(BaselineEncoding, "intellilight"), DQN, _q_network("intellilight")
+    ),
+    "presslight": Recipe(partial(BaselineEncoding, "presslight"), DQN, _q_network("presslight")),
+    "attendlight": Recipe(
+        partial(BaselineEncoding, "attendlight"), PPO, _attendlight_network, AttendLightExtractor
+    ),
+}
+
+
 def ppo_policy_kwargs(advisor: str, own_critic: bool = False) -> dict:
     """The actor-critic shape of the PPO advisors (a critic of its own after a warm start)."""
-    extractor = UniTSAExtractor if advisor == "unitsa" else AttendLightExtractor
     return {
-        "features_extractor_class": extractor,
+        "features_extractor_class": RECIPES[advisor].extractor,
         "net_arch": {"pi": [64], "vf": [64]},
         "activation_fn": nn.Tanh,
         "share_features_extractor": not own_critic,
@@ -75,7 +121,7 @@ def ppo_policy_kwargs(advisor: str, own_critic: bool = False) -> dict:
 
 def _make_env(rank: int, spec: RunSpec, advisor: str):
     def build() -> JunctionEnv:
-        encoding = UniTSAEncoding() if advisor == "unitsa" else BaselineEncoding(advisor)
+        encoding = RECIPES[advisor].encoding()
         return JunctionEnv(spec, seed=spec.seed * 1000 + rank, encoding=encoding)
 
     return build
@@ -83,7 +129,7 @@ def _make_env(rank: int, spec: RunSpec, advisor: str):
 
 def _model(advisor: str, vec, seed: int, tensorboard: str | None, fine_tune: bool = False):
     common = {"seed": seed, "device": "cpu", "tensorboard_log": tensorboard, "verbose": 0}
-    if advisor in ("intellilight", "presslight"):  # both papers train a deep Q-network
+    if RECIPES[advisor].algorithm is DQN:
         return DQN(
             "MlpPolicy",
             vec,
@@ -120,21 +166,7 @@ def _model(advisor: str, vec, seed: int, tensorboard: str | None, fine_tune: boo
 
 def inference_network(advisor: str, model) -> nn.Module:
     """Copy the parts of the SB3 policy that act into the inference network."""
-    policy = model.policy
-    if advisor == "unitsa":
-        net = PolicyHead()
-        net.features.load_state_dict(policy.features_extractor.net.state_dict())
-        net.policy[0].load_state_dict(policy.mlp_extractor.policy_net[0].state_dict())
-        net.action.load_state_dict(policy.action_net.state_dict())
-    elif advisor == "attendlight":
-        net = build_network(advisor)
-        net[0].load_state_dict(policy.features_extractor.net.state_dict())
-        net[1][0].load_state_dict(policy.mlp_extractor.policy_net[0].state_dict())
-        net[2].load_state_dict(policy.action_net.state_dict())
-    else:
-        net = build_network(advisor)
-        net.load_state_dict(policy.q_net.q_net.state_dict())
-    return net
+    return RECIPES[advisor].export(model.policy)
 
 
 class BestCheckpoint(BaseCallback):
@@ -186,13 +218,13 @@ def train(
 ) -> dict:
     """``spec``: the network, scenario, horizon and timings of the training hours, and the
     training seed. ``imitate``: the teacher of the warm start; None means the advisor's
-    default (``DEFAULT_TEACHER``), "none" none at all."""
+    default (its recipe's teacher), "none" none at all."""
     seed = spec.seed
-    if advisor not in TRAINABLE:
-        raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(TRAINABLE)}")
+    if advisor not in RECIPES:
+        raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
     if steps < 1 or jobs < 1 or eval_every < 1:
         raise ValueError("steps, jobs and eval_every must be at least 1")
-    imitate = DEFAULT_TEACHER.get(advisor) if imitate is None else imitate
+    imitate = RECIPES[advisor].teacher if imitate is None else imitate
     imitate = None if imitate == "none" else imitate
     if imitate and imitate not in TEACHERS and imitate not in ADVISORS:
         valid = ", ".join([*TEACHERS, *sorted(ADVISORS), "none"])

@@ -127,12 +127,18 @@ def test_next_skips_a_phase_that_only_keeps_current_movements_green() -> None:
 def test_training_environment_passes_gymnasium_checks(advisor: str) -> None:
     from gymnasium.utils.env_checker import check_env
 
-    from rl_training.encodings import BaselineEncoding, UniTSAEncoding
     from rl_training.junction_env import JunctionEnv
+    from rl_training.train import RECIPES
 
-    encoding = UniTSAEncoding() if advisor == "unitsa" else BaselineEncoding(advisor)
-    env = JunctionEnv(RunSpec(horizon=60), encoding=encoding)
+    env = JunctionEnv(RunSpec(horizon=60), encoding=RECIPES[advisor].encoding())
     try:
         check_env(env, skip_render_check=True)
     finally:
         env.close()
+
+
+def test_every_rl_advisor_has_one_training_recipe() -> None:
+    from advisors.registry import RL_ADVISORS
+    from rl_training.train import RECIPES
+
+    assert tuple(RECIPES) == RL_ADVISORS
