@@ -55,10 +55,6 @@ class RequestResult:
     green_at: float  # when the requested green starts (or started)
     reason: str
 
-    @property
-    def accepted(self) -> bool:
-        return self.status in ("applied", "kept")
-
 
 def transition_states(current: str, target: str) -> tuple[str, str]:
     """Yellow and all-red states between two green states.
@@ -104,11 +100,25 @@ class SignalInterlock:
     def phase_age(self, now: float) -> float:
         return now - self.green_since if self.stage is Stage.GREEN else 0.0
 
+    @property
+    def clearance(self) -> float:
+        """Seconds between one green and the next: yellow plus all-red."""
+        return self.config.yellow + self.config.all_red
+
     def earliest_switch(self, now: float) -> float:
         """First time a new transition may start."""
         if self.stage is Stage.GREEN:
             return max(now, self.green_since + self.config.min_green)
         return self._green_start() + self.config.min_green
+
+    def earliest_green(self, phase: int, now: float) -> float:
+        """The soonest time ``phase`` can show green: its green start when it is the current
+        phase or the target of the running transition, else the earliest switch plus the
+        clearance."""
+        self._check(phase)
+        if phase == self.phase:
+            return self._green_start()
+        return self.earliest_switch(now) + self.clearance
 
     def _green_start(self) -> float:
         if self.stage is Stage.GREEN:
@@ -117,48 +127,38 @@ class SignalInterlock:
             return self.stage_since + self.config.yellow + self.config.all_red
         return self.stage_since + self.config.all_red
 
-    def request(self, phase: int, now: float) -> RequestResult:
+    def _check(self, phase: int) -> None:
         if not 0 <= phase < self.num_phases:
             raise ValueError(
                 f"phase {phase} does not exist; valid phases are 0..{self.num_phases - 1}"
             )
-        if self.stage is not Stage.GREEN:
-            if phase == self.phase:
-                self.pending = None
-                return RequestResult("kept", phase, self._green_start(), "already switching to it")
-            self.pending = phase
-            at = self.earliest_switch(now)
-            return RequestResult(
-                "deferred",
-                phase,
-                at + self._clearance(self.phase, phase),
-                f"a transition to phase {self.phase} is running and that green must last "
-                f"{self.config.min_green:g} s; switch queued for t={at:g}",
-            )
+
+    def request(self, phase: int, now: float) -> RequestResult:
+        self._check(phase)
+        green = self.stage is Stage.GREEN
         if phase == self.phase:
             self.pending = None
-            return RequestResult("kept", phase, self.green_since, "phase is already green")
+            reason = "phase is already green" if green else "already switching to it"
+            return RequestResult("kept", phase, self._green_start(), reason)
         age = now - self.green_since
-        if age < self.config.min_green:
-            self.pending = phase
-            at = self.green_since + self.config.min_green
+        if green and age >= self.config.min_green:
+            self.pending = None
+            self._start_transition(phase, now)
             return RequestResult(
-                "deferred",
-                phase,
-                at + self._clearance(self.phase, phase),
-                f"minimum green {self.config.min_green:g} s: current phase green for "
-                f"{age:g} s; switch queued for t={at:g}",
+                "applied", phase, self._green_start(), "transition started (yellow first)"
             )
-        self.pending = None
-        self._start_transition(phase, now)
+        self.pending = phase
+        if green:
+            why = f"minimum green {self.config.min_green:g} s: current phase green for {age:g} s"
+        else:
+            why = (
+                f"a transition to phase {self.phase} is running and that green must last "
+                f"{self.config.min_green:g} s"
+            )
+        at = self.earliest_switch(now)
         return RequestResult(
-            "applied", phase, self._green_start(), "transition started (yellow first)"
+            "deferred", phase, self.earliest_green(phase, now), f"{why}; switch queued for t={at:g}"
         )
-
-    def _clearance(self, current: int, target: int) -> float:
-        if current == target:
-            return 0.0
-        return self.config.yellow + self.config.all_red
 
     def _start_transition(self, target: int, now: float) -> None:
         self.previous = self.phase

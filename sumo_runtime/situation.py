@@ -38,7 +38,7 @@ class StuckVehicle:
 
 
 @dataclass(frozen=True)
-class JunctionSituation:
+class SituationFacts:
     time: float
     emergency: list[ApproachingEmergency]
     blocked: list[BlockedMovement]
@@ -51,7 +51,7 @@ class JunctionSituation:
         return bool(self.emergency or self.blocked or self.failed_sensors)
 
 
-def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
+def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
     junction = sim.network.junctions[junction_id]
     with SUMO_LOCK:
         emergency = []
@@ -90,4 +90,4 @@ def junction_situation(sim: Simulation, junction_id: str) -> JunctionSituation:
         for vid, lane, seconds in sim.standing_on(sim.zone_lanes[junction_id]):
             stuck.append(StuckVehicle(vid, own_lane.get(lane), round(seconds)))
         stuck.sort(key=lambda s: -s.seconds)
-    return JunctionSituation(sim.time, emergency, blocked, failed, spill, stuck)
+    return SituationFacts(sim.time, emergency, blocked, failed, spill, stuck)
