@@ -10,7 +10,8 @@ from pathlib import Path
 from advisors import ADVISORS
 from sumo_runtime.run_spec import add_run_arguments, from_args
 
-from .live_run import UserError, check_network
+from .errors import UserError
+from .session import check_network
 from .settings import ServerSettings
 
 

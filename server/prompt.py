@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .models import IntersectionLayout, PhaseStructure
+from .perception_models import IntersectionLayout, PhaseStructure
 
 
 def system_prompt(phases: PhaseStructure, layout: IntersectionLayout) -> str:

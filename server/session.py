@@ -4,20 +4,48 @@ from __future__ import annotations
 
 import functools
 import logging
+import tempfile
+import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import replace
+from pathlib import Path
 from typing import TypeVar
 
 import anyio
 import anyio.to_thread
 
+from sumo_runtime.network_model import NetworkError, load_network
+from sumo_runtime.run_setup import PreparedRun, prepare_run
 from sumo_runtime.run_spec import RunSpec, RunSpecError
+from sumo_runtime.scenarios import bundled_names
+from sumo_runtime.sources import resolve_network
 
-from .live_run import LiveRun, UserError, prepare
+from .control_models import ScenarioLoaded
+from .errors import UserError
+from .live_run import LiveRun
 from .settings import ServerSettings
 
 T = TypeVar("T")
 log = logging.getLogger("lalight.server")
+
+
+def check_network(spec: RunSpec) -> None:
+    """Load the network of ``spec`` without touching the running simulation."""
+    try:
+        load_network(resolve_network(spec.network, list(spec.routes)).net_file)
+    except (NetworkError, ValueError) as exc:
+        raise UserError(str(exc)) from None
+
+
+def prepare(spec: RunSpec, settings: ServerSettings) -> PreparedRun:
+    """Everything a run needs before SUMO starts; any mistake surfaces here, while the
+    current run is still untouched."""
+    check_network(spec)
+    out = settings.out_dir or Path(tempfile.mkdtemp(prefix="lalight-serve-"))
+    try:
+        return prepare_run(spec, out)
+    except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
+        raise UserError(f"cannot prepare {spec.network}/{spec.scenario}: {exc}") from None
 
 
 class Session:
@@ -29,6 +57,7 @@ class Session:
     """
 
     def __init__(self, spec: RunSpec, settings: ServerSettings | None = None):
+        self.served = spec  # what the server was started with; load_scenario may return to it
         self.spec = spec
         self.settings = settings or ServerSettings()
         self.run: LiveRun | None = None
@@ -53,6 +82,20 @@ class Session:
             raise UserError("no scenario is loaded; call load_scenario first")
         return self.run
 
+    def load_scenario(
+        self, network: str, scenario: str, seed: int, horizon: float
+    ) -> ScenarioLoaded:
+        """The load_scenario tool: a bundled network or the served one, with a new scenario,
+        seed and horizon (runs in the worker thread via ``call``)."""
+        allowed = {*bundled_names(), self.served.network}
+        if network not in allowed:
+            raise UserError(
+                f"network {network!r} is not available; valid: {', '.join(sorted(allowed))}"
+            )
+        routes = self.served.routes if network == self.served.network else ()
+        changes = dict(network=network, scenario=scenario, seed=seed, horizon=horizon)
+        return self.load(routes=routes, **changes).describe()
+
     def load(self, **changes: object) -> LiveRun:
         """Replace the current run (runs in the worker thread via ``call``)."""
         try:
@@ -63,7 +106,7 @@ class Session:
         if self.run is not None:
             self.run.close()
             self.run = None
-        self.run = LiveRun(spec, self.settings, prepared)
+        self.run = LiveRun(prepared, self.settings)
         self.spec = spec
         for hook in self.on_load:
             hook(self.run)

@@ -1,4 +1,5 @@
-"""Typed outputs of the MCP tools (pydantic, so clients get an outputSchema).
+"""Typed outputs of the perception tools (pydantic, so clients get an outputSchema), each
+built from the runtime's plain values by ``of``.
 
 Each model also renders a compact text for the model's context window (``to_text``).
 Phases are named P1..Pn at this boundary, as in the paper's prompts.
@@ -8,50 +9,18 @@ from __future__ import annotations
 
 from pydantic import BaseModel, Field
 
+from advisors.base import phase_label
+from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
+from sumo_runtime.network_model import Junction
+from sumo_runtime.situation import SituationFacts
+
+from .decision_models import ActionOption, AvailableActions
+from .evaluation import serving_phase
+
 
 def pct(value: float) -> str:
     # a failed sensor reads -1, which the paper shows to the LLM as -100%
     return "-100%" if value < 0 else f"{value:.0f}%"
-
-
-class JunctionSummary(BaseModel):
-    junction_id: str
-    approaches: int
-    movements: int
-    phases: list[str]
-
-
-class JunctionList(BaseModel):
-    network: str
-    scenario: str
-    time: float
-    junctions: list[JunctionSummary]
-
-    def to_text(self) -> str:
-        rows = [
-            f"{j.junction_id}: {j.approaches} approaches, phases {', '.join(j.phases)}"
-            for j in self.junctions
-        ]
-        return f"{self.network} / {self.scenario} at t={self.time:g} s\n" + "\n".join(rows)
-
-
-class ScenarioLoaded(BaseModel):
-    network: str
-    scenario: str
-    seed: int
-    horizon: float
-    junctions: list[str]
-    synthetic_network: bool
-    description: str
-    events: dict[str, int] = Field(description="number of scheduled events of each kind")
-    sensor_outage_share: float = Field(description="share of approach-time with failed sensors")
-
-    def to_text(self) -> str:
-        return (
-            f"loaded {self.network} ({self.description}) scenario {self.scenario} seed {self.seed}"
-            f" horizon {self.horizon:g} s; junctions: {', '.join(self.junctions)}; events "
-            + ", ".join(f"{k} {v}" for k, v in self.events.items())
-        )
 
 
 class MovementLayout(BaseModel):
@@ -65,6 +34,22 @@ class MovementLayout(BaseModel):
 class IntersectionLayout(BaseModel):
     junction_id: str
     movements: dict[str, MovementLayout]
+
+    @classmethod
+    def of(cls, j: Junction) -> IntersectionLayout:
+        return cls(
+            junction_id=j.id,
+            movements={
+                mv.id: MovementLayout(
+                    direction=mv.direction,
+                    number_of_lanes=len(mv.lanes),
+                    lanes=list(mv.lanes),
+                    feeds=list(mv.out_edges),
+                    permissive=mv.id in j.permissive,
+                )
+                for mv in j.movements
+            },
+        )
 
     def to_text(self) -> str:
         return "\n".join(
@@ -82,6 +67,18 @@ class PhaseStructure(BaseModel):
     all_red: float
     min_green: float
     max_green: float | None
+
+    @classmethod
+    def of(cls, j: Junction, cfg: InterlockConfig) -> PhaseStructure:
+        return cls(
+            junction_id=j.id,
+            phases={p.label: list(p.movements) for p in j.phases},
+            permissive_movements=list(j.permissive),
+            yellow=cfg.yellow,
+            all_red=cfg.all_red,
+            min_green=cfg.min_green,
+            max_green=cfg.max_green,
+        )
 
     def to_text(self) -> str:
         lines = [f"{p}: {' + '.join(ms)}" for p, ms in self.phases.items()]
@@ -111,6 +108,26 @@ class QueueLength(BaseModel):
     detection_range_m: float
     queues: dict[str, MovementQueue]
 
+    @classmethod
+    def of(
+        cls,
+        j: Junction,
+        readings: dict[str, tuple[float, float, float]],
+        time: float,
+        detection_range_m: float,
+    ) -> QueueLength:
+        """``readings``: lane -> (occupancy, halting vehicles, queue metres), -1 if failed."""
+        queues = {}
+        for mv in j.movements:
+            lanes = [readings[lane] for lane in mv.lanes]
+            if any(r[1] < 0 for r in lanes):
+                queues[mv.id] = MovementQueue(vehicles=-1, metres=-1)
+            else:
+                queues[mv.id] = MovementQueue(
+                    vehicles=sum(r[1] for r in lanes), metres=round(max(r[2] for r in lanes), 1)
+                )
+        return cls(junction_id=j.id, time=time, detection_range_m=detection_range_m, queues=queues)
+
     def to_text(self) -> str:
         return ", ".join(
             f"{m}: failed" if q.vehicles < 0 else f"{m}: {q.vehicles:.0f} veh ({q.metres:.0f} m)"
@@ -123,9 +140,21 @@ class PhaseState(BaseModel):
     time: float
     phase_id: str = Field(description="current green, or the target while in yellow/all-red")
     phase_age: float = Field(description="seconds the current green has been shown")
-    in_yellow: bool
+    in_yellow: bool = Field(description="a transition is running: true in yellow and all-red")
     pending_phase: str | None = Field(description="a deferred request waiting for min green")
     earliest_switch: float = Field(description="simulation time a new switch may start")
+
+    @classmethod
+    def of(cls, junction_id: str, il: SignalInterlock, now: float) -> PhaseState:
+        return cls(
+            junction_id=junction_id,
+            time=now,
+            phase_id=phase_label(il.phase),
+            phase_age=il.phase_age(now),
+            in_yellow=il.stage is not Stage.GREEN,
+            pending_phase=None if il.pending is None else phase_label(il.pending),
+            earliest_switch=il.earliest_switch(now),
+        )
 
     def to_text(self) -> str:
         if self.in_yellow:
@@ -172,6 +201,44 @@ class JunctionSituation(BaseModel):
     )
     anomaly: bool = Field(description="an emergency vehicle, a blocked movement or a failed sensor")
 
+    @classmethod
+    def of(cls, j: Junction, s: SituationFacts) -> JunctionSituation:
+        return cls(
+            junction_id=j.id,
+            time=s.time,
+            emergency_vehicles=[
+                EmergencyInfo(
+                    vehicle=e.vehicle,
+                    movement=e.movement,
+                    phase_id=serving_phase(e.movement, j.phases),
+                    distance_m=e.distance,
+                    speed=e.speed,
+                    eta_s=e.eta,
+                )
+                for e in s.emergency
+            ],
+            blocked_movements=[
+                BlockedInfo(
+                    movement=b.movement,
+                    incident=b.incident,
+                    since=b.since,
+                    fully_blocked=b.fully_blocked,
+                    lanes_blocked=b.lanes_blocked,
+                    lanes=b.lanes,
+                )
+                for b in s.blocked
+            ],
+            sensor_status={
+                mv.id: "failed" if mv.id in s.failed_sensors else "ok" for mv in j.movements
+            },
+            spillback=s.spillback,
+            stuck_vehicles=[
+                StuckInfo(vehicle=v.vehicle, movement=v.movement, standing_s=v.seconds)
+                for v in s.stuck
+            ],
+            anomaly=s.anomalous,
+        )
+
     def to_text(self) -> str:
         parts = []
         for e in self.emergency_vehicles:
@@ -195,131 +262,6 @@ class JunctionSituation(BaseModel):
                 f"{longest.standing_s:.0f} s): a deadlock, not a queue"
             )
         return "; ".join(parts) if parts else "normal: no emergency vehicle, block or failure"
-
-
-class AuxiliaryDecision(BaseModel):
-    junction_id: str
-    time: float
-    advisor: str
-    phase_id: str
-    rationale: str
-
-    def to_text(self) -> str:
-        return f"{self.advisor} suggests {self.phase_id}: {self.rationale}"
-
-
-class ActionOption(BaseModel):
-    phase_id: str
-    movements: list[str]
-    blocked_movements: list[str]
-    fully_blocked: bool = Field(description="every movement the phase serves is blocked")
-    earliest_green: float = Field(description="simulation time its green could start")
-    current: bool
-
-
-class AvailableActions(BaseModel):
-    junction_id: str
-    time: float
-    actions: list[ActionOption]
-
-    def to_text(self) -> str:
-        rows = []
-        for a in self.actions:
-            flags = " CURRENT" if a.current else ""
-            flags += " ALL BLOCKED" if a.fully_blocked else ""
-            rows.append(
-                f"{a.phase_id} ({' + '.join(a.movements)}) from t={a.earliest_green:g}{flags}"
-            )
-        return "\n".join(rows)
-
-
-class Feasibility(BaseModel):
-    junction_id: str
-    feasible: bool
-    phase_id: str | None
-    explanation: str | None
-    problems: list[str] = Field(description="why the decision cannot be executed as given")
-    warnings: list[str] = Field(default_factory=list, description="executable, but note this")
-
-    def to_text(self) -> str:
-        notes = f" (note: {'; '.join(self.warnings)})" if self.warnings else ""
-        if self.feasible:
-            return f"feasible: {self.phase_id}{notes}"
-        return "not feasible: " + "; ".join(self.problems) + notes
-
-
-class Justification(BaseModel):
-    junction_id: str
-    phase_id: str
-    serves: list[str]
-    supporting: list[str]
-    contradicting: list[str]
-    fully_blocked: bool = Field(description="every movement the phase serves is blocked")
-    queue_total: float = Field(description="halting vehicles at the junction (known sensors)")
-    emergency_vehicles: list[str] = Field(description="emergency vehicles approaching")
-    recorded: bool
-
-    def to_text(self) -> str:
-        s = "; ".join(self.supporting) or "none"
-        c = "; ".join(self.contradicting) or "none"
-        return f"{self.phase_id} serves {', '.join(self.serves)}. For: {s}. Against: {c}."
-
-
-class SetPhaseResult(BaseModel):
-    junction_id: str
-    time: float
-    phase_id: str
-    status: str = Field(description="applied | kept | deferred")
-    green_at: float
-    reason: str
-
-    def to_text(self) -> str:
-        return f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}"
-
-
-class StepResult(BaseModel):
-    time: float
-    stepped: float
-    arrived: int
-    departed: int
-    vehicles_running: int
-    new_events: list[str]
-    done: bool
-
-    def to_text(self) -> str:
-        ev = f"; events: {', '.join(self.new_events)}" if self.new_events else ""
-        end = " (horizon reached)" if self.done else ""
-        return (
-            f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running{ev}"
-        )
-
-
-class MetricsReport(BaseModel):
-    time: float
-    final: bool = Field(description="true once the horizon is reached (from tripinfo)")
-    att: float
-    awt: float
-    aett: float
-    aewt: float
-    vehicles: int
-    emergency_vehicles: int
-    finished: int
-    unfinished: int
-    stuck_vehicles: int = Field(description="vehicles that stood still >= 300 s at once")
-    stuck_emergency: int
-    longest_stop: float
-    stuck_share: float = Field(description="share of all waiting spent in those stops")
-
-    def to_text(self) -> str:
-        stuck = (
-            f"; {self.stuck_vehicles} stuck (longest stop {self.longest_stop:.0f} s)"
-            if self.stuck_vehicles
-            else ""
-        )
-        return (
-            f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
-            f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles{stuck}"
-        )
 
 
 class JunctionSnapshot(BaseModel):

@@ -1,0 +1,48 @@
+"""The autopilot: junctions that got no set_phase in a decision interval follow an advisor,
+so a client can drive one junction of many, or only those in trouble."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from advisors import Advisor, Decision, make_advisor
+from sumo_runtime.simulation import Simulation
+
+
+class Autopilot:
+    """One advisor per junction. A client's set_phase holds it off that junction for the
+    interval, and a deferred client request is kept until the interlock has executed it."""
+
+    def __init__(self, advisor: str, junctions: Iterable[str]):
+        self.advisors: dict[str, Advisor] = {jid: make_advisor(advisor) for jid in junctions}
+        self.manual: set[str] = set()  # junctions a client set a phase on this interval
+        self.held: set[str] = set()  # junctions whose client request is still deferred
+
+    def client_set(self, junction_id: str, status: str) -> None:
+        """A client's set_phase on ``junction_id`` was answered with ``status``."""
+        self.manual.add(junction_id)
+        if status == "deferred":
+            self.held.add(junction_id)
+        else:
+            self.held.discard(junction_id)
+
+    def drive(self, sim: Simulation) -> list[tuple[str, Decision]]:
+        """Request every free junction's advisor choice; the decisions the interlock applied."""
+        applied = []
+        for jid, advisor in self.advisors.items():
+            if jid in self.manual:
+                continue
+            if jid in self.held:
+                # a client's deferred request still waits for its minimum green: keep it
+                if sim.interlocks[jid].pending is not None:
+                    continue
+                self.held.discard(jid)
+            decision = advisor.decide(sim.observe(jid))
+            if sim.request_phase(jid, decision.phase).status == "applied":
+                applied.append((jid, decision))
+        self.end_interval()
+        return applied
+
+    def end_interval(self) -> None:
+        """The clients' set_phase calls of the interval no longer hold the autopilot off."""
+        self.manual.clear()

@@ -1,0 +1,144 @@
+"""Typed outputs of the control and session tools (pydantic, so clients get an outputSchema),
+with a compact text rendering each (``to_text``)."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, Field
+
+from sumo_runtime.run_setup import PreparedRun
+
+
+class JunctionSummary(BaseModel):
+    junction_id: str
+    approaches: int
+    movements: int
+    phases: list[str]
+
+
+class JunctionList(BaseModel):
+    network: str
+    scenario: str
+    time: float
+    junctions: list[JunctionSummary]
+
+    @classmethod
+    def of(cls, run: PreparedRun, time: float) -> JunctionList:
+        return cls(
+            network=run.source.label,
+            scenario=run.spec.scenario,
+            time=time,
+            junctions=[
+                JunctionSummary(
+                    junction_id=j.id,
+                    approaches=len(j.incoming_edges),
+                    movements=len(j.movements),
+                    phases=[p.label for p in j.phases],
+                )
+                for j in run.network.junctions.values()
+            ],
+        )
+
+    def to_text(self) -> str:
+        rows = [
+            f"{j.junction_id}: {j.approaches} approaches, phases {', '.join(j.phases)}"
+            for j in self.junctions
+        ]
+        return f"{self.network} / {self.scenario} at t={self.time:g} s\n" + "\n".join(rows)
+
+
+class ScenarioLoaded(BaseModel):
+    network: str
+    scenario: str
+    seed: int
+    horizon: float
+    junctions: list[str]
+    synthetic_network: bool
+    description: str
+    events: dict[str, int] = Field(description="number of scheduled events of each kind")
+    sensor_outage_share: float = Field(description="share of approach-time with failed sensors")
+
+    @classmethod
+    def of(cls, run: PreparedRun) -> ScenarioLoaded:
+        src, sched, junctions = run.source, run.schedule, run.network.junctions
+        approaches = sum(len(j.incoming_edges) for j in junctions.values())
+        return cls(
+            network=src.label,
+            scenario=run.spec.scenario,
+            seed=run.spec.seed,
+            horizon=run.spec.horizon,
+            junctions=list(junctions),
+            synthetic_network=bool(src.bundled and src.bundled.synthetic),
+            description=src.bundled.description
+            if src.bundled
+            else f"user network {src.net_file.name}",
+            events={
+                "emergency_vehicles": len(sched.emergency_vehicles),
+                "roadblocks": len(sched.incidents),
+                "sensor_outages": len(sched.outages),
+            },
+            sensor_outage_share=round(sched.outage_share(approaches), 4),
+        )
+
+    def to_text(self) -> str:
+        return (
+            f"loaded {self.network} ({self.description}) scenario {self.scenario} seed {self.seed}"
+            f" horizon {self.horizon:g} s; junctions: {', '.join(self.junctions)}; events "
+            + ", ".join(f"{k} {v}" for k, v in self.events.items())
+        )
+
+
+class SetPhaseResult(BaseModel):
+    junction_id: str
+    time: float
+    phase_id: str
+    status: str = Field(description="applied | kept | deferred")
+    green_at: float
+    reason: str
+
+    def to_text(self) -> str:
+        return f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}"
+
+
+class StepResult(BaseModel):
+    time: float
+    stepped: float
+    arrived: int
+    departed: int
+    vehicles_running: int
+    new_events: list[str]
+    done: bool
+
+    def to_text(self) -> str:
+        ev = f"; events: {', '.join(self.new_events)}" if self.new_events else ""
+        end = " (horizon reached)" if self.done else ""
+        return (
+            f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running{ev}"
+        )
+
+
+class MetricsReport(BaseModel):
+    time: float
+    final: bool = Field(description="true once the horizon is reached (from tripinfo)")
+    att: float
+    awt: float
+    aett: float
+    aewt: float
+    vehicles: int
+    emergency_vehicles: int
+    finished: int
+    unfinished: int
+    stuck_vehicles: int = Field(description="vehicles that stood still >= 300 s at once")
+    stuck_emergency: int
+    longest_stop: float
+    stuck_share: float = Field(description="share of all waiting spent in those stops")
+
+    def to_text(self) -> str:
+        stuck = (
+            f"; {self.stuck_vehicles} stuck (longest stop {self.longest_stop:.0f} s)"
+            if self.stuck_vehicles
+            else ""
+        )
+        return (
+            f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
+            f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles{stuck}"
+        )

@@ -1,0 +1,74 @@
+"""Typed outputs of the decision-support and evaluation tools (pydantic, so clients get an
+outputSchema), with a compact text rendering each (``to_text``)."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, Field
+
+
+class AuxiliaryDecision(BaseModel):
+    junction_id: str
+    time: float
+    advisor: str
+    phase_id: str
+    rationale: str
+
+    def to_text(self) -> str:
+        return f"{self.advisor} suggests {self.phase_id}: {self.rationale}"
+
+
+class ActionOption(BaseModel):
+    phase_id: str
+    movements: list[str]
+    blocked_movements: list[str]
+    fully_blocked: bool = Field(description="every movement the phase serves is blocked")
+    earliest_green: float = Field(description="simulation time its green could start")
+    current: bool
+
+
+class AvailableActions(BaseModel):
+    junction_id: str
+    time: float
+    actions: list[ActionOption]
+
+    def to_text(self) -> str:
+        rows = []
+        for a in self.actions:
+            flags = " CURRENT" if a.current else ""
+            flags += " ALL BLOCKED" if a.fully_blocked else ""
+            rows.append(
+                f"{a.phase_id} ({' + '.join(a.movements)}) from t={a.earliest_green:g}{flags}"
+            )
+        return "\n".join(rows)
+
+
+class Feasibility(BaseModel):
+    junction_id: str
+    feasible: bool
+    phase_id: str | None
+    explanation: str | None
+    problems: list[str] = Field(description="why the decision cannot be executed as given")
+    warnings: list[str] = Field(default_factory=list, description="executable, but note this")
+
+    def to_text(self) -> str:
+        notes = f" (note: {'; '.join(self.warnings)})" if self.warnings else ""
+        if self.feasible:
+            return f"feasible: {self.phase_id}{notes}"
+        return "not feasible: " + "; ".join(self.problems) + notes
+
+
+class Justification(BaseModel):
+    junction_id: str
+    phase_id: str
+    serves: list[str]
+    supporting: list[str]
+    contradicting: list[str]
+    fully_blocked: bool = Field(description="every movement the phase serves is blocked")
+    queue_total: float = Field(description="halting vehicles at the junction (known sensors)")
+    emergency_vehicles: list[str] = Field(description="emergency vehicles approaching")
+    recorded: bool
+
+    def to_text(self) -> str:
+        s = "; ".join(self.supporting) or "none"
+        c = "; ".join(self.contradicting) or "none"
+        return f"{self.phase_id} serves {', '.join(self.serves)}. For: {s}. Against: {c}."

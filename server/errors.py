@@ -1,0 +1,7 @@
+"""The error a caller's mistake raises anywhere in the server (tools turn it into a ToolError)."""
+
+from __future__ import annotations
+
+
+class UserError(ValueError):
+    """A caller mistake; the message names what was wrong and what is valid."""

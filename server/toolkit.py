@@ -1,0 +1,117 @@
+"""What the tool modules share: a tool set that keeps each description beside its tool, the
+call into the run with its error mapping, the structured result, annotations and argument
+types, and the paper's tool-prompt format."""
+
+from __future__ import annotations
+
+from collections.abc import Awaitable, Callable
+from dataclasses import dataclass
+from typing import Annotated, Any, Protocol, TypeVar
+
+from mcp.server.mcpserver import Context, MCPServer
+from mcp.server.mcpserver.exceptions import ToolError
+from mcp.types import CallToolResult, TextContent, ToolAnnotations
+from pydantic import Field
+
+from sumo_runtime.simulation import SimulationError
+
+from .errors import UserError
+from .session import Session
+
+Tool = TypeVar("Tool", bound=Callable[..., Awaitable[CallToolResult]])
+
+
+class Output(Protocol):
+    """A tool's pydantic output model, which renders itself compactly for the LLM."""
+
+    def to_text(self) -> str: ...
+
+    def model_dump(self, *, mode: str) -> dict[str, Any]: ...
+
+
+JunctionId = Annotated[
+    str, Field(min_length=1, max_length=200, description="traffic-light id from list_junctions")
+]
+PhaseId = Annotated[
+    Annotated[str, Field(min_length=1, max_length=16)] | Annotated[int, Field(ge=0, le=999)],
+    Field(description='phase id "P1".."Pn" (a bare number n means Pn)'),
+]
+Explanation = Annotated[str, Field(max_length=4000)]
+
+READ = ToolAnnotations(
+    read_only_hint=True, destructive_hint=False, idempotent_hint=True, open_world_hint=False
+)
+WRITE = ToolAnnotations(
+    read_only_hint=False, destructive_hint=False, idempotent_hint=False, open_world_hint=False
+)
+SET = ToolAnnotations(
+    read_only_hint=False, destructive_hint=False, idempotent_hint=True, open_world_hint=False
+)
+RESET = ToolAnnotations(
+    read_only_hint=False, destructive_hint=True, idempotent_hint=False, open_world_hint=False
+)
+
+J = 'junction_id (str): a traffic-light id from list_junctions, e.g. "J"'
+
+
+def doc(description: str, inputs: str, output: str, example: str) -> str:
+    """A tool description in the paper's tool-prompt format."""
+    return f"Description: {description}\nInput: {inputs}\nOutput: {output}\nExample: {example}"
+
+
+@dataclass(frozen=True)
+class _Entry:
+    fn: Callable[..., Awaitable[CallToolResult]]
+    annotations: ToolAnnotations
+    description: str
+
+
+class Toolset:
+    """The tools of one category, registered in the order they are defined; a tool's name
+    is its function's name."""
+
+    def __init__(self) -> None:
+        self._entries: list[_Entry] = []
+
+    def tool(self, annotations: ToolAnnotations, description: str) -> Callable[[Tool], Tool]:
+        def add(fn: Tool) -> Tool:
+            self._entries.append(_Entry(fn, annotations, description))
+            return fn
+
+        return add
+
+    def register(self, server: MCPServer) -> None:
+        for e in self._entries:
+            server.add_tool(e.fn, description=e.description, annotations=e.annotations)
+
+
+def session_of(ctx: Context) -> Session:
+    """The server's session, which the lifespan hands to every request."""
+    return ctx.request_context.lifespan_context
+
+
+async def call_run(
+    ctx: Context, method: Callable[..., Output], *args: Any, slow: bool = False
+) -> CallToolResult:
+    """``method`` of the current run with ``args``, serialized by the session; slow calls
+    leave the event loop for a worker thread."""
+    session = session_of(ctx)
+
+    def work() -> Output:
+        return method(session.current(), *args)
+
+    return await answer(session.call(work) if slow else session.call_inline(work))
+
+
+async def answer(pending: Awaitable[Output]) -> CallToolResult:
+    """The structured result with its text rendering; a caller's mistake as a ToolError."""
+    try:
+        model = await pending
+    except UserError as exc:
+        raise ToolError(str(exc)) from None
+    except SimulationError as exc:
+        raise ToolError(f"simulation error: {exc}") from None
+    return CallToolResult(
+        content=[TextContent(type="text", text=model.to_text())],
+        structured_content=model.model_dump(mode="json"),
+    )
