@@ -39,16 +39,14 @@ def parse_decision(text: str) -> dict:
     if start == -1 or end <= start:
         raise UserError(f"no JSON object found; {DECISION_FORMAT}")
     try:
-        data = json.loads(text[start : end + 1])
+        # text from "{" to "}" is a JSON object or no JSON: no other value can come of it
+        return json.loads(text[start : end + 1])
     except json.JSONDecodeError as exc:
         raise UserError(
             f"malformed JSON ({exc.msg} at char {exc.pos}); {DECISION_FORMAT}"
         ) from None
     except RecursionError:
         raise UserError(f"JSON nested too deeply; {DECISION_FORMAT}") from None
-    if not isinstance(data, dict):
-        raise UserError(f"the decision must be a JSON object; {DECISION_FORMAT}")
-    return data
 
 
 def serving_phase(movement: str | None, phases: Sequence[Phase]) -> str | None:
