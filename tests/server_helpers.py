@@ -12,6 +12,32 @@ from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.safety_monitor import SafetyMonitor
 
+# the tools the server must list, in its order: written out, not read from the server
+TOOLS = (
+    "list_junctions",
+    "load_scenario",
+    "get_intersection_layout",
+    "get_signal_phase_structure",
+    "get_occupancy",
+    "get_queue_length",
+    "get_phase_id",
+    "get_junction_situation",
+    "get_junction_snapshot",
+    "get_auxiliary_decision",
+    "get_available_actions",
+    "evaluate_action_feasibility",
+    "justify_decision_logic",
+    "set_phase",
+    "step",
+    "get_metrics",
+)
+WRITING = {"load_scenario", "justify_decision_logic", "set_phase", "step"}
+READ_ONLY = set(TOOLS) - WRITING
+# the tools that take a junction_id
+JUNCTION_TOOLS = [
+    t for t in TOOLS if t not in {"list_junctions", "load_scenario", "step", "get_metrics"}
+]
+
 
 class MonitoredServer:
     def __init__(self, spec: RunSpec, settings: ServerSettings):

@@ -9,22 +9,8 @@ from mcp import Client
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 
-from .server_helpers import MonitoredServer
+from .server_helpers import JUNCTION_TOOLS, MonitoredServer
 
-JUNCTION_TOOLS = [
-    "get_intersection_layout",
-    "get_signal_phase_structure",
-    "get_occupancy",
-    "get_queue_length",
-    "get_phase_id",
-    "get_junction_situation",
-    "get_junction_snapshot",
-    "get_auxiliary_decision",
-    "get_available_actions",
-    "evaluate_action_feasibility",
-    "justify_decision_logic",
-    "set_phase",
-]
 GARBAGE = [
     None,
     "",

@@ -12,40 +12,7 @@ from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 
-from .server_helpers import MonitoredServer
-
-TOOLS = {
-    "list_junctions",
-    "load_scenario",
-    "get_intersection_layout",
-    "get_signal_phase_structure",
-    "get_occupancy",
-    "get_queue_length",
-    "get_phase_id",
-    "get_junction_situation",
-    "get_junction_snapshot",
-    "get_auxiliary_decision",
-    "get_available_actions",
-    "evaluate_action_feasibility",
-    "justify_decision_logic",
-    "set_phase",
-    "step",
-    "get_metrics",
-}
-READ_ONLY = {
-    "list_junctions",
-    "get_intersection_layout",
-    "get_signal_phase_structure",
-    "get_occupancy",
-    "get_queue_length",
-    "get_phase_id",
-    "get_junction_situation",
-    "get_junction_snapshot",
-    "get_available_actions",
-    "evaluate_action_feasibility",
-    "get_metrics",
-    "get_auxiliary_decision",
-}
+from .server_helpers import READ_ONLY, TOOLS, MonitoredServer
 
 
 def run_async(fn):
@@ -60,7 +27,7 @@ def test_tool_list_is_complete_and_described(tmp_path: Path) -> None:
             return (await c.list_tools()).tools
 
     tools = run_async(go)
-    assert {t.name for t in tools} == TOOLS
+    assert [t.name for t in tools] == list(TOOLS)
     for t in tools:
         for part in ("Description:", "Input:", "Output:", "Example:"):
             assert part in t.description, (t.name, part)
