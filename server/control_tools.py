@@ -3,7 +3,7 @@ stepping the simulation and its metrics."""
 
 from __future__ import annotations
 
-from collections.abc import Awaitable, Callable
+from collections.abc import Callable
 from typing import Annotated
 
 import anyio.from_thread
@@ -127,10 +127,7 @@ def _progress(ctx: Context) -> Callable[[float, float], None]:
     def progress(done: float, total: float) -> None:
         if done - last[0] >= total / 10 or done == total:
             last[0] = done
-            anyio.from_thread.run(_report, ctx.report_progress, done, total)
+            message = f"simulated {done:g} of {total:g} s"
+            anyio.from_thread.run(ctx.report_progress, done, total, message)
 
     return progress
-
-
-async def _report(fn: Callable[..., Awaitable[None]], done: float, total: float) -> None:
-    await fn(done, total, f"simulated {done:g} of {total:g} s")

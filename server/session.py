@@ -93,8 +93,10 @@ class Session:
                 f"network {network!r} is not available; valid: {', '.join(sorted(allowed))}"
             )
         routes = self.served.routes if network == self.served.network else ()
-        changes = dict(network=network, scenario=scenario, seed=seed, horizon=horizon)
-        return self.load(routes=routes, **changes).describe()
+        run = self.load(
+            network=network, routes=routes, scenario=scenario, seed=seed, horizon=horizon
+        )
+        return run.describe()
 
     def load(self, **changes: object) -> LiveRun:
         """Replace the current run (runs in the worker thread via ``call``)."""

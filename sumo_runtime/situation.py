@@ -39,6 +39,9 @@ class StuckVehicle:
 
 @dataclass(frozen=True)
 class SituationFacts:
+    """What is unusual at one junction at one time, as plain values (the server shows it as
+    get_junction_situation and reasons over it)."""
+
     time: float
     emergency: list[ApproachingEmergency]
     blocked: list[BlockedMovement]
