@@ -194,6 +194,20 @@ def justification(
     if failed:
         contradicting.append(f"sensors failed on {', '.join(failed)}: their queues are unknown")
     full = fully_blocked(situation)
+    largest, line = _queue_reason(phase, phases, full, queues)
+    (supporting if largest else contradicting).append(line)
+    return Reasons(
+        supporting,
+        contradicting,
+        fully_blocked=all_blocked(phase.movements, full),
+        queue_total=sum(max(v, 0.0) for v in queues.values()),
+    )
+
+
+def _queue_reason(
+    phase: Phase, phases: Sequence[Phase], full: set[str], queues: Mapping[str, float]
+) -> tuple[bool, str]:
+    """Whether ``phase`` has the largest queue that can move, and the line saying so."""
 
     def movable(p: Phase) -> float:
         # vehicles that can move on green: fully blocked movements discharge nobody and
@@ -203,17 +217,8 @@ def justification(
     mine = movable(phase)
     best = max(phases, key=movable)
     if best.index == phase.index or movable(best) == mine:
-        supporting.append(
-            f"{phase.label} has the largest known queue able to move ({mine:.0f} veh)"
-        )
-    else:
-        contradicting.append(
-            f"{best.label} has a larger known queue able to move "
-            f"({movable(best):.0f} vs {mine:.0f} veh)"
-        )
-    return Reasons(
-        supporting,
-        contradicting,
-        fully_blocked=all_blocked(phase.movements, full),
-        queue_total=sum(max(v, 0.0) for v in queues.values()),
+        return True, f"{phase.label} has the largest known queue able to move ({mine:.0f} veh)"
+    return False, (
+        f"{best.label} has a larger known queue able to move "
+        f"({movable(best):.0f} vs {mine:.0f} veh)"
     )
