@@ -9,8 +9,9 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Awaitable
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any, Protocol, TypeVar
 
 DEFAULT_TIMEOUT = 30.0
 DEFAULT_RETRIES = 2
@@ -62,6 +63,16 @@ def _parse_arguments(raw: str | None) -> tuple[dict[str, Any], str]:
     except json.JSONDecodeError:
         return {}, raw or ""
     return (value, "") if isinstance(value, dict) else ({}, raw or "")
+
+
+T = TypeVar("T")
+
+
+async def timed(call: Awaitable[T]) -> tuple[T, float]:
+    """The call's result and its latency in seconds."""
+    started = time.perf_counter()
+    result = await call
+    return result, time.perf_counter() - started
 
 
 class OpenAIBackend:
@@ -142,9 +153,7 @@ class OpenAIBackend:
         }
         if tools:
             kwargs["tools"] = self.tool_format(tools)
-        started = time.perf_counter()
-        response = await self.client.chat.completions.create(**kwargs)
-        latency = time.perf_counter() - started
+        response, latency = await timed(self.client.chat.completions.create(**kwargs))
         choice = response.choices[0].message
         calls = []
         for c in choice.tool_calls or []:
@@ -226,9 +235,7 @@ class AnthropicBackend:
         }
         if tools:
             kwargs["tools"] = self.tool_format(tools)
-        started = time.perf_counter()
-        response = await self.client.messages.create(**kwargs)
-        latency = time.perf_counter() - started
+        response, latency = await timed(self.client.messages.create(**kwargs))
         text = "".join(b.text for b in response.content if b.type == "text")
         calls = [
             ToolCall(b.id, b.name, dict(b.input)) for b in response.content if b.type == "tool_use"

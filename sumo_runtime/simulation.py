@@ -41,32 +41,20 @@ def _det_id(kind: str, lane: str) -> str:
     return f"{kind}_{lane}"
 
 
+def _detector(root: ET.Element, kind: str, lane: str, **attrs: str) -> None:
+    tag = "laneAreaDetector" if kind == "e2" else "inductionLoop"
+    ET.SubElement(root, tag, id=_det_id(kind, lane), lane=lane, file="NUL", **attrs)
+
+
 def write_detectors(network: NetworkModel, layout: DetectionLayout, path: Path) -> None:
     """Lane-area detectors over every lane of the detection zones (see ``detection``), plus
     a loop at the upstream end of each signalised lane's own detector to count arrivals."""
     root = ET.Element("additional")
     for lane, (start, end) in sorted(layout.detectors.items()):
-        ET.SubElement(
-            root,
-            "laneAreaDetector",
-            id=_det_id("e2", lane),
-            lane=lane,
-            pos=f"{start:.2f}",
-            endPos=f"{end:.2f}",
-            period="86400",
-            file="NUL",
-        )
+        _detector(root, "e2", lane, pos=f"{start:.2f}", endPos=f"{end:.2f}", period="86400")
     for lane in layout.zones:
-        start, end = layout.detectors[lane]
-        ET.SubElement(
-            root,
-            "inductionLoop",
-            id=_det_id("e1", lane),
-            lane=lane,
-            pos=f"{min(start + 0.5, network.lanes[lane].length - 0.1):.2f}",
-            period="1000000",
-            file="NUL",
-        )
+        start = min(layout.detectors[lane][0] + 0.5, network.lanes[lane].length - 0.1)
+        _detector(root, "e1", lane, pos=f"{start:.2f}", period="1000000")
     ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
 
 

@@ -161,6 +161,25 @@ def tl_programs(net_file: Path, junctions: list[JunctionSpec]) -> ET.Element:
     return add
 
 
+def _netconvert(*args: str) -> None:
+    subprocess.run(
+        [
+            netconvert(),
+            *args,
+            "--no-turnarounds",
+            "true",
+            "--offset.disable-normalization",
+            "true",
+            "--output.street-names",
+            "false",
+            "--no-warnings",
+            "true",
+        ],  # fmt: skip
+        check=True,
+        capture_output=True,
+    )
+
+
 def build(
     name: str,
     junctions: list[JunctionSpec],
@@ -175,49 +194,20 @@ def build(
         for tag, element in zip(("nod", "edg", "con"), plain_xml(junctions, fringe), strict=True):
             ET.indent(element)
             ET.ElementTree(element).write(t / f"x.{tag}.xml", encoding="utf-8")
-        common = [
-            "--no-turnarounds",
-            "true",
-            "--offset.disable-normalization",
-            "true",
-            "--output.street-names",
-            "false",
-            "--no-warnings",
-            "true",
-        ]
-        subprocess.run(
-            [
-                netconvert(),
-                "-n",
-                str(t / "x.nod.xml"),
-                "-e",
-                str(t / "x.edg.xml"),
-                "-x",
-                str(t / "x.con.xml"),
-                "-o",
-                str(t / "first.net.xml"),
-                *common,
-            ],
-            check=True,
-            capture_output=True,
-        )
+        _netconvert(
+            "-n", str(t / "x.nod.xml"),
+            "-e", str(t / "x.edg.xml"),
+            "-x", str(t / "x.con.xml"),
+            "-o", str(t / "first.net.xml"),
+        )  # fmt: skip
         add = tl_programs(t / "first.net.xml", junctions)
         ET.indent(add)
         ET.ElementTree(add).write(t / "tls.add.xml", encoding="utf-8")
-        subprocess.run(
-            [
-                netconvert(),
-                "-s",
-                str(t / "first.net.xml"),
-                "--tllogic-files",
-                str(t / "tls.add.xml"),
-                "-o",
-                str(t / "final.net.xml"),
-                *common,
-            ],
-            check=True,
-            capture_output=True,
-        )
+        _netconvert(
+            "-s", str(t / "first.net.xml"),
+            "--tllogic-files", str(t / "tls.add.xml"),
+            "-o", str(t / "final.net.xml"),
+        )  # fmt: skip
         text = (t / "final.net.xml").read_text()
         # netconvert's header comment holds temp paths and a date: drop it so reruns are identical
         start = text.find("<!-- generated on")
