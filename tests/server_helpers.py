@@ -10,7 +10,8 @@ from server.live_run import LiveRun
 from server.session import Session
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
-from sumo_runtime.safety_monitor import SafetyMonitor
+
+from .safety_monitor import SafetyMonitor
 
 # the tools the server must list, in its order: written out, not read from the server
 TOOLS = (

@@ -9,7 +9,8 @@ import pytest
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage, transition_states
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
-from sumo_runtime.safety_monitor import SafetyMonitor
+
+from .safety_monitor import SafetyMonitor
 
 GREENS = ["GGrrg", "rrGGg", "rGrGg"]
 

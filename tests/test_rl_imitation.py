@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 
 from rl_training.imitation import Dataset, clone, dagger, discounted
@@ -40,6 +41,7 @@ def test_discounted_returns() -> None:
     assert discounted([1.0, 1.0, 1.0], 0.5) == [1.75, 1.5, 1.0]
 
 
+@pytest.mark.slow
 def test_cloning_reproduces_the_labels(tmp_path) -> None:
     env = JunctionEnv(RunSpec(horizon=60))
     policy = small_unitsa_ppo(env, own_critic=True).policy
@@ -57,6 +59,7 @@ def test_cloning_reproduces_the_labels(tmp_path) -> None:
     assert actions.tolist() == [0, 1]
 
 
+@pytest.mark.slow
 def test_dagger_labels_states_and_fits_the_value_head() -> None:
     env = JunctionEnv(RunSpec(horizon=120))
     policy = small_unitsa_ppo(env, own_critic=True).policy

@@ -67,6 +67,7 @@ def test_unitsa_switches_phases_and_explains_why(tmp_path: Path) -> None:
     assert {"keeps", "moves"} <= reasons
 
 
+@pytest.mark.slow
 @needs_cologne1
 def test_unitsa_runs_unmodified_on_cologne1(tmp_path: Path) -> None:
     _, metrics = _short_run(str(COLOGNE1 / "cologne1.sumocfg"), "unitsa", tmp_path)

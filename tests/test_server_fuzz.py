@@ -4,6 +4,7 @@ import random
 from pathlib import Path
 
 import anyio
+import pytest
 from mcp import Client
 
 from server.settings import ServerSettings
@@ -85,6 +86,7 @@ def random_call(rng: random.Random) -> tuple[str, dict]:
     return name, args
 
 
+@pytest.mark.slow
 def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
     horizon = 1800
     srv = MonitoredServer(

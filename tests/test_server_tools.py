@@ -41,6 +41,7 @@ def test_tool_list_is_complete_and_described(tmp_path: Path) -> None:
     assert junction["maxLength"] == 200
 
 
+@pytest.mark.slow
 def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
     srv = MonitoredServer(
         RunSpec(scenario="emv+rbi+so", horizon=900), ServerSettings(out_dir=tmp_path)
@@ -239,6 +240,7 @@ def test_feasibility_survives_deeply_nested_json(tmp_path: Path) -> None:
     assert "nested too deeply" in r.structured_content["problems"][0]
 
 
+@pytest.mark.slow
 def test_live_metrics_agree_with_the_final_ones(tmp_path: Path) -> None:
     srv = MonitoredServer(RunSpec(scenario="emv", horizon=1200), ServerSettings(out_dir=tmp_path))
 

@@ -48,6 +48,7 @@ async def _drive(params: StdioServerParameters) -> dict:
         }
 
 
+@pytest.mark.slow
 def test_stdio_subprocess_four_way() -> None:
     out = anyio.run(_drive, stdio_params("--network", "four_way", "--horizon", "600"))
     assert len(out["tools"]) == 16 and out["jid"] == "J"
@@ -55,6 +56,7 @@ def test_stdio_subprocess_four_way() -> None:
     assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
 
 
+@pytest.mark.slow
 @needs_cologne1
 def test_stdio_subprocess_cologne1() -> None:
     cfg = str(COLOGNE1 / "cologne1.sumocfg")
@@ -64,6 +66,7 @@ def test_stdio_subprocess_cologne1() -> None:
     assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
 
 
+@pytest.mark.slow
 def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
     srv = MonitoredServer(
         RunSpec(network="shanghai", horizon=1200), ServerSettings(out_dir=tmp_path)
@@ -129,6 +132,7 @@ def http_server(tmp_path: Path):
     proc.wait(timeout=20)
 
 
+@pytest.mark.slow
 def test_http_requires_token_and_checks_host(http_server) -> None:
     url, token = http_server
     body = {"jsonrpc": "2.0", "id": 1, "method": "tools/list", "params": {}}
@@ -140,6 +144,7 @@ def test_http_requires_token_and_checks_host(http_server) -> None:
     assert httpx2.post(url, json=body, headers=rebinding).status_code == 421
 
 
+@pytest.mark.slow
 def test_two_http_clients_interleave_safely(http_server) -> None:
     url, token = http_server
 
@@ -168,6 +173,7 @@ def test_two_http_clients_interleave_safely(http_server) -> None:
     assert every == [5.0 * k for k in range(1, 41)]
 
 
+@pytest.mark.slow
 def test_non_loopback_without_token_is_refused() -> None:
     env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
     env["PYTHONPATH"] = str(ROOT)
