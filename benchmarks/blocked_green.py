@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import anyio
-import libsumo
 
 from advisors.controller import AdvisorController
 from client_examples.agent_loop import AgentConfig, run_agent
@@ -46,7 +45,7 @@ class WastedGreen:
                 continue
             self.closed_seconds += 1
             junction = sim.network.junctions[inc.junction]
-            state = libsumo.trafficlight.getRedYellowGreenState(inc.junction)
+            state = sim.sumo.trafficlight.getRedYellowGreenState(inc.junction)
             closed = set(inc.blocked_movements)
             for mid in closed:
                 links = junction.movement(mid).links

@@ -1,7 +1,6 @@
 """Scores a trained policy by simulated hours, each in a fresh process of its own: libsumo
-runs one simulation per process, the trainer may be holding one, and a second simulation in
-one process does not always repeat a first one's numbers (measured: the static program on
-cologne1, seed 2, ATT 54.978 s in a fresh process, 55.48 s in a reused one)."""
+runs one simulation per process and the trainer may be holding one; a fresh process also
+runs its hour in libsumo at full speed (see ``sumo_runtime.simulation`` on later runs)."""
 
 from __future__ import annotations
 

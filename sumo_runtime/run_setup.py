@@ -24,7 +24,8 @@ class PreparedRun:
     out_dir: Path
     spec: RunSpec
 
-    def simulation(self) -> Simulation:
+    def simulation(self, repeatable: bool = True) -> Simulation:
+        """``repeatable=False``: see ``Simulation`` (for numbers nobody reports)."""
         return Simulation(
             self.network,
             self.schedule,
@@ -33,6 +34,7 @@ class PreparedRun:
             self.out_dir,
             self.source.additional_files,
             self.source.begin,
+            repeatable,
         )
 
 

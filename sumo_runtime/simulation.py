@@ -1,13 +1,24 @@
-"""The one owner of libsumo in a process.
+"""The one owner of SUMO in a process.
 
 libsumo is a process-global singleton and not thread-safe: every call into it goes
 through ``SUMO_LOCK`` and only one ``Simulation`` may be open at a time. Signal states
 are written only by the interlocks held here.
+
+SUMO's results depend on where its objects land on the heap (the order of pointers in its
+internal-junction code), so a second libsumo simulation in one process, built in memory the
+first one freed, does not always repeat a fresh process: cologne1, static program, seed 2
+gives ATT 54.978 s fresh and 55.48 s after another run, with plain libsumo calls too; no SUMO
+option, ``load`` or reset avoids it. So only the first simulation of a process runs in
+libsumo; a later one runs in a sumo process of its own over TraCI (the same API, 3-5x slower
+to step), which gives the fresh-process numbers. ``repeatable=False`` keeps libsumo for
+simulations whose numbers nobody reports (RL training episodes).
 """
 
 from __future__ import annotations
 
 import contextlib
+import subprocess
+import sys
 import threading
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable
@@ -15,6 +26,9 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import libsumo
+import traci
+from sumolib import checkBinary
+from sumolib.miscutils import getFreeSocketPort
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
@@ -27,6 +41,7 @@ from .run_spec import RunSpec
 
 SUMO_LOCK = threading.RLock()
 _open: list[Simulation] = []
+_libsumo_used = False  # a simulation has run in libsumo in this process: its heap is not fresh
 FLOW_SAMPLE = 60.0  # s between snapshots of the cumulative arrival counters
 STUCK_CHECK = 10.0  # s between scans for vehicles standing still
 FLOW_WINDOW = 300.0  # s of arrivals behind a measured flow
@@ -35,6 +50,23 @@ TELEPORT_AFTER = -1.0  # teleporting disabled: a gridlock must stay visible in t
 
 class SimulationError(RuntimeError):
     """SUMO refused to start or failed while running."""
+
+
+def _start_sumo_process(cmd: list[str]) -> None:
+    """Run ``cmd`` in a new sumo process and connect to it as traci's default connection."""
+    port = getFreeSocketPort()
+    args = [checkBinary("sumo"), *cmd[1:], "--remote-port", str(port)]
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL)
+    try:
+        with contextlib.redirect_stdout(sys.stderr):  # traci prints its connection retries
+            traci.connect(port, 3000, proc=proc, waitBetweenRetries=0.02, label="default")
+        traci.switch("default")
+        traci.simulation.getTime()  # answered once sumo has loaded the scenario
+    except BaseException:
+        proc.kill()
+        with contextlib.suppress(Exception):
+            traci.close()  # forget the connection, if there is one
+        raise
 
 
 def _det_id(kind: str, lane: str) -> str:
@@ -79,8 +111,11 @@ class Simulation:
         out_dir: Path,
         additional_files: Iterable[Path] = (),
         begin: float = 0.0,
+        repeatable: bool = True,
     ):
         self.network = network
+        self.repeatable = repeatable
+        self.sumo = libsumo  # the SUMO API this simulation runs in (see the module docstring)
         self.schedule = schedule
         self.config = config
         self.out_dir = Path(out_dir)
@@ -176,23 +211,30 @@ class Simulation:
                 "--log",
                 str(self.out_dir / "sumo.log"),
             ]
+            global _libsumo_used
             try:
-                libsumo.start(cmd)
-            except Exception as exc:  # libsumo raises its own exception types
+                if _libsumo_used and self.repeatable:
+                    self.sumo = traci
+                    _start_sumo_process(cmd)
+                else:
+                    self.sumo = libsumo
+                    _libsumo_used = True
+                    libsumo.start(cmd)
+            except Exception as exc:  # libsumo and traci raise their own exception types
                 raise SimulationError(
                     f"SUMO could not load the scenario: {exc}; see {self.out_dir / 'sumo.log'}"
                 ) from None
             _open.append(self)
             self._started = True
             for jid, il in self.interlocks.items():
-                libsumo.trafficlight.setRedYellowGreenState(jid, il.state)
+                self.sumo.trafficlight.setRedYellowGreenState(jid, il.state)
             self._snapshot_flows()
 
     def close(self) -> Metrics:
         with SUMO_LOCK:
             if self._started and not self._closed:
                 self._scan_standstills()
-                libsumo.close()
+                self.sumo.close()
                 self._closed = True
                 _open.remove(self)
             metrics = compute_metrics(read_tripinfo(self.tripinfo), self._emv_ids)
@@ -228,11 +270,11 @@ class Simulation:
         for jid, il in self.interlocks.items():
             new_state = il.advance(self.time)
             if new_state is not None:
-                libsumo.trafficlight.setRedYellowGreenState(jid, new_state)
-        libsumo.simulationStep()
+                self.sumo.trafficlight.setRedYellowGreenState(jid, new_state)
+        self.sumo.simulationStep()
         self.time += 1.0
-        arrived = libsumo.simulation.getArrivedNumber()
-        departed = libsumo.simulation.getDepartedNumber()
+        arrived = self.sumo.simulation.getArrivedNumber()
+        departed = self.sumo.simulation.getDepartedNumber()
         self.arrived += arrived
         self.departed += departed
         report.arrived += arrived
@@ -247,22 +289,22 @@ class Simulation:
             hook(self)
 
     def _track_emergency(self) -> None:
-        for v in libsumo.simulation.getDepartedIDList():
+        for v in self.sumo.simulation.getDepartedIDList():
             if v in self._emv_ids:
-                own = libsumo.vehicle.getTypeID(v)
+                own = self.sumo.vehicle.getTypeID(v)
                 if not own.startswith(EMERGENCY_TYPE):
-                    libsumo.vehicle.setType(v, self._emergency_copy(own))
+                    self.sumo.vehicle.setType(v, self._emergency_copy(own))
                 self.emergency_active.add(v)
-                delay = libsumo.vehicle.getDepartDelay(v)
-                self._emv_start[v] = libsumo.vehicle.getDeparture(v) - delay  # wanted depart
+                delay = self.sumo.vehicle.getDepartDelay(v)
+                self._emv_start[v] = self.sumo.vehicle.getDeparture(v) - delay  # wanted depart
                 self._emv_delay[v] = delay
-        for v in libsumo.simulation.getArrivedIDList():
+        for v in self.sumo.simulation.getArrivedIDList():
             if v in self.emergency_active:
                 self.emergency_active.discard(v)
                 travel = self.begin + self.time - self._emv_start.pop(v)
                 self._emv_done.append((travel, self._emv_waited(v, pop=True)))
         for v in self.emergency_active:
-            self._emv_wait[v] = libsumo.vehicle.getAccumulatedWaitingTime(v)
+            self._emv_wait[v] = self.sumo.vehicle.getAccumulatedWaitingTime(v)
 
     def _emergency_copy(self, own: str) -> str:
         """The emergency vType for a network's own vehicle of type ``own``: a copy of it with
@@ -271,10 +313,10 @@ class Simulation:
         speeds and driver model, so the run differs from `normal` by the signal control only."""
         target = f"{EMERGENCY_TYPE}@{own}"
         if target not in self._emergency_types:
-            libsumo.vehicletype.copy(own, target)
-            libsumo.vehicletype.setVehicleClass(target, "emergency")
-            libsumo.vehicletype.setShapeClass(target, "emergency")
-            libsumo.vehicletype.setColor(target, (255, 0, 0, 255))
+            self.sumo.vehicletype.copy(own, target)
+            self.sumo.vehicletype.setVehicleClass(target, "emergency")
+            self.sumo.vehicletype.setShapeClass(target, "emergency")
+            self.sumo.vehicletype.setColor(target, (255, 0, 0, 255))
             self._emergency_types.add(target)
         return target
 
@@ -286,9 +328,9 @@ class Simulation:
 
     def _scan_standstills(self, vehicles: Iterable[str] | None = None) -> None:
         # a vehicle's waiting time is its current standstill; only long ones are kept
-        for v in libsumo.vehicle.getIDList() if vehicles is None else vehicles:
-            waited = libsumo.vehicle.getWaitingTime(v)
-            if waited >= STUCK_AFTER and libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
+        for v in self.sumo.vehicle.getIDList() if vehicles is None else vehicles:
+            waited = self.sumo.vehicle.getWaitingTime(v)
+            if waited >= STUCK_AFTER and self.sumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
                 self._longest_stop[v] = max(self._longest_stop.get(v, 0.0), waited)
 
     def _stuck_fields(self, total_waiting: float) -> dict[str, float | int]:
@@ -309,9 +351,9 @@ class Simulation:
         with SUMO_LOCK:
             self._require_running()
             for lane in lanes:
-                for v in libsumo.lane.getLastStepVehicleIDs(lane):
-                    waited = libsumo.vehicle.getWaitingTime(v)
-                    if waited >= STUCK_AFTER and libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
+                for v in self.sumo.lane.getLastStepVehicleIDs(lane):
+                    waited = self.sumo.vehicle.getWaitingTime(v)
+                    if waited >= STUCK_AFTER and self.sumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
                         out.append((v, lane, waited))
         return out
 
@@ -327,13 +369,13 @@ class Simulation:
         with SUMO_LOCK:
             self._require_running()
             for vid in sorted(self.emergency_active):
-                road = libsumo.vehicle.getRoadID(vid)
+                road = self.sumo.vehicle.getRoadID(vid)
                 if road not in watched:
                     continue
-                route = libsumo.vehicle.getRoute(vid)
-                k = libsumo.vehicle.getRouteIndex(vid)
-                length = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid))
-                distance = max(0.0, length - libsumo.vehicle.getLanePosition(vid))
+                route = self.sumo.vehicle.getRoute(vid)
+                k = self.sumo.vehicle.getRouteIndex(vid)
+                length = self.sumo.lane.getLength(self.sumo.vehicle.getLaneID(vid))
+                distance = max(0.0, length - self.sumo.vehicle.getLanePosition(vid))
                 # walk the route down to the junction (each edge in between adds its length)
                 while route[k] not in incoming and k + 1 < len(route) and route[k + 1] in watched:
                     k += 1
@@ -341,7 +383,7 @@ class Simulation:
                 if route[k] not in incoming:
                     continue  # it turns off before reaching this junction
                 nxt = route[k + 1] if k + 1 < len(route) else None
-                out.append((vid, route[k], nxt, distance, libsumo.vehicle.getSpeed(vid)))
+                out.append((vid, route[k], nxt, distance, self.sumo.vehicle.getSpeed(vid)))
         return out
 
     def _edge_length(self, edge: str) -> float:
@@ -354,7 +396,7 @@ class Simulation:
         """
         with SUMO_LOCK:
             self._require_running()
-            param = libsumo.simulation.getParameter
+            param = self.sumo.simulation.getParameter
             count = int(float(param("", "device.tripinfo.count")))
             delay = count * float(param("", "device.tripinfo.departDelay"))
             travel = count * float(param("", "device.tripinfo.duration")) + delay
@@ -362,13 +404,13 @@ class Simulation:
             now = self.begin + self.time
             running = [
                 v
-                for v in libsumo.vehicle.getIDList()
-                if libsumo.vehicle.getTypeID(v) != INCIDENT_TYPE
+                for v in self.sumo.vehicle.getIDList()
+                if self.sumo.vehicle.getTypeID(v) != INCIDENT_TYPE
             ]
             for v in running:
-                v_delay = libsumo.vehicle.getDepartDelay(v)
-                travel += now - libsumo.vehicle.getDeparture(v) + v_delay
-                waiting += libsumo.vehicle.getAccumulatedWaitingTime(v) + v_delay
+                v_delay = self.sumo.vehicle.getDepartDelay(v)
+                travel += now - self.sumo.vehicle.getDeparture(v) + v_delay
+                waiting += self.sumo.vehicle.getAccumulatedWaitingTime(v) + v_delay
             emv = list(self._emv_done)
             emv += [(now - self._emv_start[v], self._emv_waited(v)) for v in self.emergency_active]
             total = count + len(running)
@@ -399,8 +441,8 @@ class Simulation:
             self._running_incidents.remove(inc)
             for vid in self._incident_vehicles(inc):
                 # a blocker still waiting for insertion is gone already or removed from the queue
-                with contextlib.suppress(libsumo.TraCIException):
-                    libsumo.vehicle.remove(vid)
+                with contextlib.suppress(self.sumo.TraCIException):
+                    self.sumo.vehicle.remove(vid)
             report.ended_incidents.append(inc.id)
 
     @staticmethod
@@ -409,10 +451,10 @@ class Simulation:
 
     def _start_incident(self, inc: Incident) -> None:
         route = f"route_{inc.id}"
-        libsumo.route.add(route, [inc.edge])
+        self.sumo.route.add(route, [inc.edge])
         for vid, lane in zip(self._incident_vehicles(inc), inc.lanes, strict=True):
             index = int(lane.rsplit("_", 1)[1])
-            libsumo.vehicle.add(
+            self.sumo.vehicle.add(
                 vid,
                 route,
                 typeID=INCIDENT_TYPE,
@@ -421,8 +463,8 @@ class Simulation:
                 departPos=f"{inc.position:.2f}",
                 departSpeed="0",
             )
-            libsumo.vehicle.setLaneChangeMode(vid, 0)
-            libsumo.vehicle.setStop(
+            self.sumo.vehicle.setLaneChangeMode(vid, 0)
+            self.sumo.vehicle.setStop(
                 vid, inc.edge, pos=inc.position, laneIndex=index, duration=inc.end - inc.start + 5
             )
 
@@ -433,7 +475,7 @@ class Simulation:
     # sensing -------------------------------------------------------------------
     def _snapshot_flows(self) -> None:
         counts = {
-            lane: libsumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
+            lane: self.sumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
             for lane in self._detected
         }
         self._flow_snapshots.append((self.time, counts))
@@ -444,7 +486,7 @@ class Simulation:
     def _detector_readings(self) -> dict[str, Reading]:
         """(occupancy %, halting vehicles, jam metres) per detected lane, read once per step."""
         if self._raw_cache_time != self.time:
-            area = libsumo.lanearea
+            area = self.sumo.lanearea
             self._raw_cache = {
                 lane: (
                     area.getLastStepOccupancy(_det_id("e2", lane)),
@@ -475,7 +517,7 @@ class Simulation:
             elapsed = self.time - base_time
             self._flow_cache = {}
             for lane in self._detected:
-                now = libsumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
+                now = self.sumo.inductionloop.getIntervalVehicleNumber(_det_id("e1", lane))
                 self._flow_cache[lane] = (
                     (now - base[lane]) * 3600.0 / elapsed if elapsed > 0 else 0.0
                 )
@@ -567,5 +609,5 @@ class Simulation:
             il = self.interlocks[junction_id]
             result = il.request(phase, self.time)
             # an applied request changes the display now, before the next step
-            libsumo.trafficlight.setRedYellowGreenState(junction_id, il.state)
+            self.sumo.trafficlight.setRedYellowGreenState(junction_id, il.state)
             return result

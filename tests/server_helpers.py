@@ -3,8 +3,6 @@ by an independent safety monitor reading SUMO's displayed signal state."""
 
 from __future__ import annotations
 
-import libsumo
-
 from server.app import build_server
 from server.live_run import LiveRun
 from server.session import Session
@@ -56,7 +54,7 @@ class MonitoredServer:
 
         def check(sim) -> None:
             for jid, mon in self.monitors.items():
-                mon.observe(sim.time, libsumo.trafficlight.getRedYellowGreenState(jid))
+                mon.observe(sim.time, sim.sumo.trafficlight.getRedYellowGreenState(jid))
 
         run.sim.on_second.append(check)
 

@@ -3,7 +3,6 @@ from __future__ import annotations
 import random
 from pathlib import Path
 
-import libsumo
 import pytest
 
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage, transition_states
@@ -95,7 +94,7 @@ def test_random_requests_never_violate_safety_in_sumo(network: str, tmp_path: Pa
                     requests += 1
             sim.step(1)
             for jid, mon in monitors.items():
-                mon.observe(sim.time, libsumo.trafficlight.getRedYellowGreenState(jid))
+                mon.observe(sim.time, sim.sumo.trafficlight.getRedYellowGreenState(jid))
     assert requests >= 10_000
     assert outcomes == {"applied", "kept", "deferred"}
     assert all(m.observations >= horizon for m in monitors.values())
