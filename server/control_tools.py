@@ -3,11 +3,16 @@ stepping the simulation and its metrics."""
 
 from __future__ import annotations
 
+import contextlib
+import threading
 from collections.abc import Callable
 from typing import Annotated
 
+import anyio
 import anyio.from_thread
+from anyio.streams.memory import MemoryObjectReceiveStream, MemoryObjectSendStream
 from mcp.server.mcpserver import Context
+from mcp.server.mcpserver.exceptions import ToolError
 from mcp.types import CallToolResult
 from pydantic import Field
 
@@ -28,6 +33,9 @@ from .toolkit import (
     doc,
     session_of,
 )
+
+PROGRESS_BUFFER = 16  # reports waiting for a slow client; more are dropped
+PROGRESS_TIMEOUT = 2.0  # s a progress report may take before it is given up
 
 # two sets, so that clients list the session tools first and control last, as always
 SESSION = Toolset()
@@ -100,9 +108,31 @@ async def step(
     ctx: Context, seconds: Annotated[int | None, Field(ge=1, le=MAX_STEP)] = None
 ) -> Annotated[CallToolResult, cm.StepResult]:
     # a few seconds of simulation take milliseconds: only long steps leave the loop thread
-    long_step = (seconds or session_of(ctx).spec.interval) > 60
-    progress = _progress(ctx) if long_step else None  # sent from the worker thread
-    return await call_run(ctx, LiveRun.step, seconds, progress, slow=long_step)
+    if (seconds or session_of(ctx).spec.interval) <= 60:
+        return await call_run(ctx, LiveRun.step, seconds, None)
+    # The worker thread holds the session lock while it steps, so it must never wait on
+    # the client: it drops progress into a small buffer, and a task here relays it (each
+    # report bounded in time, dropped if the client is slow or gone).
+    # A request cancelled while it steps (its client gone) ends at the next interval, so the
+    # lock is not held for a step nobody waits for.
+    send, receive = anyio.create_memory_object_stream[tuple[float, float]](PROGRESS_BUFFER)
+    gone = threading.Event()
+    outcome: list[CallToolResult | ToolError] = []
+    async with anyio.create_task_group() as tg:
+        tg.start_soon(_relay_progress, ctx, receive)
+        tg.start_soon(_set_when_cancelled, gone)
+        try:
+            outcome.append(
+                await call_run(ctx, LiveRun.step, seconds, _progress(send), gone.is_set, slow=True)
+            )
+        except ToolError as exc:  # raised below, outside the task group's exception group
+            outcome.append(exc)
+        finally:
+            send.close()
+            tg.cancel_scope.cancel()  # progress still queued is of no use once the step is done
+    if isinstance(outcome[0], ToolError):
+        raise outcome[0]
+    return outcome[0]
 
 
 @CONTROL.tool(
@@ -119,15 +149,31 @@ async def get_metrics(ctx: Context) -> Annotated[CallToolResult, cm.MetricsRepor
     return await call_run(ctx, LiveRun.get_metrics)
 
 
-def _progress(ctx: Context) -> Callable[[float, float], None]:
-    """A progress callback for the worker thread that reports to the client at most every
-    tenth of the way."""
+def _progress(send: MemoryObjectSendStream[tuple[float, float]]) -> Callable[[float, float], None]:
+    """A progress callback for the worker thread that queues a report at most every tenth of
+    the way and never blocks (a full buffer drops the report)."""
     last = [0.0]
 
     def progress(done: float, total: float) -> None:
         if done - last[0] >= total / 10 or done == total:
             last[0] = done
-            message = f"simulated {done:g} of {total:g} s"
-            anyio.from_thread.run(ctx.report_progress, done, total, message)
+            with contextlib.suppress(anyio.WouldBlock, anyio.BrokenResourceError, RuntimeError):
+                anyio.from_thread.run_sync(send.send_nowait, (done, total))
 
     return progress
+
+
+async def _set_when_cancelled(event: threading.Event) -> None:
+    try:
+        await anyio.sleep_forever()
+    finally:
+        event.set()
+
+
+async def _relay_progress(
+    ctx: Context, receive: MemoryObjectReceiveStream[tuple[float, float]]
+) -> None:
+    async with receive:
+        async for done, total in receive:
+            with anyio.move_on_after(PROGRESS_TIMEOUT), contextlib.suppress(Exception):
+                await ctx.report_progress(done, total, f"simulated {done:g} of {total:g} s")

@@ -220,8 +220,13 @@ class LiveRun:
         )
 
     def step(
-        self, seconds: int | None, progress: Callable[[float, float], None] | None = None
+        self,
+        seconds: int | None,
+        progress: Callable[[float, float], None] | None = None,
+        abandoned: Callable[[], bool] = lambda: False,
     ) -> cm.StepResult:
+        """``abandoned``: asked at each decision interval; True (the caller has gone) ends
+        the step there, a whole number of intervals in."""
         self._running()
         interval = int(self.spec.interval)
         remaining = math.ceil(self.spec.horizon - self.sim.time)
@@ -249,6 +254,8 @@ class LiveRun:
             events += [f"roadblock {i} cleared" for i in report.ended_incidents]
             if progress is not None:
                 progress(done, seconds)
+            if abandoned() and done < seconds:
+                break
         self.autopilot.end_interval()
         result = cm.StepResult(
             time=self.sim.time,

@@ -75,7 +75,9 @@ def churn_heap(seed: int) -> None:
     libc.malloc.restype = ctypes.c_void_p
     libc.free.argtypes = [ctypes.c_void_p]
     rng = random.Random(seed)
-    blocks = [libc.malloc(rng.choice((24, 56, 120, 248, 504, 1016))) for _ in range(500 + 3000 * seed)]
+    blocks = [
+        libc.malloc(rng.choice((24, 56, 120, 248, 504, 1016))) for _ in range(500 + 3000 * seed)
+    ]
     for b in rng.sample(blocks, len(blocks) // 2):
         libc.free(b)  # the other half stays allocated: holes all over the heap
 

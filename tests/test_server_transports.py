@@ -81,11 +81,13 @@ def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
 
                 await c.call_tool("step", {"seconds": 600}, progress_callback=cancel_on_progress)
             assert scope.cancel_called
-            # the next call waits for the shielded step, which completes whole
+            # the next call waits for the shielded step, which ends at the next decision
+            # interval: whole intervals, and the lock is not held for the rest of the 600 s
             state = await c.call_tool("get_phase_id", {"junction_id": "J11"})
             return state.structured_content["time"]
 
-    assert anyio.run(go) == 600
+    time = anyio.run(go)
+    assert 60 <= time < 600 and time % 5 == 0
     assert srv.violations == []
 
 

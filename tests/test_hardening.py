@@ -1,0 +1,82 @@
+"""What a careless user or a hostile client must not be able to do to a server or a sweep."""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import anyio
+import httpx2
+import pytest
+from mcp import Client
+from mcp.client.streamable_http import streamable_http_client
+
+from .conftest import ROOT
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _start_http_server(*args: str) -> tuple[subprocess.Popen, str]:
+    port = _free_port()
+    env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "server", "--transport", "http", "--port", str(port), *args],
+        cwd=ROOT,
+        env={**env, "PYTHONPATH": str(ROOT)},
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+                return proc, f"http://127.0.0.1:{port}/mcp"
+        except OSError:
+            time.sleep(0.2)
+    proc.kill()
+    raise AssertionError("the HTTP server did not start")
+
+
+@pytest.mark.slow
+def test_a_client_leaving_a_long_step_does_not_hang_the_server() -> None:
+    """A step of 3,000 s with a progress token whose client disconnects mid-step: the
+    server once blocked for good, holding the session lock, and ignored SIGINT."""
+    proc, url = _start_http_server("--network", "shanghai", "--horizon", "3600")
+    progress: list[float] = []
+
+    async def leaver() -> None:
+        async def seen(done: float, total: float | None, message: str | None) -> None:
+            progress.append(done)
+
+        http = httpx2.AsyncClient(timeout=60)
+        async with http, Client(streamable_http_client(url, http_client=http)) as c:
+            with anyio.move_on_after(3):
+                await c.call_tool("step", {"seconds": 3000}, progress_callback=seen)
+
+    async def other() -> float:
+        http = httpx2.AsyncClient(timeout=60)
+        async with http, Client(streamable_http_client(url, http_client=http)) as c:
+            with anyio.fail_after(5):
+                r = await c.call_tool("get_phase_id", {"junction_id": "J11"})
+            assert not r.is_error
+            return r.structured_content["time"]
+
+    try:
+        anyio.run(leaver)
+        assert progress, "the step should have been under way when its client left"
+        now = anyio.run(other)
+        # the abandoned step ended at a decision interval, well short of its 3,000 s
+        assert now % 5 == 0 and now < 3000
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=15) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
