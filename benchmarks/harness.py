@@ -14,15 +14,19 @@ Layout under ``out_dir``::
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import ctypes
+import fcntl
 import json
 import multiprocessing
 import os
+import signal
 import sys
 import time
 import traceback
 from collections import deque
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass, replace
@@ -64,6 +68,8 @@ COLUMNS: tuple[str, ...] = (
 )
 STATUSES = ("ran", "resumed", "failed")
 TIMING_FILE = "bench_timing.json"  # run() does not store its wall time in summary.json
+LOCK_FILE = "sweep.lock"  # held (flock) by the one process running a sweep in this folder
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when its parent dies
 LOG_FILE = "worker.log"  # the worker's stdout/stderr, so SUMO chatter stays off the bar
 
 
@@ -160,6 +166,16 @@ def execute_run(runner: Runner, run: BenchRun, folder: str) -> dict:
     return {**summary.as_dict(), "wall_seconds": summary.wall_seconds}
 
 
+def _die_with_parent(parent: int) -> None:
+    """Worker initializer: end this worker when the sweep's process ends, however it ends
+    (a killed parent must not leave workers writing into the sweep folder)."""
+    if sys.platform.startswith("linux"):
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    if os.getppid() != parent:  # the parent died before the signal was armed
+        os._exit(1)
+
+
 def _redirect_output(path: Path) -> None:
     # At file-descriptor level, so SUMO's C++ output is caught too; the worker is ours alone.
     sys.stdout.flush()
@@ -216,7 +232,12 @@ def execute_all(
         while queue or in_flight:
             while queue and len(in_flight) < jobs:
                 spec = queue.popleft()
-                pool = ProcessPoolExecutor(max_workers=1, mp_context=context)
+                pool = ProcessPoolExecutor(
+                    max_workers=1,
+                    mp_context=context,
+                    initializer=_die_with_parent,
+                    initargs=(os.getpid(),),
+                )
                 future = pool.submit(execute_run, runner, spec, str(spec.folder(out_dir)))
                 in_flight[future] = (spec, pool)
             done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
@@ -333,6 +354,41 @@ def run_sweep(
     }
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    with sweep_lock(out):
+        return _run_locked(runs, sweep, out, jobs, runner, progress, command)
+
+
+@contextlib.contextmanager
+def sweep_lock(out: Path) -> Iterator[None]:
+    """One writer per sweep folder. The lock is the kernel's (flock), so a sweep that was
+    killed leaves a stale lock file that the next sweep simply takes over."""
+    path = out / LOCK_FILE
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            owner = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another process"
+            raise ValueError(
+                f"the sweep folder {out} is in use by process {owner}; wait for it to finish "
+                "or choose another --out"
+            ) from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def _run_locked(
+    runs: list[BenchRun],
+    sweep: dict,
+    out: Path,
+    jobs: int,
+    runner: Runner,
+    progress: bool,
+    command: Sequence[str] | None,
+) -> list[dict]:
     started = time.perf_counter()
     results: dict[BenchRun, dict] = {}
     bar = tqdm(total=len(runs), file=sys.stderr, disable=not progress, unit="run", desc="bench")

@@ -80,3 +80,61 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server() -> None:
     finally:
         if proc.poll() is None:
             proc.kill()
+
+
+def _bench(out, *extra: str) -> subprocess.Popen:
+    argv = [
+        sys.executable, "-m", "lalight.cli", "bench", "--networks", "shanghai",
+        "--scenarios", "normal", "--controllers", "static,max_pressure", "--seeds", "1,2",
+        "--horizon", "3600", "--jobs", "2", "--no-progress", "--out", str(out), *extra,
+    ]  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.Popen(
+        argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+
+
+def _children(pid: int) -> set[int]:
+    found = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout
+    return {int(p) for p in found.split()}
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    # a zombie is dead; it only waits for its (new) parent to reap it
+    with open(f"/proc/{pid}/stat") as f:
+        return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+
+
+@pytest.mark.slow
+def test_a_killed_sweep_takes_its_workers_along_and_its_folder_has_one_writer(tmp_path) -> None:
+    out = tmp_path / "sweep"
+    first = _bench(out)
+    try:
+        deadline = time.monotonic() + 60
+        while len(list(out.glob("runs/**/worker.log"))) < 2 and time.monotonic() < deadline:
+            time.sleep(0.2)
+        workers = _children(first.pid)
+        assert len(workers) >= 2, "two runs should be under way"
+
+        second = _bench(out)  # the same folder while the first sweep writes into it
+        _, err = second.communicate(timeout=120)
+        assert second.returncode == 2
+        assert f"in use by process {first.pid}" in err and "Traceback" not in err
+
+        first.send_signal(signal.SIGKILL)
+        first.wait(timeout=10)
+        deadline = time.monotonic() + 10
+        while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not any(_alive(w) for w in workers), "workers outlived their sweep"
+    finally:
+        if first.poll() is None:
+            first.kill()
+    # the killed sweep's lock file is stale: a new sweep takes the folder over
+    third = _bench(out, "--controllers", "static", "--seeds", "1", "--horizon", "60")
+    _, err = third.communicate(timeout=300)
+    assert third.returncode == 0, err
