@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 
@@ -30,6 +31,7 @@ from .evaluation import PhaseOption, feasibility, justification, phase_index, ph
 from .settings import ServerSettings
 
 MAX_STEP = 3600
+DECISION_LOG_CAP = 2000  # entries the decision-log resource keeps (the newest)
 
 
 @dataclass
@@ -57,7 +59,8 @@ class LiveRun:
             raise UserError(f"{exc}; no scenario is loaded now") from None
         self.autopilot = Autopilot(settings.autopilot, self.network.junctions)
         self.consulted: dict[tuple[str, str], Advisor] = {}
-        self.log: list[LogEntry] = []
+        self.log: deque[LogEntry] = deque(maxlen=DECISION_LOG_CAP)
+        self.log_dropped = 0  # oldest entries the cap pushed out
         self.final: Metrics | None = None
 
     # helpers --------------------------------------------------------------------
@@ -183,7 +186,7 @@ class LiveRun:
         situation = junction_situation(self.sim, junction_id)
         queues = {mv.movement_id: mv.queue for mv in self.sim.observe(junction_id).movements}
         reasons = justification(phase, j.phases, situation, queues)
-        self.log.append(
+        self._record(
             LogEntry(self.sim.time, junction_id, "justify", phase.label, "recorded", explanation)
         )
         return dm.Justification(
@@ -207,7 +210,7 @@ class LiveRun:
         label = phase_label(index)
         result = self.sim.request_phase(junction_id, index)
         self.autopilot.client_set(junction_id, result.status)
-        self.log.append(
+        self._record(
             LogEntry(self.sim.time, junction_id, "set_phase", label, result.status, explanation)
         )
         return cm.SetPhaseResult(
@@ -273,7 +276,7 @@ class LiveRun:
     def _drive_free_junctions(self) -> None:
         for jid, decision in self.autopilot.drive(self.sim):
             label = phase_label(decision.phase)
-            self.log.append(
+            self._record(
                 LogEntry(self.sim.time, jid, "autopilot", label, "applied", decision.rationale)
             )
 
@@ -282,5 +285,16 @@ class LiveRun:
         metrics = self.final if final else self.sim.live_metrics()
         return cm.MetricsReport(time=self.sim.time, final=final, **metrics.as_dict())
 
+    def _record(self, entry: LogEntry) -> None:
+        if len(self.log) == self.log.maxlen:
+            self.log_dropped += 1
+        self.log.append(entry)
+
     def decision_log_text(self) -> str:
-        return "\n".join(json.dumps(r.__dict__) for r in self.log)
+        """One JSON line per decision, the newest DECISION_LOG_CAP; a first line says how many
+        older ones were dropped, when any were."""
+        lines = [json.dumps(r.__dict__) for r in self.log]
+        if self.log_dropped:
+            head = {"dropped": self.log_dropped, "kept": len(self.log), "cap": DECISION_LOG_CAP}
+            lines.insert(0, json.dumps(head))
+        return "\n".join(lines)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import shutil
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
@@ -26,6 +27,7 @@ from .live_run import LiveRun
 from .settings import ServerSettings
 
 T = TypeVar("T")
+TEMP_PREFIX = "lalight-serve-"  # SUMO's outputs when the server was given no --out
 log = logging.getLogger("lalight.server")
 
 
@@ -41,10 +43,12 @@ def prepare(spec: RunSpec, settings: ServerSettings) -> PreparedRun:
     """Everything a run needs before SUMO starts; any mistake surfaces here, while the
     current run is still untouched."""
     check_network(spec)
-    out = settings.out_dir or Path(tempfile.mkdtemp(prefix="lalight-serve-"))
+    out = settings.out_dir or Path(tempfile.mkdtemp(prefix=TEMP_PREFIX))
     try:
         return prepare_run(spec, out)
     except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
+        if settings.out_dir is None:
+            shutil.rmtree(out, ignore_errors=True)
         raise UserError(f"cannot prepare {spec.network}/{spec.scenario}: {exc}") from None
 
 
@@ -105,10 +109,13 @@ class Session:
         except RunSpecError as exc:
             raise UserError(str(exc)) from None
         prepared = prepare(spec, self.settings)  # a bad request leaves the current run as is
-        if self.run is not None:
-            self.run.close()
-            self.run = None
-        self.run = LiveRun(prepared, self.settings)
+        self.close()
+        try:
+            self.run = LiveRun(prepared, self.settings)
+        except UserError:
+            if self.settings.out_dir is None:
+                shutil.rmtree(prepared.out_dir, ignore_errors=True)
+            raise
         self.spec = spec
         for hook in self.on_load:
             hook(self.run)
@@ -116,6 +123,9 @@ class Session:
         return self.run
 
     def close(self) -> None:
+        """End the current run; its outputs go too when they are in a temporary folder."""
         if self.run is not None:
             self.run.close()
+            if self.settings.out_dir is None:
+                shutil.rmtree(self.run.prepared.out_dir, ignore_errors=True)
             self.run = None

@@ -3,13 +3,12 @@ by an independent safety monitor reading SUMO's displayed signal state."""
 
 from __future__ import annotations
 
+from benchmarks.safety_monitor import SafetyMonitor
 from server.app import build_server
 from server.live_run import LiveRun
 from server.session import Session
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
-
-from .safety_monitor import SafetyMonitor
 
 # the tools the server must list, in its order: written out, not read from the server
 TOOLS = (

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import socket
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import anyio
 import httpx2
@@ -138,3 +140,46 @@ def test_a_killed_sweep_takes_its_workers_along_and_its_folder_has_one_writer(tm
     third = _bench(out, "--controllers", "static", "--seeds", "1", "--horizon", "60")
     _, err = third.communicate(timeout=300)
     assert third.returncode == 0, err
+
+
+def _serve_folders() -> set[str]:
+    import tempfile
+
+    from server.session import TEMP_PREFIX
+
+    return {p.name for p in Path(tempfile.gettempdir()).glob(f"{TEMP_PREFIX}*")}
+
+
+@pytest.mark.slow
+def test_reloads_leave_no_temporary_folders_and_the_decision_log_is_capped(monkeypatch) -> None:
+    from server import live_run
+    from server.app import build_server
+    from sumo_runtime.run_spec import RunSpec
+
+    monkeypatch.setattr(live_run, "DECISION_LOG_CAP", 30)
+    before = _serve_folders()
+    server = build_server(RunSpec(horizon=600), log_level="WARNING")  # no --out: temp folders
+
+    async def go() -> tuple[list[int], str]:
+        held = []
+        async with Client(server) as c:
+            for seed in range(1, 6):
+                r = await c.call_tool("load_scenario", {"seed": seed, "horizon": 600})
+                assert not r.is_error
+                held.append(len(_serve_folders() - before))
+            bad = await c.call_tool("load_scenario", {"network": "atlantis"})
+            assert bad.is_error
+            for _ in range(40):
+                await c.call_tool(
+                    "justify_decision_logic",
+                    {"junction_id": "J", "phase_id": "P1", "explanation": "why"},
+                )
+            log = (await c.read_resource("lalight://decision-log")).contents[0].text
+        return held, log
+
+    held, log = anyio.run(go)
+    assert held == [1] * 5  # each reload removed the folder of the run it replaced
+    assert _serve_folders() == before  # and the server's end removed the last one
+    lines = log.splitlines()
+    assert json.loads(lines[0]) == {"dropped": 10, "kept": 30, "cap": 30}
+    assert len(lines) == 31 and all(json.loads(x)["source"] == "justify" for x in lines[1:])
