@@ -1,0 +1,218 @@
+"""Soak: one HTTP server under many reloads and mixed (partly hostile) calls.
+
+    python -m benchmarks.soak [--loads 50] [--calls 20000] [--network four_way] [--out FILE]
+
+The server runs in a process of its own with an independent safety monitor on every
+junction (SUMO's displayed signal state checked every simulated second). One MCP client
+over Streamable HTTP makes ``--calls`` calls: reads, hostile ``set_phase`` requests (valid,
+unknown and malformed phases), justifications, feasibility checks and steps, with a
+``load_scenario`` every ``calls / loads`` calls. Reported: the server's resident memory and
+its temporary run folders (made since the soak began) at the start and at the end, call
+latencies, and the monitor's violations (expected: 0).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import anyio
+import httpx2
+from mcp import Client
+from mcp.client.streamable_http import streamable_http_client
+
+from benchmarks.result_file import report
+from benchmarks.safety_monitor import SafetyMonitor
+
+ROOT = Path(__file__).resolve().parent.parent
+TEMP_PREFIX = "lalight-serve-"  # as server.session names them
+
+
+def serve(network: str, port: int, report_path: Path) -> None:
+    """The server side: a monitored server over HTTP until SIGINT, then the monitors' count."""
+    from server.app import build_server
+    from server.http_transport import serve_http
+    from server.live_run import LiveRun
+    from server.session import Session
+    from sumo_runtime.run_spec import RunSpec
+
+    monitors: list[SafetyMonitor] = []
+    checked = [0]
+
+    def attach(run: LiveRun) -> None:
+        cfg = run.spec.interlock
+        mine = {
+            jid: SafetyMonitor([p.state for p in j.phases], cfg.yellow, cfg.min_green, cfg.all_red)
+            for jid, j in run.network.junctions.items()
+        }
+        monitors.extend(mine.values())
+
+        def check(sim) -> None:
+            checked[0] += 1
+            for jid, mon in mine.items():
+                mon.observe(sim.time, sim.sumo.trafficlight.getRedYellowGreenState(jid))
+
+        run.sim.on_second.append(check)
+
+    session = Session(RunSpec(network=network, horizon=3600))
+    session.on_load.append(attach)
+    server = build_server(session.spec, session=session, log_level="WARNING")
+    try:
+        serve_http(server, "127.0.0.1", port, None)
+    finally:
+        violations = [v for m in monitors for v in m.violations]
+        report_path.write_text(
+            json.dumps(
+                {
+                    "seconds_checked": checked[0],
+                    "violations": len(violations),
+                    "first_violations": [v.__dict__ for v in violations[:5]],
+                }
+            )
+        )
+
+
+def _rss_mb(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return round(int(line.split()[1]) / 1024, 1)
+    raise RuntimeError("no VmRSS")
+
+
+def _temp_folders() -> set[str]:
+    return {p.name for p in Path(tempfile.gettempdir()).glob(f"{TEMP_PREFIX}*")}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _call(rng: random.Random, junctions: list[str]) -> tuple[str, dict]:
+    """One mixed call: mostly reads, a fifth hostile or odd control requests."""
+    jid = rng.choice(junctions)
+    kind = rng.random()
+    if kind < 0.1:
+        return "step", {}
+    if kind < 0.25:
+        phase = rng.choice(["P1", "P2", "P3", "P4", "P9", "2", "X", "P0"])
+        return "set_phase", {"junction_id": jid, "phase_id": phase, "explanation": "soak"}
+    if kind < 0.3:
+        bad = rng.choice([jid, "nowhere", "x" * 300])
+        return "get_occupancy", {"junction_id": bad}
+    if kind < 0.4:
+        decision = rng.choice(['{"phase_id": "P2", "explanation": "soak"}', "{", "P1"])
+        return "evaluate_action_feasibility", {"junction_id": jid, "decision": decision}
+    if kind < 0.5:
+        return "justify_decision_logic", {"junction_id": jid, "phase_id": "P1", "explanation": "s"}
+    read = rng.choice(
+        ["get_queue_length", "get_phase_id", "get_junction_situation", "get_available_actions"]
+    )
+    return read, {"junction_id": jid}
+
+
+async def _drive(
+    url: str, pid: int, calls: int, loads: int, network: str, seed: int, before: set[str]
+) -> dict:
+    rng = random.Random(seed)
+    latencies: list[float] = []
+    errors = 0
+    http = httpx2.AsyncClient(timeout=120)
+    async with http, Client(streamable_http_client(url, http_client=http)) as c:
+        listed = (await c.call_tool("list_junctions", {})).structured_content
+        junctions = [j["junction_id"] for j in listed["junctions"]]
+        start = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders() - before)}
+        every = max(1, calls // loads)
+        for k in range(calls):
+            if k % every == 0:
+                name, args = "load_scenario", {"network": network, "seed": k // every + 1}
+            else:
+                name, args = _call(rng, junctions)
+            started = time.perf_counter()
+            result = await c.call_tool(name, args)
+            latencies.append(time.perf_counter() - started)
+            errors += result.is_error
+            if name == "step" and not result.is_error and result.structured_content["done"]:
+                await c.call_tool("load_scenario", {"network": network, "seed": k})
+        end = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders() - before)}
+    latencies.sort()
+    return {
+        "start": start,
+        "end": end,
+        "calls": calls,
+        "loads": loads,
+        "tool_errors": errors,  # the hostile calls, answered with a ToolError
+        "latency_ms": {
+            "median": round(statistics.median(latencies) * 1000, 2),
+            "p99": round(latencies[int(0.99 * (len(latencies) - 1))] * 1000, 2),
+        },
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks.soak")
+    parser.add_argument("--loads", type=int, default=50)
+    parser.add_argument("--calls", type=int, default=20_000)
+    parser.add_argument("--network", default="four_way")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--out", default=None)
+    parser.add_argument("--serve", type=int, default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--report", default=None, help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.serve is not None:  # the server process
+        serve(args.network, args.serve, Path(args.report))
+        return 0
+    port = _free_port()
+    monitor_report = Path(tempfile.mkdtemp(prefix="lalight-soak-")) / "monitor.json"
+    before = _temp_folders()
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "benchmarks.soak",
+            "--serve",
+            str(port),
+            "--report",
+            str(monitor_report),
+            "--network",
+            args.network,
+        ],  # fmt: skip
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            try:
+                with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+                    break
+            except OSError:
+                time.sleep(0.2)
+        started = time.perf_counter()
+        url = f"http://127.0.0.1:{port}/mcp"
+        drive = (url, proc.pid, args.calls, args.loads, args.network, args.seed, before)
+        result = anyio.run(_drive, *drive)
+        result["wall_seconds"] = round(time.perf_counter() - started, 1)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=60)
+    result["rss_growth_mb"] = round(result["end"]["rss_mb"] - result["start"]["rss_mb"], 1)
+    result["temp_folders_left_after_exit"] = len(_temp_folders() - before)
+    result["safety_monitor"] = json.loads(monitor_report.read_text())
+    return report(result, args.out)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
