@@ -12,6 +12,8 @@ from contextlib import asynccontextmanager
 from importlib.metadata import version
 
 from mcp.server.mcpserver import MCPServer
+from mcp.shared.exceptions import MCPError
+from mcp.types import INVALID_PARAMS
 
 from sumo_runtime.run_spec import RunSpec
 
@@ -21,6 +23,7 @@ from .live_run import LiveRun
 from .prompt import system_prompt
 from .session import Session
 from .settings import ServerSettings
+from .toolkit import MAX_ID
 
 # in the order clients list them
 TOOLSETS = (
@@ -99,7 +102,7 @@ def _add_resources(server: MCPServer, session: Session) -> None:
         description="Every decision so far: time, junction, source, phase, reason",
     )
     async def decision_log() -> str:
-        return await session.call_inline(lambda: session.current().decision_log_text())
+        return await session.call_inline(lambda: session.current().log.text())
 
 
 def _add_prompt(server: MCPServer, session: Session) -> None:
@@ -110,6 +113,10 @@ def _add_prompt(server: MCPServer, session: Session) -> None:
         "attention points and output format, for one junction",
     )
     async def la_light(junction_id: str = "") -> str:
+        # a protocol error (not an exception the SDK logs with its traceback) for a bad id
+        if len(junction_id) > MAX_ID:
+            raise MCPError(INVALID_PARAMS, f"junction_id is longer than {MAX_ID} characters")
+
         def work() -> str:
             run = session.current()
             jid = junction_id or next(iter(run.network.junctions))
@@ -120,4 +127,4 @@ def _add_prompt(server: MCPServer, session: Session) -> None:
         try:
             return await session.call_inline(work)
         except UserError as exc:
-            raise ValueError(str(exc)) from None
+            raise MCPError(INVALID_PARAMS, str(exc)) from None

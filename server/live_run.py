@@ -8,11 +8,9 @@ All methods are synchronous and must be called from one thread at a time.
 
 from __future__ import annotations
 
-import json
 import math
-from collections import deque
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 
 from advisors import ADVISORS, Advisor, make_advisor
 from advisors.base import phase_label
@@ -26,24 +24,12 @@ from . import control_models as cm
 from . import decision_models as dm
 from . import perception_models as pm
 from .autopilot import Autopilot
+from .decision_log import DecisionLog, LogEntry
 from .errors import UserError
 from .evaluation import PhaseOption, feasibility, justification, phase_index, phase_options
 from .settings import ServerSettings
 
 MAX_STEP = 3600
-DECISION_LOG_CAP = 2000  # entries the decision-log resource keeps (the newest)
-
-
-@dataclass
-class LogEntry:
-    """One line of the server's decision log (the lalight://decision-log resource)."""
-
-    time: float
-    junction_id: str
-    source: str  # set_phase | justify | autopilot
-    phase_id: str
-    status: str
-    explanation: str = ""
 
 
 class LiveRun:
@@ -59,8 +45,7 @@ class LiveRun:
             raise UserError(f"{exc}; no scenario is loaded now") from None
         self.autopilot = Autopilot(settings.autopilot, self.network.junctions)
         self.consulted: dict[tuple[str, str], Advisor] = {}
-        self.log: deque[LogEntry] = deque(maxlen=DECISION_LOG_CAP)
-        self.log_dropped = 0  # oldest entries the cap pushed out
+        self.log = DecisionLog()
         self.final: Metrics | None = None
 
     # helpers --------------------------------------------------------------------
@@ -73,7 +58,8 @@ class LiveRun:
         j = self.network.junctions.get(junction_id)
         if j is None:
             valid = ", ".join(self.network.junctions)
-            raise UserError(f"unknown junction {junction_id!r}; valid junction ids: {valid}")
+            shown = junction_id if len(junction_id) <= 60 else junction_id[:60] + "..."
+            raise UserError(f"unknown junction {shown!r}; valid junction ids: {valid}")
         return j
 
     def _running(self) -> None:
@@ -186,7 +172,7 @@ class LiveRun:
         situation = junction_situation(self.sim, junction_id)
         queues = {mv.movement_id: mv.queue for mv in self.sim.observe(junction_id).movements}
         reasons = justification(phase, j.phases, situation, queues)
-        self._record(
+        self.log.record(
             LogEntry(self.sim.time, junction_id, "justify", phase.label, "recorded", explanation)
         )
         return dm.Justification(
@@ -210,7 +196,7 @@ class LiveRun:
         label = phase_label(index)
         result = self.sim.request_phase(junction_id, index)
         self.autopilot.client_set(junction_id, result.status)
-        self._record(
+        self.log.record(
             LogEntry(self.sim.time, junction_id, "set_phase", label, result.status, explanation)
         )
         return cm.SetPhaseResult(
@@ -276,7 +262,7 @@ class LiveRun:
     def _drive_free_junctions(self) -> None:
         for jid, decision in self.autopilot.drive(self.sim):
             label = phase_label(decision.phase)
-            self._record(
+            self.log.record(
                 LogEntry(self.sim.time, jid, "autopilot", label, "applied", decision.rationale)
             )
 
@@ -284,17 +270,3 @@ class LiveRun:
         final = self.final is not None
         metrics = self.final if final else self.sim.live_metrics()
         return cm.MetricsReport(time=self.sim.time, final=final, **metrics.as_dict())
-
-    def _record(self, entry: LogEntry) -> None:
-        if len(self.log) == self.log.maxlen:
-            self.log_dropped += 1
-        self.log.append(entry)
-
-    def decision_log_text(self) -> str:
-        """One JSON line per decision, the newest DECISION_LOG_CAP; a first line says how many
-        older ones were dropped, when any were."""
-        lines = [json.dumps(r.__dict__) for r in self.log]
-        if self.log_dropped:
-            head = {"dropped": self.log_dropped, "kept": len(self.log), "cap": DECISION_LOG_CAP}
-            lines.insert(0, json.dumps(head))
-        return "\n".join(lines)

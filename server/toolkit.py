@@ -29,8 +29,9 @@ class Output(Protocol):
     def model_dump(self, *, mode: str) -> dict[str, Any]: ...
 
 
+MAX_ID = 200  # characters of a junction id a client may send
 JunctionId = Annotated[
-    str, Field(min_length=1, max_length=200, description="traffic-light id from list_junctions")
+    str, Field(min_length=1, max_length=MAX_ID, description="traffic-light id from list_junctions")
 ]
 PhaseId = Annotated[
     Annotated[str, Field(min_length=1, max_length=16)] | Annotated[int, Field(ge=0, le=999)],

@@ -152,11 +152,11 @@ def _serve_folders() -> set[str]:
 
 @pytest.mark.slow
 def test_reloads_leave_no_temporary_folders_and_the_decision_log_is_capped(monkeypatch) -> None:
-    from server import live_run
+    from server import decision_log
     from server.app import build_server
     from sumo_runtime.run_spec import RunSpec
 
-    monkeypatch.setattr(live_run, "DECISION_LOG_CAP", 30)
+    monkeypatch.setattr(decision_log, "DECISION_LOG_CAP", 30)
     before = _serve_folders()
     server = build_server(RunSpec(horizon=600), log_level="WARNING")  # no --out: temp folders
 
@@ -183,3 +183,25 @@ def test_reloads_leave_no_temporary_folders_and_the_decision_log_is_capped(monke
     lines = log.splitlines()
     assert json.loads(lines[0]) == {"dropped": 10, "kept": 30, "cap": 30}
     assert len(lines) == 31 and all(json.loads(x)["source"] == "justify" for x in lines[1:])
+
+
+def test_the_prompt_refuses_an_overlong_or_unknown_junction_in_one_short_error() -> None:
+    from mcp.shared.exceptions import MCPError
+
+    from server.app import build_server
+    from sumo_runtime.run_spec import RunSpec
+
+    server = build_server(RunSpec(horizon=60), log_level="WARNING")
+
+    async def go() -> list[str]:
+        messages = []
+        async with Client(server) as c:
+            for jid in ("x" * 1_000_000, "nowhere"):
+                with pytest.raises(MCPError) as err:
+                    await c.get_prompt("la_light", {"junction_id": jid})
+                messages.append(str(err.value))
+        return messages
+
+    overlong, unknown = anyio.run(go)
+    assert "longer than 200 characters" in overlong and len(overlong) < 200
+    assert "unknown junction 'nowhere'; valid junction ids: J" in unknown
