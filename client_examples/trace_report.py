@@ -2,12 +2,41 @@
 
 from __future__ import annotations
 
+import json
 import statistics
 from collections import Counter, defaultdict
+from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
-from .decision_trace import read_trace
+from .decision_trace import DecisionRecord
+
+FIELDS = tuple(f.name for f in fields(DecisionRecord))
+
+
+def read_records(trace: Path) -> list[dict[str, Any]]:
+    """The decision records of ``trace``; ValueError names the line that is not one (a file
+    lalight agent did not write, or a record of another version)."""
+    if not trace.is_file():
+        raise ValueError(f"trace file not found: {trace}")
+    records = []
+    for n, line in enumerate(trace.read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"{trace} line {n} is not JSON ({exc.msg})") from None
+        missing = (
+            [f for f in FIELDS if f not in record] if isinstance(record, dict) else list(FIELDS)
+        )
+        if missing:
+            raise ValueError(
+                f"{trace} line {n} is not a decision record of lalight agent "
+                f"(no {', '.join(missing[:3])}{', ...' if len(missing) > 3 else ''})"
+            )
+        records.append(record)
+    return records
 
 
 def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
@@ -102,9 +131,7 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
 
 
 def report(trace: Path, out_dir: Path | None = None) -> str:
-    if not trace.is_file():
-        raise ValueError(f"trace file not found: {trace}")
-    records = read_trace(trace)
+    records = read_records(trace)
     summary = summarise(records)
     lines = [f"{k}: {v}" for k, v in summary.items()]
     if records:

@@ -8,21 +8,27 @@ import sys
 import time
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 import anyio
-from mcp import Client, StdioServerParameters
+from mcp import Client, MCPError, StdioServerParameters
+from mcp.client.stdio import stdio_client
 
 from advisors import ADVISORS
 from client_examples.agent_loop import MODES, AgentConfig, trace_path
 from client_examples.agent_loop import run_agent as run_loop
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import make_backend
+from server.cli_serve import SERVE_ERROR, innermost
+from server.http_transport import TOKEN_ENV, load_token
 from sumo_runtime.metrics import Metrics
+from sumo_runtime.run_setup import SERVER_FOLDER, clear_outputs
 from sumo_runtime.run_spec import RunSpec, finite
 from sumo_runtime.run_summary import AgentFigures, RunSummary
+from sumo_runtime.sources import resolve_network
 
 LLM_ENV = "LALIGHT_LLM"  # e.g. openai:gpt-4o-mini; unset means the rule-based reasoner
+SERVER_LOG = "server.log"
 
 
 @dataclass(frozen=True)
@@ -42,6 +48,13 @@ class AgentOptions:
     def __post_init__(self) -> None:
         if self.mode not in MODES:
             raise ValueError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
+        if self.mode == "vanilla-llm" and self.llm == "rule":
+            raise ValueError(
+                f"vanilla-llm needs an LLM: pass --llm or set {LLM_ENV} to openai:MODEL or "
+                "anthropic:MODEL (with OPENAI_BASE_URL / OPENAI_API_KEY or ANTHROPIC_API_KEY)"
+            )
+        if self.url is not None and not self.url.startswith(("http://", "https://")):
+            raise ValueError(f"--url must be an http:// or https:// URL, got {self.url!r}")
         if self.autopilot not in ADVISORS:
             raise ValueError(
                 f"unknown autopilot {self.autopilot!r}; valid: {', '.join(sorted(ADVISORS))}"
@@ -57,9 +70,9 @@ def default_llm() -> str:
     return os.environ.get(LLM_ENV, "rule")
 
 
-def _target(spec: RunSpec, options: AgentOptions, sim_out: Path) -> Any:
+def _target(spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO) -> Any:
     if options.url:
-        token = os.environ.get("LALIGHT_TOKEN")
+        token = load_token(None)
         if not token:
             return options.url
         import httpx2
@@ -76,7 +89,7 @@ def _target(spec: RunSpec, options: AgentOptions, sim_out: Path) -> Any:
             ServerSettings(autopilot=options.autopilot, out_dir=sim_out),
             log_level="WARNING",  # a batch run reports through its summary, not log lines
         )
-    return StdioServerParameters(
+    server = StdioServerParameters(
         command=sys.executable,
         args=[
             "-m",
@@ -89,6 +102,26 @@ def _target(spec: RunSpec, options: AgentOptions, sim_out: Path) -> Any:
         ],  # fmt: skip
         env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)},
     )
+    return stdio_client(server, errlog=errlog)
+
+
+def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Exception | None:
+    """What ``exc`` from the MCP client means to the user: a server that cannot be reached,
+    or the error line our own server ended with; None for anything else."""
+    import httpx2
+
+    error = innermost(exc)
+    if options.url and isinstance(error, httpx2.HTTPError):
+        return ValueError(f"cannot reach the MCP server at {options.url}: {error}")
+    if options.url and isinstance(error, MCPError):
+        hint = "" if os.environ.get(TOKEN_ENV) else f"; if it needs a token, set ${TOKEN_ENV}"
+        return ValueError(f"the MCP server at {options.url} failed: {error}{hint}")
+    if options.url or options.transport != "stdio" or not isinstance(error, MCPError):
+        return None
+    said = [line for line in server_log.read_text().splitlines() if SERVE_ERROR in line]
+    if said:
+        return ValueError(said[-1].split(SERVE_ERROR, 1)[1])
+    return RuntimeError(f"the MCP server stopped ({error}); its output is in {server_log}")
 
 
 def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
@@ -101,6 +134,8 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         concurrency=options.concurrency,
         use_snapshot=options.use_snapshot,
     )
+    inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
+    clear_outputs(out, inputs)
     out.mkdir(parents=True, exist_ok=True)
     trace = TraceWriter(trace_path(out))
     scenario: dict[str, Any] = {}
@@ -110,9 +145,19 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         scenario.update(json.loads(text)["scenario"])
 
     started = time.perf_counter()
-    metrics, agent = anyio.run(
-        run_loop, _target(spec, options, out / "sim"), config, backend, trace, remember_scenario
-    )
+    server_log = out / SERVER_LOG  # our own server's stderr: its log lines, or why it failed
+    with server_log.open("w") as errlog:
+        target = _target(spec, options, out / SERVER_FOLDER, errlog)
+        try:
+            metrics, agent = anyio.run(run_loop, target, config, backend, trace, remember_scenario)
+        except Exception as exc:
+            errlog.flush()
+            error = _server_error(exc, options, server_log)
+            if error is None:
+                raise
+            raise error from exc
+    if not server_log.stat().st_size:
+        server_log.unlink()
     wall = round(time.perf_counter() - started, 2)
     records = trace.records
     summary = RunSummary(
@@ -137,9 +182,9 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         spec=None if options.url else spec,
         wall_seconds=wall,
     )
-    summary.write(out)
-    sim_trip = out / "sim" / "tripinfo.xml"
-    if sim_trip.exists():
-        (out / "tripinfo.xml").write_bytes(sim_trip.read_bytes())
-        (out / "events.json").write_bytes((out / "sim" / "events.json").read_bytes())
+    sim_out = out / SERVER_FOLDER
+    if (sim_out / "tripinfo.xml").exists():
+        (out / "tripinfo.xml").write_bytes((sim_out / "tripinfo.xml").read_bytes())
+        (out / "events.json").write_bytes((sim_out / "events.json").read_bytes())
+    summary.write(out)  # last: a folder without summary.json holds no finished run
     return summary

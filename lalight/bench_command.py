@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
 
 from .controllers import check_controller, controller_names
@@ -117,6 +118,7 @@ def cmd_bench(args: argparse.Namespace, argv: Sequence[str] | None = None) -> in
     from .run_command import run_controller
 
     cfg = parse_config(args)
+    output_folder(args.out)  # not cleared: a sweep folder is resumed
     rows = run_sweep(
         cfg.networks,
         cfg.scenarios,

@@ -4,16 +4,22 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import shlex
 import sys
+import tempfile
+import traceback
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from client_examples.llm_backends import LLM_HELP
 from client_examples.modes import MODES
 from server.cli_serve import add_arguments as add_serve_arguments
-from server.cli_serve import serve
+from server.cli_serve import innermost, serve
 from server.host_config import HOSTS, host_config
 from server.live_run import UserError
 from sumo_runtime.network_model import NetworkError
+from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import add_run_arguments, from_args
 from sumo_runtime.simulation import SimulationError
 
@@ -115,7 +121,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         base_url=args.base_url,
         autopilot=args.autopilot,
     )
-    out = Path(args.out)
+    out = output_folder(args.out)
     summary = run_agent(spec, options, out)
     print(summary.text())
     print(f"  wrote {out}/summary.json, trace.jsonl ({summary.wall_seconds:.2f} s wall)")
@@ -125,12 +131,14 @@ def _cmd_agent(args: argparse.Namespace) -> int:
 def _cmd_report(args: argparse.Namespace) -> int:
     from client_examples.trace_report import report
 
-    print(report(Path(args.trace), Path(args.out) if args.out else None))
+    out = output_folder(args.out) if args.out is not None else None
+    print(report(Path(args.trace), out))
     return 0
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
     spec = from_args(args)
+    out = output_folder(args.out) if args.out is not None else None
     from rl_training.train import WEIGHTS, train  # torch loads only when training
 
     record = train(
@@ -138,7 +146,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         args.steps,
         args.jobs,
         spec,
-        Path(args.out) if args.out else WEIGHTS,
+        out or WEIGHTS,
         args.tensorboard,
         args.imitate,
         args.eval_every,
@@ -157,7 +165,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
     spec = from_args(args)
     check_controller(args.controller)
-    out = Path(args.out)
+    out = output_folder(args.out)
     summary = run_controller(spec, args.controller, out)
     print(summary.text())
     print(
@@ -166,22 +174,49 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
+    "run": _cmd_run,
+    "bench": cmd_bench,
+    "serve": serve,
+    "mcp-config": _cmd_mcp_config,
+    "agent": _cmd_agent,
+    "report": _cmd_report,
+    "train": _cmd_train,
+}
+# the caller's mistakes (each names what is wrong and what is valid); anything else is a bug
+USER_ERRORS = (NetworkError, SimulationError, UserError, ValueError)
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__
+
+
+def internal_error(exc: BaseException, argv: Sequence[str]) -> str:
+    """Write the command and the traceback of ``exc`` to a new log file (in the temp folder:
+    --out may be what failed); the line to print about it."""
+    fd, log = tempfile.mkstemp(prefix="lalight-error-", suffix=".log")
+    with os.fdopen(fd, "w") as f:
+        f.write(f"lalight {shlex.join(argv)}\n")
+        f.write("".join(traceback.format_exception(exc)))
+    error = innermost(exc)
+    return f"internal error: {type(error).__name__}: {_one_line(error)} (traceback in {log})"
+
+
 def main(argv: list[str] | None = None) -> int:
+    """0 on success; 2 for a mistake of the caller, 1 for an internal error (a bug), each
+    told in one line on stderr."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return {
-            "run": _cmd_run,
-            "bench": cmd_bench,
-            "serve": serve,
-            "mcp-config": _cmd_mcp_config,
-            "agent": _cmd_agent,
-            "report": _cmd_report,
-            "train": _cmd_train,
-        }[args.command](args)
-    except (NetworkError, SimulationError, UserError, ValueError) as exc:
-        print(f"lalight: error: {exc}", file=sys.stderr)
-        return 2
+        return COMMANDS[args.command](args)
+    except Exception as exc:
+        error = innermost(exc)
+        if isinstance(error, USER_ERRORS):
+            print(f"lalight: error: {_one_line(error)}", file=sys.stderr)
+            return 2
+        line = internal_error(exc, sys.argv[1:] if argv is None else argv)
+        print(f"lalight: {line}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -5,14 +5,17 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
-from pathlib import Path
 
 from advisors import ADVISORS
-from sumo_runtime.run_spec import add_run_arguments, from_args
+from sumo_runtime.run_setup import clear_outputs, output_folder
+from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
+from sumo_runtime.sources import resolve_network
 
 from .errors import UserError
 from .session import check_network
 from .settings import ServerSettings
+
+SERVE_ERROR = "lalight serve: error: "  # the one line python -m server ends with on a mistake
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -31,7 +34,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--transport", default="stdio", choices=["stdio", "http"])
     p.add_argument("--host", default="127.0.0.1")
-    p.add_argument("--port", type=int, default=8765)
+    p.add_argument("--port", type=port_number, default=8765)
     p.add_argument(
         "--token-file",
         default=None,
@@ -46,12 +49,30 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default=None, help="folder for SUMO outputs (default: a temp dir)")
 
 
-def settings_from(args: argparse.Namespace) -> ServerSettings:
-    return ServerSettings(
-        autopilot=args.autopilot,
-        default_advisor=args.advisor,
-        out_dir=Path(args.out) if args.out else None,
-    )
+def port_number(text: str) -> int:
+    try:
+        port = int(text)
+    except ValueError:
+        port = 0
+    if not 1 <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"must be a port number from 1 to 65535, got {text!r}")
+    return port
+
+
+def innermost(exc: BaseException) -> BaseException:
+    """The one exception inside nested exception groups of one member each (task groups of
+    the MCP SDK and anyio wrap what went wrong), else ``exc`` itself."""
+    while isinstance(exc, BaseExceptionGroup) and len(exc.exceptions) == 1:
+        exc = exc.exceptions[0]
+    return exc
+
+
+def settings_from(args: argparse.Namespace, spec: RunSpec) -> ServerSettings:
+    out = None
+    if args.out is not None:
+        out = output_folder(args.out)
+        clear_outputs(out, resolve_network(spec.network, list(spec.routes)).files())
+    return ServerSettings(autopilot=args.autopilot, default_advisor=args.advisor, out_dir=out)
 
 
 def serve(args: argparse.Namespace) -> int:
@@ -62,12 +83,20 @@ def serve(args: argparse.Namespace) -> int:
 
     spec = from_args(args)
     check_network(spec)
-    server = build_server(spec, settings_from(args))
-    if args.transport == "stdio":
-        server.run("stdio")
-    else:
-        extra = tuple(h for h in args.allowed_hosts.split(",") if h)
-        serve_http(server, args.host, args.port, load_token(args.token_file), extra)
+    settings = settings_from(args, spec)
+    token = load_token(args.token_file) if args.transport == "http" else None
+    server = build_server(spec, settings)
+    try:
+        if args.transport == "stdio":
+            server.run("stdio")
+        else:
+            extra = tuple(h for h in args.allowed_hosts.split(",") if h)
+            serve_http(server, args.host, args.port, token, extra)
+    except Exception as exc:  # loading the scenario failed: say so as the caller's mistake
+        error = innermost(exc)
+        if isinstance(error, UserError):
+            raise error from None
+        raise
     return 0
 
 
@@ -78,5 +107,5 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return serve(args)
     except (UserError, ValueError) as exc:
-        print(f"lalight serve: error: {exc}", file=sys.stderr)
+        print(SERVE_ERROR + " ".join(str(exc).split()), file=sys.stderr)
         return 2

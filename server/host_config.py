@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shlex
 import shutil
 import sys
 from pathlib import Path
@@ -30,5 +31,5 @@ def host_config(host: str, serve_args: list[str]) -> str:
         entry = {"type": "stdio", "command": cmd, "args": args}
         return json.dumps({"servers": {"lalight": entry}}, indent=2)
     if host == "claude-code":
-        return " ".join(["claude", "mcp", "add", "lalight", "--", cmd, *args])
+        return shlex.join(["claude", "mcp", "add", "lalight", "--", cmd, *args])
     raise ValueError(f"unknown host {host!r}; valid: {', '.join(HOSTS)}")

@@ -5,8 +5,12 @@ from __future__ import annotations
 
 import hmac
 import ipaddress
+import logging
 import os
+import socket
+from collections.abc import MutableMapping
 from pathlib import Path
+from typing import Any
 
 import uvicorn
 from mcp.server.mcpserver import MCPServer
@@ -18,16 +22,17 @@ TOKEN_ENV = "LALIGHT_TOKEN"
 
 
 class BearerAuth:
-    """Rejects every HTTP request that lacks ``Authorization: Bearer <token>`` with 401."""
+    """Rejects every HTTP request that lacks ``Authorization: Bearer <token>`` with 401 (the
+    scheme's case does not matter, as in RFC 9110)."""
 
     def __init__(self, app: ASGIApp, token: str):
         self.app = app
-        self.expected = f"Bearer {token}".encode()
+        self.expected = token.encode()
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http":
-            given = dict(scope["headers"]).get(b"authorization", b"")
-            if not hmac.compare_digest(given, self.expected):
+            scheme, _, given = dict(scope["headers"]).get(b"authorization", b"").partition(b" ")
+            if scheme.lower() != b"bearer" or not hmac.compare_digest(given.strip(), self.expected):
                 response = JSONResponse(
                     {"error": "unauthorized: send Authorization: Bearer <token>"},
                     status_code=401,
@@ -56,7 +61,10 @@ def load_token(token_file: str | None) -> str | None:
         if not token:
             raise ValueError(f"token file {path} is empty")
         return token
-    return os.environ.get(TOKEN_ENV) or None
+    token = os.environ.get(TOKEN_ENV)
+    if token is not None and not token.strip():
+        raise ValueError(f"${TOKEN_ENV} is blank: set it to the bearer token, or unset it")
+    return token.strip() if token else None
 
 
 def http_app(
@@ -82,8 +90,63 @@ def http_app(
     return BearerAuth(app, token) if token else app
 
 
+class _KeepStartupError:
+    """Passes the app through, but keeps an exception of its lifespan's startup (the server
+    failing to load its scenario) for ``serve_http`` to raise, where uvicorn would log its
+    traceback and exit."""
+
+    def __init__(self, app: ASGIApp):
+        self.app = app
+        self.error: Exception | None = None
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "lifespan":
+            await self.app(scope, receive, send)
+            return
+
+        async def send_quietly(message: MutableMapping[str, Any]) -> None:
+            if message["type"] == "lifespan.startup.failed":
+                message = {"type": message["type"], "message": ""}  # the traceback
+            await send(message)
+
+        try:
+            await self.app(scope, receive, send_quietly)
+        except Exception as exc:
+            self.error = exc
+            raise
+
+
+def _not_startup_failed(record: logging.LogRecord) -> bool:
+    return record.getMessage() != "Application startup failed. Exiting."
+
+
+def listening_socket(host: str, port: int) -> socket.socket:
+    """A socket bound to ``host:port``; ValueError says why not (in use, no such address)."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind((host, port))
+    except OSError as exc:
+        sock.close()
+        raise ValueError(f"cannot listen on {host} port {port}: {exc.strerror or exc}") from None
+    return sock
+
+
 def serve_http(
     server: MCPServer, host: str, port: int, token: str | None, extra_hosts: tuple[str, ...] = ()
 ) -> None:
-    app = http_app(server, host, port, token, extra_hosts)
-    uvicorn.run(app, host=host, port=port, log_level="warning")
+    """Serve until stopped; raises what made the server fail to start."""
+    app = _KeepStartupError(http_app(server, host, port, token, extra_hosts))
+    sock = listening_socket(host, port)
+    config = uvicorn.Config(app, host=host, port=port, log_level="warning", lifespan="on")
+    # configured by Config: the error is raised below instead
+    logging.getLogger("uvicorn.error").addFilter(_not_startup_failed)
+    try:
+        with sock:
+            uvicorn.Server(config).run(sockets=[sock])
+    except SystemExit:  # uvicorn's way to stop when the startup failed
+        if app.error is None:
+            raise
+    if app.error is not None:
+        raise app.error

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -101,10 +101,8 @@ def emergency_trips(spec: DemandSpec, base_count: int, seed: int) -> list[Trip]:
     return out
 
 
-def write_routes(path: Path, trips: Sequence[Trip]) -> None:
-    root = ET.Element("routes")
-    ET.SubElement(
-        root,
+def _vtypes() -> list[ET.Element]:
+    car = ET.Element(
         "vType",
         id=CAR_TYPE,
         vClass="passenger",
@@ -113,8 +111,7 @@ def write_routes(path: Path, trips: Sequence[Trip]) -> None:
         color="yellow",
     )
     # Emergency vehicles obey signals here (no blue-light device): the signal must serve them.
-    ET.SubElement(
-        root,
+    emergency = ET.Element(
         "vType",
         id=EMERGENCY_TYPE,
         vClass="emergency",
@@ -123,7 +120,29 @@ def write_routes(path: Path, trips: Sequence[Trip]) -> None:
         guiShape="emergency",
         color="red",
     )
-    ET.SubElement(root, "vType", id=INCIDENT_TYPE, vClass="passenger", length="5", color="magenta")
+    incident = ET.Element(
+        "vType", id=INCIDENT_TYPE, vClass="passenger", length="5", color="magenta"
+    )
+    return [car, emergency, incident]
+
+
+def write_routes(
+    path: Path, trips: Sequence[Trip], defined: Mapping[str, Mapping[str, str]] | None = None
+) -> None:
+    """``defined``: the vTypes the other route files of the run define (id -> attributes).
+    One of lalight's own defined there identically (a demand.rou.xml fed back as routes) is
+    left out, since SUMO refuses a second definition; a different one is a ValueError."""
+    defined = defined or {}
+    root = ET.Element("routes")
+    for vtype in _vtypes():
+        other = defined.get(vtype.get("id", ""))
+        if other is None:
+            root.append(vtype)
+        elif dict(other) != vtype.attrib:
+            raise ValueError(
+                f"the route files define vType {vtype.get('id')!r}, a name lalight keeps for "
+                "its own vehicle type, differently: rename it"
+            )
     for t in sorted(trips, key=lambda t: (t.depart, t.id)):
         ET.SubElement(
             root,

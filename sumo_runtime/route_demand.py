@@ -16,16 +16,18 @@ from __future__ import annotations
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .demand import EMERGENCY_SHARE
+from .network_model import NetworkError, NetworkModel
 
 DEFAULT_VCLASS = "passenger"  # SUMO's class for a vehicle without a vType of its own
 CONVERTIBLE = {"passenger", "private", "taxi", "evehicle"}  # classes that drive where cars do
+VEHICLE_TAGS = ("vehicle", "trip", "flow")
 
 
 @dataclass(frozen=True)
@@ -46,13 +48,21 @@ def _depart(el: ET.Element) -> float | None:
         return None
 
 
+def _elements(path: Path, events: Sequence[str] = ("end",)) -> Iterator[tuple[str, ET.Element]]:
+    """``ET.iterparse`` of a route file; NetworkError names the file when it is not XML."""
+    try:
+        yield from ET.iterparse(path, events)
+    except ET.ParseError as exc:
+        raise NetworkError(f"route file {path} is not readable XML: {exc}") from None
+
+
 def read_vehicles(paths: Iterable[Path]) -> list[DemandVehicle]:
     """Every <vehicle> and <trip> with a numeric departure, in file order."""
     vclass: dict[str, str] = {}
     routes: dict[str, tuple[str, ...]] = {}
     out = []
     for path in paths:
-        for _, el in ET.iterparse(path):
+        for _, el in _elements(path):
             if el.tag == "vType":
                 vclass[el.get("id", "")] = el.get("vClass", DEFAULT_VCLASS)
             elif el.tag == "route" and el.get("id"):
@@ -80,6 +90,43 @@ def read_vehicles(paths: Iterable[Path]) -> list[DemandVehicle]:
                 )
                 el.clear()
     return out
+
+
+def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict[str, str]]:
+    """The vTypes the route files define (id -> attributes, the first definition of each);
+    NetworkError names the vehicle and edge when the demand uses an edge ``network`` lacks,
+    which SUMO would only report as a failed start."""
+    vtypes: dict[str, dict[str, str]] = {}
+    unknown: dict[str, str] = {}  # edge -> the first vehicle or route using it
+    for path in paths:
+        owner = ""  # the vehicle, trip or flow being read, for a route nested in it
+        for event, el in _elements(path, ("start", "end")):
+            if event == "end":
+                if el.tag in VEHICLE_TAGS:
+                    owner = ""
+                el.clear()  # attributes are read at the start; keeps big files small
+                continue
+            if el.tag == "vType":
+                vtypes.setdefault(el.get("id", ""), dict(el.attrib))
+                continue
+            if el.tag in VEHICLE_TAGS:
+                owner = f"{el.tag} {el.get('id', '')!r}"
+                edges = [el.get(a, "") for a in ("from", "to")] + el.get("via", "").split()
+            elif el.tag == "route":
+                edges = el.get("edges", "").split()
+            else:
+                continue
+            user = owner or f"route {el.get('id', '')!r}"
+            for edge in edges:
+                if edge and edge not in network.edge_from:
+                    unknown.setdefault(edge, f"{path}: {user}")
+    if unknown:
+        edge, user = next(iter(unknown.items()))
+        more = f" ({len(unknown)} unknown edges in all)" if len(unknown) > 1 else ""
+        raise NetworkError(
+            f"{user} uses edge {edge!r}, which {network.path.name} does not have{more}"
+        )
+    return vtypes
 
 
 def pick_emergency(

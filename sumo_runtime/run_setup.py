@@ -2,17 +2,36 @@
 
 from __future__ import annotations
 
+import contextlib
+import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write_routes
 from .events import EventSchedule, build_schedule, parse_scenario
 from .network_model import NetworkModel, load_network
-from .route_demand import driven_edges, pick_emergency, read_vehicles
+from .route_demand import check_routes, driven_edges, pick_emergency, read_vehicles
 from .run_spec import RunSpec
 from .scenarios import bundled_demand
 from .simulation import Simulation
 from .sources import NetworkSource, resolve_network
+
+# every file a run, the agent or its report writes into an output folder
+RUN_OUTPUTS = (
+    "summary.json",
+    "trace.jsonl",
+    "tripinfo.xml",
+    "events.json",
+    "demand.rou.xml",
+    "detectors.add.xml",
+    "sumo.log",
+    "server.log",  # the stderr of lalight agent's own server
+    "phase_timeline.png",
+    "queues.png",
+    "emergency_passages.png",
+)
+SERVER_FOLDER = "sim"  # where lalight agent's own server writes its simulation's files
 
 
 @dataclass
@@ -38,6 +57,48 @@ class PreparedRun:
         )
 
 
+def output_folder(text: str, flag: str = "--out") -> Path:
+    """``text`` as a folder that exists and can be written (created if need be); ValueError
+    says what is wrong with it."""
+    if not text.strip():
+        raise ValueError(f"{flag} must name a folder, got {text!r}")
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"{flag} {path} is a file, not a folder")
+    blocker = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
+    if blocker is not None:
+        raise ValueError(f"{flag} {path} lies under {blocker}, which is a file, not a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=path).close()  # the one check that also holds for root
+    except OSError as exc:
+        raise ValueError(f"{flag} {path} is not a writable folder: {exc.strerror or exc}") from None
+    return path
+
+
+def clear_outputs(folder: Path, inputs: Iterable[Path] = ()) -> None:
+    """Remove what an earlier run wrote into ``folder`` (and its ``sim`` folder), so a rerun,
+    even one that fails, never leaves an old summary beside new events. ValueError when one of
+    ``inputs`` is such a file: the run would delete or overwrite what it reads. Not for a
+    folder a simulation is running in (SUMO still writes its files)."""
+    folder = Path(folder)
+    ours = {
+        (base / name).resolve(): base / name
+        for base in (folder, folder / SERVER_FOLDER)
+        for name in RUN_OUTPUTS
+    }
+    for f in inputs:
+        if Path(f).resolve() in ours:
+            raise ValueError(
+                f"{f} is an output of a run into {folder}, which a new run there replaces: "
+                "copy it elsewhere or choose another --out"
+            )
+    for path in ours.values():
+        path.unlink(missing_ok=True)
+    with contextlib.suppress(OSError):  # kept when it holds files of its own
+        (folder / SERVER_FOLDER).rmdir()
+
+
 def prepare_run(spec: RunSpec, out_dir: Path, demand_scale: float = 1.0) -> PreparedRun:
     """``demand_scale`` multiplies the bundled demand (RL training varies it)."""
     seed = spec.seed
@@ -48,11 +109,13 @@ def prepare_run(spec: RunSpec, out_dir: Path, demand_scale: float = 1.0) -> Prep
     out_dir.mkdir(parents=True, exist_ok=True)
     own_routes = list(source.route_files)
     driven = None
+    defined: dict[str, dict[str, str]] = {}
     if source.bundled is not None:
         demand = replace(bundled_demand(model, source.bundled), scale=demand_scale)
         base = generate_trips(demand, seed)
         emv = emergency_trips(demand, len(base), seed)
     else:
+        defined = check_routes(own_routes, model)
         vehicles = read_vehicles(own_routes)
         base = []
         emv = [
@@ -78,7 +141,7 @@ def prepare_run(spec: RunSpec, out_dir: Path, demand_scale: float = 1.0) -> Prep
         route_files = [*own_routes, generated]
     else:
         # the vTypes only, first; the emergency vehicles are converted when they depart
-        write_routes(generated, [])
+        write_routes(generated, [], defined)
         route_files = [generated, *own_routes]
     schedule.write(out_dir / "events.json")
     return PreparedRun(source, model, schedule, route_files, out_dir, spec)

@@ -20,6 +20,10 @@ class NetworkSource:
     begin: float = 0.0
     bundled: BundledNetwork | None = None
 
+    def files(self) -> tuple[Path, ...]:
+        """Every file the run reads."""
+        return (self.net_file, *self.route_files, *self.additional_files)
+
 
 def _valid() -> str:
     return f"a bundled network ({', '.join(bundled_names())}), a .sumocfg file, or a .net.xml file"
@@ -69,10 +73,25 @@ def _from_sumocfg(path: Path) -> NetworkSource:
     if not nets:
         raise NetworkError(f"{path} names no <net-file>")
     begin = values("begin")
-    return NetworkSource(
+    try:
+        start = float(begin[0]) if begin else 0.0
+    except ValueError:
+        raise NetworkError(
+            f"{path}: <begin> must be a number of seconds, got {begin[0]!r}"
+        ) from None
+    source = NetworkSource(
         label=path.stem,
         net_file=base / nets[0],
         route_files=tuple(base / r for r in values("route-files")),
         additional_files=tuple(base / a for a in values("additional-files")),
-        begin=float(begin[0]) if begin else 0.0,
+        begin=start,
     )
+    named = [
+        ("network", source.net_file),
+        *(("route", f) for f in source.route_files),
+        *(("additional", f) for f in source.additional_files),
+    ]
+    for kind, f in named:
+        if not f.is_file():
+            raise NetworkError(f"{path} names {kind} file {f}, which does not exist")
+    return source

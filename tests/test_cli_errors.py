@@ -1,0 +1,370 @@
+"""One error path for the CLI: a mistake of the caller ends in one ``lalight: error:`` line
+and exit 2; an internal error in one line naming a log with its traceback, and exit 1."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shlex
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import anyio
+import pytest
+
+from lalight import cli
+from lalight.cli import main
+from server.host_config import host_config
+from server.http_transport import BearerAuth, load_token
+from sumo_runtime import run_setup
+from sumo_runtime.run_setup import clear_outputs, output_folder, prepare_run
+from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.scenarios import BUNDLED
+
+from .conftest import ROOT
+
+NET = BUNDLED["four_way"].net_file
+OWN_DEMAND = '<routes><vehicle id="v0" depart="0"><route edges="{edges}"/></vehicle></routes>'
+
+
+def _edges() -> str:
+    """Two edges of four_way that make a route: one into the junction and one out."""
+    from sumo_runtime.network_model import load_network
+
+    model = load_network(NET)
+    into = next(e for e, n in model.edge_to.items() if n == "J")
+    out = next(e for e, n in model.edge_from.items() if n == "J")
+    return f"{into} {out}"
+
+
+@pytest.fixture
+def files(tmp_path: Path) -> dict[str, str]:
+    """The inputs the cases name, written into ``tmp_path``."""
+
+    def write(name: str, text: str) -> str:
+        (tmp_path / name).write_text(text)
+        return str(tmp_path / name)
+
+    def sumocfg(name: str, **values: str) -> str:
+        inputs = "".join(f'<{k.replace("_", "-")} value="{v}"/>' for k, v in values.items())
+        return write(name, f"<configuration><input>{inputs}</input></configuration>")
+
+    a_file = write("a_file", "not a folder")
+    own_out = tmp_path / "own_out"
+    own_out.mkdir()
+    (own_out / "demand.rou.xml").write_text("<routes/>")
+    return {
+        "net": str(NET),
+        "file": a_file,
+        "under_file": f"{a_file}/sub",
+        "missing_routes_cfg": sumocfg(
+            "m.sumocfg", net_file=str(NET), route_files="nothere.rou.xml"
+        ),
+        "missing_add_cfg": sumocfg(
+            "a.sumocfg",
+            net_file=str(NET),
+            route_files=write("ok.rou.xml", "<routes/>"),
+            additional_files="nothere.add.xml",
+        ),
+        "bad_begin_cfg": sumocfg("b.sumocfg", net_file=str(NET), begin="soon"),
+        "bad_xml": write("bad.rou.xml", "<routes><vehicle"),
+        "ghost": write(
+            "ghost.rou.xml",
+            '<routes><vehicle id="v1" depart="0"><route edges="ghost1 ghost2"/></vehicle>'
+            '<trip id="t1" depart="1" from="ghostA" to="ghostB"/></routes>',
+        ),
+        "clashing_vtype": write(
+            "clash.rou.xml",
+            '<routes><vType id="lalight_car" vClass="bus"/>'
+            + OWN_DEMAND.format(edges=_edges()).removeprefix("<routes>"),
+        ),
+        "own_out": str(own_out),
+        "own_demand": str(own_out / "demand.rou.xml"),
+        "foreign_trace": write("foreign.jsonl", '{"time": 5, "latency": 1}\n'),
+        "text_trace": write("text.jsonl", "hello\n"),
+        "out": str(tmp_path / "out"),
+    }
+
+
+def _code(argv: list[str]) -> int:
+    try:
+        return main(argv)
+    except SystemExit as exc:  # argparse's usage errors
+        return int(exc.code or 0)
+
+
+UNREACHABLE = "http://127.0.0.1:9/mcp"  # the discard port: nothing listens there
+
+# (arguments with {placeholders} from ``files``, what the one error line must contain)
+CASES = [
+    (["run", "--network", "{missing_routes_cfg}"], "names route file"),
+    (["run", "--network", "{missing_add_cfg}"], "names additional file"),
+    (["run", "--network", "{bad_begin_cfg}"], "<begin> must be a number of seconds, got 'soon'"),
+    (["run", "--network", "{net}", "--routes", "{bad_xml}"], "bad.rou.xml is not readable XML"),
+    (["run", "--network", "{net}", "--routes", "{ghost}"], "vehicle 'v1' uses edge 'ghost1'"),
+    (["run", "--network", "{net}", "--routes", "{clashing_vtype}"], "vType 'lalight_car'"),
+    (
+        ["run", "--network", "{net}", "--routes", "{own_demand}", "--out", "{own_out}"],
+        "is an output of a run into",
+    ),
+    (["run", "--network", "four_way", "--out", "{file}"], "is a file, not a folder"),
+    (["run", "--network", "four_way", "--out", "{under_file}"], "which is a file, not a folder"),
+    # /sys takes no new folders, not even from root (chmod would not stop root)
+    (["run", "--network", "four_way", "--out", "/sys/lalight-test"], "not a writable folder"),
+    (["run", "--network", "four_way", "--out", ""], "--out must name a folder, got ''"),
+    (["run", "--network", "four_way", "--seed=-1"], "seed must be a non-negative integer, got -1"),
+    (["bench", "--networks", "four_way", "--out", ""], "--out must name a folder"),
+    (["serve", "--port", "99999"], "--port: must be a port number from 1 to 65535, got '99999'"),
+    (["serve", "--port", "http"], "--port: must be a port number"),
+    (["serve", "--network", "atlantis"], "unknown network 'atlantis'; valid: a bundled network"),
+    (["serve", "--out", "{file}"], "is a file, not a folder"),
+    (["agent", "--network", "atlantis"], "unknown network 'atlantis'; valid"),
+    (["agent", "--network", "four_way", "--scenario", "fog"], "valid: normal, emv, rbi, so"),
+    (["agent", "--network", "four_way", "--autopilot", "magic"], "valid: attendlight"),
+    (["agent", "--network", "four_way", "--url", UNREACHABLE], "cannot reach the MCP server"),
+    (["agent", "--network", "four_way", "--url", "localhost:8765"], "--url must be an http://"),
+    (["agent", "--network", "four_way", "--mode", "vanilla-llm"], "vanilla-llm needs an LLM"),
+    (["agent", "--network", "four_way", "--deadline", "nan"], "deadline must be a finite number"),
+    (["agent", "--network", "four_way", "--out", "{file}"], "is a file, not a folder"),
+    (["report", "{foreign_trace}"], "line 1 is not a decision record of lalight agent"),
+    (["report", "{text_trace}"], "line 1 is not JSON"),
+    (["report", "{foreign_trace}", "--out", "{file}"], "is a file, not a folder"),
+    (["train", "--out", "{file}"], "is a file, not a folder"),
+]
+
+
+@pytest.mark.parametrize("args, expected", CASES, ids=[" ".join(a) for a, _ in CASES])
+def test_mistake_gives_one_error_line(
+    args: list[str],
+    expected: str,
+    files: dict[str, str],
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.delenv("LALIGHT_LLM", raising=False)
+    monkeypatch.delenv("LALIGHT_TOKEN", raising=False)
+    argv = [a.format(**files) for a in args]
+    if "--out" not in argv:
+        argv += ["--out", files["out"]] if argv[0] != "serve" else []
+    assert _code(argv) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("lalight: error: "), err
+    assert expected in lines[0]
+
+
+def test_unwritable_folder_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The check itself, where root's writes are not stopped by permissions."""
+
+    def refuse(**_: object) -> None:
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr(run_setup.tempfile, "TemporaryFile", refuse)
+    with pytest.raises(ValueError, match=r"--out .* is not a writable folder: Permission denied"):
+        output_folder(str(tmp_path / "x"))
+
+
+def test_internal_error_is_one_line_and_a_log(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    def broken(_: object) -> int:
+        raise RuntimeError("boom")
+
+    monkeypatch.setitem(cli.COMMANDS, "mcp-config", broken)
+    assert main(["mcp-config"]) == 1
+    err = capsys.readouterr().err
+    match = re.fullmatch(
+        r"lalight: internal error: RuntimeError: boom \(traceback in (\S+)\)\n", err
+    )
+    assert match, err
+    log = Path(match.group(1))
+    try:
+        text = log.read_text()
+        assert text.startswith("lalight mcp-config\n")
+        assert "Traceback (most recent call last)" in text and "RuntimeError: boom" in text
+    finally:
+        log.unlink()
+
+
+def test_errors_inside_exception_groups_are_told_by_their_innermost(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The MCP SDK and anyio wrap an error in task-group exception groups."""
+
+    def grouped(error: Exception):
+        def command(_: object) -> int:
+            raise ExceptionGroup("outer", [ExceptionGroup("inner", [error])])
+
+        return command
+
+    monkeypatch.setitem(cli.COMMANDS, "mcp-config", grouped(ValueError("bad\n value")))
+    assert main(["mcp-config"]) == 2
+    assert capsys.readouterr().err == "lalight: error: bad value\n"
+    monkeypatch.setitem(cli.COMMANDS, "mcp-config", grouped(KeyError("k")))
+    assert main(["mcp-config"]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("lalight: internal error: KeyError: 'k' (traceback in ")
+    Path(err.rsplit("traceback in ", 1)[1].rstrip(")\n")).unlink()
+
+
+def test_rerun_clears_the_earlier_result(tmp_path: Path) -> None:
+    old = {name: tmp_path / name for name in run_setup.RUN_OUTPUTS}
+    for path in old.values():
+        path.write_text("old")
+    (tmp_path / "sim").mkdir()
+    (tmp_path / "sim" / "tripinfo.xml").write_text("old")
+    (tmp_path / "notes.txt").write_text("mine")
+    clear_outputs(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
+
+
+def test_own_demand_fed_back_keeps_one_definition_of_each_vtype(tmp_path: Path) -> None:
+    first = prepare_run(RunSpec("four_way", horizon=60), tmp_path / "a")
+    demand = first.route_files[-1]
+    again = prepare_run(RunSpec(str(NET), routes=(str(demand),), horizon=60), tmp_path / "b")
+    assert "vType" not in again.route_files[0].read_text()  # all defined in demand.rou.xml
+
+
+def test_mcp_config_for_claude_code_is_shell_quoted() -> None:
+    line = host_config("claude-code", ["--network", "my nets/a b.sumocfg"])
+    assert shlex.split(line)[-3:] == ["serve", "--network", "my nets/a b.sumocfg"]
+
+
+def test_blank_token_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("LALIGHT_TOKEN", " ")
+    with pytest.raises(ValueError, match="LALIGHT_TOKEN is blank"):
+        load_token(None)
+    monkeypatch.setenv("LALIGHT_TOKEN", " tok ")
+    assert load_token(None) == "tok"
+
+
+@pytest.mark.parametrize(
+    "header, status",
+    [
+        (b"Bearer tok", 200),
+        (b"bearer tok", 200),
+        (b"BEARER  tok", 200),
+        (b"Bearer nope", 401),
+        (b"Basic tok", 401),
+        (b"tok", 401),
+        (None, 401),
+    ],
+)
+def test_bearer_scheme_is_case_insensitive(header: bytes | None, status: int) -> None:
+    async def ok(scope, receive, send) -> None:
+        await send({"type": "http.response.start", "status": 200, "headers": []})
+        await send({"type": "http.response.body", "body": b""})
+
+    sent: list[dict] = []
+
+    async def send(message: dict) -> None:
+        sent.append(message)
+
+    async def receive() -> dict:
+        return {"type": "http.request", "body": b""}
+
+    headers = [(b"authorization", header)] if header is not None else []
+    scope = {"type": "http", "method": "POST", "path": "/mcp", "headers": headers}
+    anyio.run(BearerAuth(ok, "tok"), scope, receive, send)
+    assert sent[0]["status"] == status
+
+
+# --- through a subprocess: SUMO fails to start, servers, reruns -----------------------------
+
+
+def _cli(*args: str, cwd: Path = ROOT, **env: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "lalight.cli", *args],
+        cwd=cwd,
+        env={**os.environ, "PYTHONPATH": str(ROOT), **env},
+        stdin=subprocess.DEVNULL,
+        capture_output=True,
+        text=True,
+        timeout=180,
+    )
+
+
+def _one_error(proc: subprocess.CompletedProcess, expected: str) -> None:
+    """Exit 2 and one lalight error line; SUMO's own "Error:" lines (its C++ code writes
+    them to the process's stderr) may come before it."""
+    assert proc.returncode == 2, proc.stderr
+    assert "Traceback" not in proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    ours = [line for line in lines if line.startswith("lalight: error: ")]
+    assert len(ours) == 1 and ours[0] == lines[-1] and expected in ours[0], proc.stderr
+    assert all(line.startswith(("Error: ", "lalight: error: ")) for line in lines), proc.stderr
+
+
+def _sumo_refuses(tmp_path: Path) -> Path:
+    """A .sumocfg whose files exist and parse, but that SUMO refuses to load."""
+    (tmp_path / "r.rou.xml").write_text(OWN_DEMAND.format(edges=_edges()))
+    (tmp_path / "stop.add.xml").write_text(
+        '<additional><busStop id="b" lane="ghost_0" startPos="0" endPos="10"/></additional>'
+    )
+    cfg = tmp_path / "refused.sumocfg"
+    cfg.write_text(
+        f'<configuration><input><net-file value="{NET}"/><route-files value="r.rou.xml"/>'
+        '<additional-files value="stop.add.xml"/></input></configuration>'
+    )
+    return cfg
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.slow
+def test_serve_that_cannot_load_says_so_in_one_line(files: dict[str, str], tmp_path: Path) -> None:
+    ghost = ["--network", files["net"], "--routes", files["ghost"]]
+    for transport in (
+        ["--transport", "stdio"],
+        ["--transport", "http", "--port", str(_free_port())],
+    ):
+        _one_error(_cli("serve", *ghost, *transport), "vehicle 'v1' uses edge 'ghost1'")
+        refused = ["--network", str(_sumo_refuses(tmp_path))]
+        _one_error(_cli("serve", *refused, *transport), "SUMO could not load the scenario")
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = str(taken.getsockname()[1])
+        _one_error(_cli("serve", "--transport", "http", "--port", port), "cannot listen on")
+    _one_error(
+        _cli("serve", "--transport", "http", "--host", "0.0.0.0", LALIGHT_TOKEN=" "),
+        "LALIGHT_TOKEN is blank",
+    )
+
+
+@pytest.mark.slow
+def test_agent_tells_why_its_server_did_not_start(files: dict[str, str], tmp_path: Path) -> None:
+    out = tmp_path / "agent"
+    proc = _cli("agent", "--network", files["net"], "--routes", files["ghost"], "--out", str(out))
+    _one_error(proc, "vehicle 'v1' uses edge 'ghost1'")
+    assert "lalight serve: error:" in (out / "server.log").read_text()
+    assert not (out / "summary.json").exists()
+
+
+@pytest.mark.slow
+def test_failed_rerun_leaves_no_earlier_result(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    assert (
+        _cli("run", "--network", "four_way", "--horizon", "30", "--out", str(out)).returncode == 0
+    )
+    assert (out / "summary.json").exists()
+    (out / "events.json").write_text("old")
+    proc = _cli("run", "--network", str(_sumo_refuses(tmp_path)), "--out", str(out))
+    _one_error(proc, "SUMO could not load the scenario")
+    assert not (out / "summary.json").exists()
+    assert json.loads((out / "events.json").read_text())  # the new run's, not the old one
+
+
+@pytest.mark.slow
+def test_empty_out_writes_nothing_into_the_current_folder(tmp_path: Path) -> None:
+    proc = _cli("run", "--network", "four_way", "--horizon", "30", "--out", "", cwd=tmp_path)
+    _one_error(proc, "--out must name a folder")
+    assert list(tmp_path.iterdir()) == []
