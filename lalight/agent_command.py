@@ -15,7 +15,7 @@ from mcp import Client, MCPError, StdioServerParameters
 from mcp.client.stdio import stdio_client
 
 from advisors import ADVISORS
-from client_examples.agent_loop import MODES, AgentConfig, trace_path
+from client_examples.agent_loop import MODES, AgentConfig, LaLightAgent, trace_path
 from client_examples.agent_loop import run_agent as run_loop
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import make_backend
@@ -124,6 +124,27 @@ def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Ex
     return RuntimeError(f"the MCP server stopped ({error}); its output is in {server_log}")
 
 
+def _connect_and_run(
+    spec: RunSpec, options: AgentOptions, out: Path, *loop_args: Any
+) -> tuple[dict[str, Any], LaLightAgent]:
+    """``run_loop`` over the target of ``options``; our own stdio server's stderr (its log
+    lines, or why it stopped) goes to ``out/server.log``."""
+    server_log = out / SERVER_LOG
+    try:
+        with server_log.open("w") as errlog:
+            target = _target(spec, options, out / SERVER_FOLDER, errlog)
+            try:
+                return anyio.run(run_loop, target, *loop_args)
+            except Exception as exc:
+                error = _server_error(exc, options, server_log)
+                if error is None:
+                    raise
+                raise error from exc
+    finally:
+        if not server_log.stat().st_size:
+            server_log.unlink()  # no server of ours ran: it was in-process or at --url
+
+
 def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
     """Run the agent and write summary.json and trace.jsonl (plus the simulation's
     tripinfo.xml and events.json when the server ran here) into ``out``."""
@@ -145,19 +166,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         scenario.update(json.loads(text)["scenario"])
 
     started = time.perf_counter()
-    server_log = out / SERVER_LOG  # our own server's stderr: its log lines, or why it failed
-    with server_log.open("w") as errlog:
-        target = _target(spec, options, out / SERVER_FOLDER, errlog)
-        try:
-            metrics, agent = anyio.run(run_loop, target, config, backend, trace, remember_scenario)
-        except Exception as exc:
-            errlog.flush()
-            error = _server_error(exc, options, server_log)
-            if error is None:
-                raise
-            raise error from exc
-    if not server_log.stat().st_size:
-        server_log.unlink()
+    metrics, agent = _connect_and_run(spec, options, out, config, backend, trace, remember_scenario)
     wall = round(time.perf_counter() - started, 2)
     records = trace.records
     summary = RunSummary(

@@ -10,6 +10,7 @@ import shlex
 import socket
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import anyio
@@ -368,3 +369,54 @@ def test_empty_out_writes_nothing_into_the_current_folder(tmp_path: Path) -> Non
     proc = _cli("run", "--network", "four_way", "--horizon", "30", "--out", "", cwd=tmp_path)
     _one_error(proc, "--out must name a folder")
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.slow
+def test_agent_without_the_token_of_an_http_server(tmp_path: Path) -> None:
+    import httpx2
+
+    port = _free_port()
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "LALIGHT_TOKEN": "tok"}
+    server = subprocess.Popen(
+        [sys.executable, "-m", "lalight.cli", "serve", "--transport", "http", "--port", str(port)],
+        cwd=ROOT,
+        env=env,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    url = f"http://127.0.0.1:{port}/mcp"
+    try:
+        for _ in range(300):
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
+                break
+            except OSError:
+                time.sleep(0.1)
+        headers = {"Accept": "application/json, text/event-stream", "Authorization": "bearer tok"}
+        assert httpx2.post(url, json={}, headers=headers).status_code != 401
+        env.pop("LALIGHT_TOKEN")
+        proc = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "lalight.cli",
+                "agent",
+                "--network",
+                "four_way",
+                "--url",
+                url,
+                "--out",
+                str(tmp_path),
+            ],  # fmt: skip
+            cwd=ROOT,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        _one_error(proc, f"the MCP server at {url} failed")
+        assert "set $LALIGHT_TOKEN" in proc.stderr
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
