@@ -17,11 +17,12 @@ simulations whose numbers nobody reports (RL training episodes).
 from __future__ import annotations
 
 import contextlib
+import os
 import subprocess
 import sys
 import threading
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -52,13 +53,40 @@ class SimulationError(RuntimeError):
     """SUMO refused to start or failed while running."""
 
 
-def _start_sumo_process(cmd: list[str]) -> None:
+@contextlib.contextmanager
+def _stderr_into(path: Path) -> Iterator[None]:
+    """SUMO's C++ code writes its load errors to file descriptor 2, not to its log: catch
+    them in ``path`` while it loads."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with path.open("wb") as f:
+        os.dup2(f.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+
+
+def _sumo_errors(path: Path) -> str:
+    """SUMO's ``Error:`` lines from ``path``, joined into one."""
+    try:
+        lines = path.read_text(errors="replace").splitlines()
+    except OSError:
+        return ""
+    errors = [x.removeprefix("Error:").strip() for x in lines if x.startswith("Error:")]
+    return "; ".join(dict.fromkeys(errors))[:1000]
+
+
+def _start_sumo_process(cmd: list[str], stderr: Path) -> None:
     """Run ``cmd`` in a new sumo process and connect to it as traci's default connection."""
     port = getFreeSocketPort()
     args = [checkBinary("sumo"), *cmd[1:], "--remote-port", str(port)]
-    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL)
+    with stderr.open("wb") as err:
+        proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err)
     try:
-        with contextlib.redirect_stdout(sys.stderr):  # traci prints its connection retries
+        with open(os.devnull, "w") as quiet, contextlib.redirect_stdout(quiet):
+            # traci prints its connection retries
             traci.connect(port, 3000, proc=proc, waitBetweenRetries=0.02, label="default")
         traci.switch("default")
         traci.simulation.getTime()  # answered once sumo has loaded the scenario
@@ -212,18 +240,19 @@ class Simulation:
                 str(self.out_dir / "sumo.log"),
             ]
             global _libsumo_used
+            errors = self.out_dir / "sumo.err"
             try:
                 if _libsumo_used and self.repeatable:
                     self.sumo = traci
-                    _start_sumo_process(cmd)
+                    _start_sumo_process(cmd, errors)
                 else:
                     self.sumo = libsumo
                     _libsumo_used = True
-                    libsumo.start(cmd)
+                    with _stderr_into(errors):
+                        libsumo.start(cmd)
             except Exception as exc:  # libsumo and traci raise their own exception types
-                raise SimulationError(
-                    f"SUMO could not load the scenario: {exc}; see {self.out_dir / 'sumo.log'}"
-                ) from None
+                why = _sumo_errors(errors) or f"{exc}; see {self.out_dir / 'sumo.log'}"
+                raise SimulationError(f"SUMO could not load the scenario: {why}") from None
             _open.append(self)
             self._started = True
             for jid, il in self.interlocks.items():

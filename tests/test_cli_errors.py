@@ -290,14 +290,12 @@ def _cli(*args: str, cwd: Path = ROOT, **env: str) -> subprocess.CompletedProces
 
 
 def _one_error(proc: subprocess.CompletedProcess, expected: str) -> None:
-    """Exit 2 and one lalight error line; SUMO's own "Error:" lines (its C++ code writes
-    them to the process's stderr) may come before it."""
+    """Exit 2 and one lalight error line (SUMO's own "Error:" lines are caught into it)."""
     assert proc.returncode == 2, proc.stderr
     assert "Traceback" not in proc.stderr
     lines = proc.stderr.strip().splitlines()
-    ours = [line for line in lines if line.startswith("lalight: error: ")]
-    assert len(ours) == 1 and ours[0] == lines[-1] and expected in ours[0], proc.stderr
-    assert all(line.startswith(("Error: ", "lalight: error: ")) for line in lines), proc.stderr
+    assert len(lines) == 1 and lines[0].startswith("lalight: error: "), proc.stderr
+    assert expected in lines[0], proc.stderr
 
 
 def _sumo_refuses(tmp_path: Path) -> Path:
@@ -329,7 +327,7 @@ def test_serve_that_cannot_load_says_so_in_one_line(files: dict[str, str], tmp_p
     ):
         _one_error(_cli("serve", *ghost, *transport), "vehicle 'v1' uses edge 'ghost1'")
         refused = ["--network", str(_sumo_refuses(tmp_path))]
-        _one_error(_cli("serve", *refused, *transport), "SUMO could not load the scenario")
+        _one_error(_cli("serve", *refused, *transport), "The lane ghost_0 to use within the busStop")
     with socket.socket() as taken:
         taken.bind(("127.0.0.1", 0))
         taken.listen()
@@ -359,7 +357,7 @@ def test_failed_rerun_leaves_no_earlier_result(tmp_path: Path) -> None:
     assert (out / "summary.json").exists()
     (out / "events.json").write_text("old")
     proc = _cli("run", "--network", str(_sumo_refuses(tmp_path)), "--out", str(out))
-    _one_error(proc, "SUMO could not load the scenario")
+    _one_error(proc, "The lane ghost_0 to use within the busStop")
     assert not (out / "summary.json").exists()
     assert json.loads((out / "events.json").read_text())  # the new run's, not the old one
 
