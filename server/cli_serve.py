@@ -47,6 +47,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "separated); other Host headers are refused (DNS-rebinding protection)",
     )
     p.add_argument("--out", default=None, help="folder for SUMO outputs (default: a temp dir)")
+    p.add_argument(
+        "--session-idle-timeout",
+        type=float,
+        default=300.0,
+        help="seconds after which an idle HTTP session is closed",
+    )
+    p.add_argument(
+        "--request-timeout",
+        type=float,
+        default=30.0,
+        help="seconds an HTTP client has to send a request's body",
+    )
 
 
 def port_number(text: str) -> int:
@@ -79,7 +91,7 @@ def serve(args: argparse.Namespace) -> int:
     # stdout belongs to the protocol: all logging goes to stderr
     logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(name)s: %(message)s")
     from .app import build_server  # the MCP SDK loads only when a server is wanted
-    from .http_transport import load_token, serve_http
+    from .http_transport import HttpLimits, load_token, serve_http
 
     spec = from_args(args)
     check_network(spec)
@@ -91,7 +103,8 @@ def serve(args: argparse.Namespace) -> int:
             server.run("stdio")
         else:
             extra = tuple(h for h in args.allowed_hosts.split(",") if h)
-            serve_http(server, args.host, args.port, token, extra)
+            limits = HttpLimits(args.session_idle_timeout, args.request_timeout)
+            serve_http(server, args.host, args.port, token, extra, limits)
     except Exception as exc:  # loading the scenario failed: say so as the caller's mistake
         error = innermost(exc)
         if isinstance(error, UserError):

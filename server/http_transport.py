@@ -6,12 +6,15 @@ from __future__ import annotations
 import hmac
 import ipaddress
 import logging
+import math
 import os
 import socket
 from collections.abc import MutableMapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import anyio
 import uvicorn
 from mcp.server.mcpserver import MCPServer
 from mcp.server.transport_security import TransportSecuritySettings
@@ -67,8 +70,31 @@ def load_token(token_file: str | None) -> str | None:
     return token.strip() if token else None
 
 
+@dataclass(frozen=True)
+class HttpLimits:
+    """What one client may hold of the server: its session while idle, the time to send a
+    request's body, and how many sessions may be open at once."""
+
+    session_idle_timeout: float = 300.0
+    request_timeout: float = 30.0
+    max_sessions: int = 100
+
+    def __post_init__(self) -> None:
+        for name in ("session_idle_timeout", "request_timeout"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(
+                    f"--{name.replace('_', '-')} must be a positive number of seconds, got {value}"
+                )
+
+
 def http_app(
-    server: MCPServer, host: str, port: int, token: str | None, extra_hosts: tuple[str, ...] = ()
+    server: MCPServer,
+    host: str,
+    port: int,
+    token: str | None,
+    extra_hosts: tuple[str, ...] = (),
+    limits: HttpLimits = HttpLimits(),
 ) -> ASGIApp:
     """The Streamable HTTP app. DNS-rebinding protection admits only requests whose Host is
     loopback, the bound address, or one of ``extra_hosts`` (the names remote clients use)."""
@@ -85,9 +111,54 @@ def http_app(
         allowed_origins=[f"http://{h}:{port}" for h in hosts],
     )
     app = server.streamable_http_app(
-        streamable_http_path="/mcp", transport_security=security, host=host
+        streamable_http_path="/mcp",
+        transport_security=security,
+        host=host,
+        session_idle_timeout=limits.session_idle_timeout,
+        max_sessions=limits.max_sessions,
     )
+    app = BodyDeadline(app, limits.request_timeout)
     return BearerAuth(app, token) if token else app
+
+
+class BodyDeadline:
+    """Answers 408 to a client that has not sent its whole request body within ``seconds``
+    (a slow client must not hold a connection and its buffers open); what the app receives
+    after the body, such as the wait for a disconnect on a stream, is not bounded."""
+
+    def __init__(self, app: ASGIApp, seconds: float):
+        self.app, self.seconds = app, seconds
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        deadline = anyio.current_time() + self.seconds
+        body_done = started = False
+        app_scope = anyio.CancelScope()
+
+        async def timed_receive() -> MutableMapping[str, Any]:
+            nonlocal body_done
+            if body_done:
+                return await receive()
+            with anyio.move_on_after(max(0.0, deadline - anyio.current_time())):
+                message = await receive()
+                body_done = message["type"] != "http.request" or not message.get("more_body")
+                return message
+            app_scope.cancel()  # the app gives up on this request; 408 below
+            await anyio.sleep_forever()
+            return {"type": "http.disconnect"}  # not reached: the cancellation ends the wait
+
+        async def tracked_send(message: MutableMapping[str, Any]) -> None:
+            nonlocal started
+            started = started or message["type"] == "http.response.start"
+            await send(message)
+
+        with app_scope:
+            await self.app(scope, timed_receive, tracked_send)
+        if app_scope.cancelled_caught and not started:
+            await send({"type": "http.response.start", "status": 408, "headers": []})
+            await send({"type": "http.response.body", "body": b"request body too slow"})
 
 
 class _KeepStartupError:
@@ -134,10 +205,15 @@ def listening_socket(host: str, port: int) -> socket.socket:
 
 
 def serve_http(
-    server: MCPServer, host: str, port: int, token: str | None, extra_hosts: tuple[str, ...] = ()
+    server: MCPServer,
+    host: str,
+    port: int,
+    token: str | None,
+    extra_hosts: tuple[str, ...] = (),
+    limits: HttpLimits = HttpLimits(),
 ) -> None:
     """Serve until stopped; raises what made the server fail to start."""
-    app = _KeepStartupError(http_app(server, host, port, token, extra_hosts))
+    app = _KeepStartupError(http_app(server, host, port, token, extra_hosts, limits))
     sock = listening_socket(host, port)
     config = uvicorn.Config(app, host=host, port=port, log_level="warning", lifespan="on")
     # configured by Config: the error is raised below instead

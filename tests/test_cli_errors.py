@@ -327,7 +327,9 @@ def test_serve_that_cannot_load_says_so_in_one_line(files: dict[str, str], tmp_p
     ):
         _one_error(_cli("serve", *ghost, *transport), "vehicle 'v1' uses edge 'ghost1'")
         refused = ["--network", str(_sumo_refuses(tmp_path))]
-        _one_error(_cli("serve", *refused, *transport), "The lane ghost_0 to use within the busStop")
+        _one_error(
+            _cli("serve", *refused, *transport), "The lane ghost_0 to use within the busStop"
+        )
     with socket.socket() as taken:
         taken.bind(("127.0.0.1", 0))
         taken.listen()

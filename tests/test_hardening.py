@@ -205,3 +205,39 @@ def test_the_prompt_refuses_an_overlong_or_unknown_junction_in_one_short_error()
     overlong, unknown = anyio.run(go)
     assert "longer than 200 characters" in overlong and len(overlong) < 200
     assert "unknown junction 'nowhere'; valid junction ids: J" in unknown
+
+
+@pytest.mark.slow
+def test_idle_sessions_are_closed_and_slow_bodies_refused() -> None:
+    proc, url = _start_http_server(
+        "--horizon", "60", "--session-idle-timeout", "1", "--request-timeout", "1"
+    )
+    headers = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
+    hello = {
+        "jsonrpc": "2.0",
+        "id": 1,
+        "method": "initialize",
+        "params": {
+            "protocolVersion": "2025-06-18",
+            "capabilities": {},
+            "clientInfo": {"name": "idle", "version": "0"},
+        },
+    }
+    try:
+        opened = httpx2.post(url, json=hello, headers=headers, timeout=10)
+        session = opened.headers["mcp-session-id"]
+        listing = {"jsonrpc": "2.0", "id": 2, "method": "tools/list", "params": {}}
+        time.sleep(3)  # idle for longer than its timeout
+        again = httpx2.post(url, json=listing, headers={**headers, "mcp-session-id": session})
+        assert again.status_code == 404  # the session is gone
+
+        port = int(url.split(":")[2].split("/")[0])
+        with socket.create_connection(("127.0.0.1", port), timeout=10) as slow:
+            slow.sendall(
+                b"POST /mcp HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                b"Accept: application/json, text/event-stream\r\nContent-Length: 500\r\n\r\n{"
+            )  # and never the rest
+            answer = slow.recv(200)
+        assert answer.startswith(b"HTTP/1.1 408")
+    finally:
+        proc.kill()
