@@ -48,10 +48,11 @@ def _start_http_server(*args: str) -> tuple[subprocess.Popen, str]:
 
 
 @pytest.mark.slow
-def test_a_client_leaving_a_long_step_does_not_hang_the_server() -> None:
+def test_a_client_leaving_a_long_step_does_not_hang_the_server(tmp_path: Path) -> None:
     """A step of 3,000 s with a progress token whose client disconnects mid-step: the
     server once blocked for good, holding the session lock, and ignored SIGINT."""
-    proc, url = _start_http_server("--network", "shanghai", "--horizon", "3600")
+    out = tmp_path / "out"
+    proc, url = _start_http_server("--network", "shanghai", "--horizon", "3600", "--out", str(out))
     progress: list[float] = []
 
     async def leaver() -> None:
@@ -78,7 +79,10 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server() -> None:
         # the abandoned step ended at a decision interval, well short of its 3,000 s
         assert now % 5 == 0 and now < 3000
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(timeout=15) == 0
+        # uvicorn shuts down, then ends by the signal it caught
+        assert proc.wait(timeout=15) in (0, -signal.SIGINT)
+        # a clean stop: the simulation was closed and SUMO wrote its trip records out
+        assert (out / "tripinfo.xml").read_text().rstrip().endswith("</tripinfos>")
     finally:
         if proc.poll() is None:
             proc.kill()
