@@ -244,4 +244,8 @@ def test_idle_sessions_are_closed_and_slow_bodies_refused() -> None:
             answer = slow.recv(200)
         assert answer.startswith(b"HTTP/1.1 408")
     finally:
-        proc.kill()
+        proc.send_signal(signal.SIGINT)  # a clean stop removes the server's temporary folder
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
