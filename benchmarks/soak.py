@@ -7,7 +7,7 @@ junction (SUMO's displayed signal state checked every simulated second). One MCP
 over Streamable HTTP makes ``--calls`` calls: reads, hostile ``set_phase`` requests (valid,
 unknown and malformed phases), justifications, feasibility checks and steps, with a
 ``load_scenario`` every ``calls / loads`` calls. Reported: the server's resident memory and
-its temporary run folders (made since the soak began) at the start and at the end, call
+its temporary run folders (in a TMPDIR of its own) at the start and at the end, call
 latencies, and the monitor's violations (expected: 0).
 """
 
@@ -89,8 +89,8 @@ def _rss_mb(pid: int) -> float:
     raise RuntimeError("no VmRSS")
 
 
-def _temp_folders() -> set[str]:
-    return {p.name for p in Path(tempfile.gettempdir()).glob(f"{TEMP_PREFIX}*")}
+def _temp_folders(tmp: Path) -> set[str]:
+    return {p.name for p in tmp.glob(f"{TEMP_PREFIX}*")}
 
 
 def _free_port() -> int:
@@ -123,7 +123,7 @@ def _call(rng: random.Random, junctions: list[str]) -> tuple[str, dict]:
 
 
 async def _drive(
-    url: str, pid: int, calls: int, loads: int, network: str, seed: int, before: set[str]
+    url: str, pid: int, calls: int, loads: int, network: str, seed: int, tmp: Path
 ) -> dict:
     rng = random.Random(seed)
     latencies: list[float] = []
@@ -132,7 +132,7 @@ async def _drive(
     async with http, Client(streamable_http_client(url, http_client=http)) as c:
         listed = (await c.call_tool("list_junctions", {})).structured_content
         junctions = [j["junction_id"] for j in listed["junctions"]]
-        start = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders() - before)}
+        start = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders(tmp))}
         every = max(1, calls // loads)
         for k in range(calls):
             if k % every == 0:
@@ -145,7 +145,7 @@ async def _drive(
             errors += result.is_error
             if name == "step" and not result.is_error and result.structured_content["done"]:
                 await c.call_tool("load_scenario", {"network": network, "seed": k})
-        end = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders() - before)}
+        end = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders(tmp))}
     latencies.sort()
     return {
         "start": start,
@@ -174,8 +174,10 @@ def main(argv: list[str] | None = None) -> int:
         serve(args.network, args.serve, Path(args.report))
         return 0
     port = _free_port()
-    monitor_report = Path(tempfile.mkdtemp(prefix="lalight-soak-")) / "monitor.json"
-    before = _temp_folders()
+    scratch = Path(tempfile.mkdtemp(prefix="lalight-soak-"))
+    monitor_report = scratch / "monitor.json"
+    server_tmp = scratch / "tmp"  # the server's own temporary folder: only its folders count
+    server_tmp.mkdir()
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -189,7 +191,7 @@ def main(argv: list[str] | None = None) -> int:
             args.network,
         ],  # fmt: skip
         cwd=ROOT,
-        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        env={**os.environ, "PYTHONPATH": str(ROOT), "TMPDIR": str(server_tmp)},
         stderr=subprocess.DEVNULL,
     )
     try:
@@ -202,14 +204,14 @@ def main(argv: list[str] | None = None) -> int:
                 time.sleep(0.2)
         started = time.perf_counter()
         url = f"http://127.0.0.1:{port}/mcp"
-        drive = (url, proc.pid, args.calls, args.loads, args.network, args.seed, before)
+        drive = (url, proc.pid, args.calls, args.loads, args.network, args.seed, server_tmp)
         result = anyio.run(_drive, *drive)
         result["wall_seconds"] = round(time.perf_counter() - started, 1)
     finally:
         proc.send_signal(signal.SIGINT)
         proc.wait(timeout=60)
     result["rss_growth_mb"] = round(result["end"]["rss_mb"] - result["start"]["rss_mb"], 1)
-    result["temp_folders_left_after_exit"] = len(_temp_folders() - before)
+    result["temp_folders_left_after_exit"] = len(_temp_folders(server_tmp))
     result["safety_monitor"] = json.loads(monitor_report.read_text())
     return report(result, args.out)
 
