@@ -63,9 +63,7 @@ class JunctionEnv(gym.Env):
         prepared = prepare_run(
             replace(self.run_spec, seed=episode_seed), self.tmp / "run", demand_scale=scale
         )
-        # training episodes are samples, not reported results: libsumo's speed over a fresh
-        # process's exact numbers
-        self.sim = prepared.simulation(repeatable=False)
+        self.sim = prepared.simulation()
         self.sim.start()
         ids = sorted(prepared.network.junctions)
         self.junction = ids[int(self.rng.integers(0, len(ids)))]

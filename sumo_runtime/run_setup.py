@@ -43,8 +43,7 @@ class PreparedRun:
     out_dir: Path
     spec: RunSpec
 
-    def simulation(self, repeatable: bool = True) -> Simulation:
-        """``repeatable=False``: see ``Simulation`` (for numbers nobody reports)."""
+    def simulation(self) -> Simulation:
         return Simulation(
             self.network,
             self.schedule,
@@ -53,7 +52,6 @@ class PreparedRun:
             self.out_dir,
             self.source.additional_files,
             self.source.begin,
-            repeatable,
         )
 
 

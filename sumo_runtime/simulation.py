@@ -1,24 +1,20 @@
-"""The one owner of SUMO in a process.
+"""The one owner of libsumo in a process.
 
 libsumo is a process-global singleton and not thread-safe: every call into it goes
 through ``SUMO_LOCK`` and only one ``Simulation`` may be open at a time. Signal states
 are written only by the interlocks held here.
 
-SUMO's results depend on where its objects land on the heap (the order of pointers in its
-internal-junction code), so a second libsumo simulation in one process, built in memory the
-first one freed, does not always repeat a fresh process: cologne1, static program, seed 2
-gives ATT 54.978 s fresh and 55.48 s after another run, with plain libsumo calls too; no SUMO
-option, ``load`` or reset avoids it. So only the first simulation of a process runs in
-libsumo; a later one runs in a sumo process of its own over TraCI (the same API, 3-5x slower
-to step), which gives the fresh-process numbers. ``repeatable=False`` keeps libsumo for
-simulations whose numbers nobody reports (RL training episodes).
+SUMO's results can depend on where its objects land in memory (the order of pointers in
+its internal-junction code): cologne1, static program, seed 2 gives ATT 54.978 s in most
+processes and 55.48 s in some, more often as a later simulation of a process. Running later
+simulations in sumo processes of their own (over TraCI) was tried and made the difference
+rarer, not absent, at 3-5x the stepping time, so it was left out; see docs/results.md.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
-import subprocess
 import sys
 import threading
 import xml.etree.ElementTree as ET
@@ -27,9 +23,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import libsumo
-import traci
-from sumolib import checkBinary
-from sumolib.miscutils import getFreeSocketPort
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
@@ -42,7 +35,6 @@ from .run_spec import RunSpec
 
 SUMO_LOCK = threading.RLock()
 _open: list[Simulation] = []
-_libsumo_used = False  # a simulation has run in libsumo in this process: its heap is not fresh
 FLOW_SAMPLE = 60.0  # s between snapshots of the cumulative arrival counters
 STUCK_CHECK = 10.0  # s between scans for vehicles standing still
 FLOW_WINDOW = 300.0  # s of arrivals behind a measured flow
@@ -76,25 +68,6 @@ def _sumo_errors(path: Path) -> str:
         return ""
     errors = [x.removeprefix("Error:").strip() for x in lines if x.startswith("Error:")]
     return "; ".join(dict.fromkeys(errors))[:1000]
-
-
-def _start_sumo_process(cmd: list[str], stderr: Path) -> None:
-    """Run ``cmd`` in a new sumo process and connect to it as traci's default connection."""
-    port = getFreeSocketPort()
-    args = [checkBinary("sumo"), *cmd[1:], "--remote-port", str(port)]
-    with stderr.open("wb") as err:
-        proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err)
-    try:
-        with open(os.devnull, "w") as quiet, contextlib.redirect_stdout(quiet):
-            # traci prints its connection retries
-            traci.connect(port, 3000, proc=proc, waitBetweenRetries=0.02, label="default")
-        traci.switch("default")
-        traci.simulation.getTime()  # answered once sumo has loaded the scenario
-    except BaseException:
-        proc.kill()
-        with contextlib.suppress(Exception):
-            traci.close()  # forget the connection, if there is one
-        raise
 
 
 def _det_id(kind: str, lane: str) -> str:
@@ -139,11 +112,9 @@ class Simulation:
         out_dir: Path,
         additional_files: Iterable[Path] = (),
         begin: float = 0.0,
-        repeatable: bool = True,
     ):
         self.network = network
-        self.repeatable = repeatable
-        self.sumo = libsumo  # the SUMO API this simulation runs in (see the module docstring)
+        self.sumo = libsumo  # the SUMO API (callers that read SUMO directly use this handle)
         self.schedule = schedule
         self.config = config
         self.out_dir = Path(out_dir)
@@ -239,18 +210,11 @@ class Simulation:
                 "--log",
                 str(self.out_dir / "sumo.log"),
             ]
-            global _libsumo_used
             errors = self.out_dir / "sumo.err"
             try:
-                if _libsumo_used and self.repeatable:
-                    self.sumo = traci
-                    _start_sumo_process(cmd, errors)
-                else:
-                    self.sumo = libsumo
-                    _libsumo_used = True
-                    with _stderr_into(errors):
-                        libsumo.start(cmd)
-            except Exception as exc:  # libsumo and traci raise their own exception types
+                with _stderr_into(errors):
+                    libsumo.start(cmd)
+            except Exception as exc:  # libsumo raises its own exception types
                 why = _sumo_errors(errors) or f"{exc}; see {self.out_dir / 'sumo.log'}"
                 raise SimulationError(f"SUMO could not load the scenario: {why}") from None
             _open.append(self)
