@@ -249,3 +249,11 @@ def test_idle_sessions_are_closed_and_slow_bodies_refused() -> None:
             proc.wait(timeout=15)
         except subprocess.TimeoutExpired:
             proc.kill()
+
+
+def test_http_connections_send_without_delay() -> None:
+    """Nagle's algorithm with delayed ACKs added about 40 ms to every call (found by the soak)."""
+    from server.http_transport import listening_socket
+
+    with listening_socket("127.0.0.1", 0) as sock:
+        assert sock.getsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY) != 0
