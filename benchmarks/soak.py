@@ -18,7 +18,6 @@ import json
 import os
 import random
 import signal
-import socket
 import statistics
 import subprocess
 import sys
@@ -31,11 +30,12 @@ import httpx2
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
+from benchmarks.local_port import free_port, wait_listening
 from benchmarks.result_file import report
 from benchmarks.safety_monitor import SafetyMonitor
+from server.session import TEMP_PREFIX
 
 ROOT = Path(__file__).resolve().parent.parent
-TEMP_PREFIX = "lalight-serve-"  # as server.session names them
 
 
 def serve(network: str, port: int, report_path: Path) -> None:
@@ -91,12 +91,6 @@ def _rss_mb(pid: int) -> float:
 
 def _temp_folders(tmp: Path) -> set[str]:
     return {p.name for p in tmp.glob(f"{TEMP_PREFIX}*")}
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _call(rng: random.Random, junctions: list[str]) -> tuple[str, dict]:
@@ -173,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.serve is not None:  # the server process
         serve(args.network, args.serve, Path(args.report))
         return 0
-    port = _free_port()
+    port = free_port()
     scratch = Path(tempfile.mkdtemp(prefix="lalight-soak-"))
     monitor_report = scratch / "monitor.json"
     server_tmp = scratch / "tmp"  # the server's own temporary folder: only its folders count
@@ -195,13 +189,7 @@ def main(argv: list[str] | None = None) -> int:
         stderr=subprocess.DEVNULL,
     )
     try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            try:
-                with socket.create_connection(("127.0.0.1", port), timeout=0.5):
-                    break
-            except OSError:
-                time.sleep(0.2)
+        wait_listening(port)
         started = time.perf_counter()
         url = f"http://127.0.0.1:{port}/mcp"
         drive = (url, proc.pid, args.calls, args.loads, args.network, args.seed, server_tmp)

@@ -10,12 +10,12 @@ import shlex
 import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import anyio
 import pytest
 
+from benchmarks.local_port import free_port, wait_listening
 from lalight import cli
 from lalight.cli import main
 from server.host_config import host_config
@@ -312,18 +312,12 @@ def _sumo_refuses(tmp_path: Path) -> Path:
     return cfg
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.mark.slow
 def test_serve_that_cannot_load_says_so_in_one_line(files: dict[str, str], tmp_path: Path) -> None:
     ghost = ["--network", files["net"], "--routes", files["ghost"]]
     for transport in (
         ["--transport", "stdio"],
-        ["--transport", "http", "--port", str(_free_port())],
+        ["--transport", "http", "--port", str(free_port())],
     ):
         _one_error(_cli("serve", *ghost, *transport), "vehicle 'v1' uses edge 'ghost1'")
         refused = ["--network", str(_sumo_refuses(tmp_path))]
@@ -375,7 +369,7 @@ def test_empty_out_writes_nothing_into_the_current_folder(tmp_path: Path) -> Non
 def test_agent_without_the_token_of_an_http_server(tmp_path: Path) -> None:
     import httpx2
 
-    port = _free_port()
+    port = free_port()
     env = {**os.environ, "PYTHONPATH": str(ROOT), "LALIGHT_TOKEN": "tok"}
     server = subprocess.Popen(
         [sys.executable, "-m", "lalight.cli", "serve", "--transport", "http", "--port", str(port)],
@@ -387,12 +381,7 @@ def test_agent_without_the_token_of_an_http_server(tmp_path: Path) -> None:
     )
     url = f"http://127.0.0.1:{port}/mcp"
     try:
-        for _ in range(300):
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
-                break
-            except OSError:
-                time.sleep(0.1)
+        wait_listening(port, 30)
         headers = {"Accept": "application/json, text/event-stream", "Authorization": "bearer tok"}
         assert httpx2.post(url, json={}, headers=headers).status_code != 401
         env.pop("LALIGHT_TOKEN")

@@ -17,17 +17,13 @@ import pytest
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
+from benchmarks.local_port import free_port, wait_listening
+
 from .conftest import ROOT
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def _start_http_server(*args: str) -> tuple[subprocess.Popen, str]:
-    port = _free_port()
+    port = free_port()
     env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
     proc = subprocess.Popen(
         [sys.executable, "-m", "server", "--transport", "http", "--port", str(port), *args],
@@ -36,13 +32,8 @@ def _start_http_server(*args: str) -> tuple[subprocess.Popen, str]:
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
     )
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=0.5):
-                return proc, f"http://127.0.0.1:{port}/mcp"
-        except OSError:
-            time.sleep(0.2)
+    if wait_listening(port):
+        return proc, f"http://127.0.0.1:{port}/mcp"
     proc.kill()
     raise AssertionError("the HTTP server did not start")
 

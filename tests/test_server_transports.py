@@ -1,10 +1,8 @@
 from __future__ import annotations
 
 import os
-import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import anyio
@@ -13,6 +11,7 @@ import pytest
 from mcp import Client, StdioServerParameters
 from mcp.client.streamable_http import streamable_http_client
 
+from benchmarks.local_port import free_port, wait_listening
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 
@@ -91,15 +90,9 @@ def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
     assert srv.violations == []
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture
 def http_server(tmp_path: Path):
-    port = _free_port()
+    port = free_port()
     token = "test-token-123"
     token_file = tmp_path / "token"
     token_file.write_text(token)
@@ -122,13 +115,7 @@ def http_server(tmp_path: Path):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=0.5):
-                break
-        except OSError:
-            time.sleep(0.2)
+    wait_listening(port)
     yield f"http://127.0.0.1:{port}/mcp", token
     proc.terminate()
     proc.wait(timeout=20)
