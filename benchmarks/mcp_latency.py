@@ -51,11 +51,11 @@ def _percentiles(samples: list[float]) -> dict[str, float]:
 
 async def _latency(target, calls: int) -> dict[str, float]:
     async with Client(target) as c:
-        await c.call_tool("step", {"seconds": 300})  # some traffic on the detectors
+        await c.call_tool("step", {"detail": True, "seconds": 300})  # some traffic on the detectors
         samples = []
         for _ in range(calls):
             t = time.perf_counter()
-            r = await c.call_tool("get_occupancy", {"junction_id": "J"})
+            r = await c.call_tool("get_occupancy", {"detail": True, "junction_id": "J"})
             samples.append(time.perf_counter() - t)
             assert not r.is_error
     return _percentiles(samples)
@@ -67,13 +67,16 @@ async def _driven_hour(target) -> tuple[float, dict]:
         done = False
         while not done:
             aux = await c.call_tool(
-                "get_auxiliary_decision", {"junction_id": "J", "advisor": "max_pressure"}
+                "get_auxiliary_decision",
+                {"detail": True, "junction_id": "J", "advisor": "max_pressure"},
             )
             phase = aux.structured_content["phase_id"]
-            await c.call_tool("set_phase", {"junction_id": "J", "phase_id": phase})
-            done = (await c.call_tool("step", {"seconds": 5})).structured_content["done"]
+            await c.call_tool("set_phase", {"detail": True, "junction_id": "J", "phase_id": phase})
+            done = (await c.call_tool("step", {"detail": True, "seconds": 5})).structured_content[
+                "done"
+            ]
         wall = time.perf_counter() - started
-        metrics = (await c.call_tool("get_metrics", {})).structured_content
+        metrics = (await c.call_tool("get_metrics", {"detail": True})).structured_content
     return wall, metrics
 
 

@@ -124,7 +124,7 @@ async def _drive(
     errors = 0
     http = httpx2.AsyncClient(timeout=120)
     async with http, Client(streamable_http_client(url, http_client=http)) as c:
-        listed = (await c.call_tool("list_junctions", {})).structured_content
+        listed = (await c.call_tool("list_junctions", {"detail": True})).structured_content
         junctions = [j["junction_id"] for j in listed["junctions"]]
         start = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders(tmp))}
         every = max(1, calls // loads)
@@ -134,11 +134,11 @@ async def _drive(
             else:
                 name, args = _call(rng, junctions)
             started = time.perf_counter()
-            result = await c.call_tool(name, args)
+            result = await c.call_tool(name, {**args, "detail": True})
             latencies.append(time.perf_counter() - started)
             errors += result.is_error
             if name == "step" and not result.is_error and result.structured_content["done"]:
-                await c.call_tool("load_scenario", {"network": network, "seed": k})
+                await c.call_tool("load_scenario", {"detail": True, "network": network, "seed": k})
         end = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders(tmp))}
     latencies.sort()
     return {

@@ -67,6 +67,11 @@ class AgentConfig:
             raise ValueError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
 
 
+def without_detail(schema: dict[str, Any]) -> dict[str, Any]:
+    props = {k: v for k, v in schema.get("properties", {}).items() if k != "detail"}
+    return {**schema, "properties": props}
+
+
 class DecisionAborted(Exception):
     pass
 
@@ -95,9 +100,15 @@ class LaLightAgent:
 
     # MCP ------------------------------------------------------------------------------
     async def _call(
-        self, name: str, args: dict[str, Any], record: DecisionRecord | None = None
+        self,
+        name: str,
+        args: dict[str, Any],
+        record: DecisionRecord | None = None,
+        detail: bool = True,
     ) -> tuple[dict[str, Any], str, bool]:
-        result = await self.client.call_tool(name, args)
+        """The structured result (asked for with detail unless ``detail`` is False: what an
+        LLM sees is the text), the text, and whether it is an error."""
+        result = await self.client.call_tool(name, {**args, "detail": True} if detail else args)
         text = result.content[0].text if result.content else ""
         if record is not None:
             record.tool_calls.append(ToolCallRecord(name, args, digest(text), result.is_error))
@@ -114,8 +125,9 @@ class LaLightAgent:
         allowed = set(LLM_TOOLS) - (
             set() if self.config.use_snapshot else {"get_junction_snapshot"}
         )
+        # the LLM reads text answers: the detail switch would only cost it tokens
         self.tools = [
-            ToolSpec(t.name, t.description or "", t.input_schema)
+            ToolSpec(t.name, t.description or "", without_detail(t.input_schema))
             for t in listed.tools
             if t.name in allowed
         ]
@@ -203,9 +215,11 @@ class LaLightAgent:
         check = await self._structured(
             "evaluate_action_feasibility", {"junction_id": jid, "decision": text}, record
         )
-        if check["feasible"]:
-            return {"phase_id": check["phase_id"], "explanation": check["explanation"]}, []
-        return None, check["problems"]
+        if not check["feasible"]:
+            return None, check["problems"]
+        if not check["explanation"]:  # the paper's format: every decision says why
+            return None, ['missing or empty "explanation" (say why this phase)']
+        return {"phase_id": check["phase_id"], "explanation": check["explanation"]}, []
 
     async def _llm(
         self,
@@ -280,13 +294,19 @@ class LaLightAgent:
                 elif call.raw_arguments:
                     content = f"arguments are not valid JSON: {call.raw_arguments[:200]}"
                 else:
-                    _, content, _ = await self._call(call.name, call.arguments, record)
+                    _, content, _ = await self._call(
+                        call.name, call.arguments, record, detail=False
+                    )
                 messages.append(Message("tool", content, tool_call_id=call.id))
         return ""
 
     async def _vanilla(self, jid: str, record: DecisionRecord) -> dict[str, str] | None:
-        _, observation, _ = await self._call("get_junction_snapshot", {"junction_id": jid}, record)
-        _, phases, _ = await self._call("get_signal_phase_structure", {"junction_id": jid}, record)
+        _, observation, _ = await self._call(
+            "get_junction_snapshot", {"junction_id": jid}, record, detail=False
+        )
+        _, phases, _ = await self._call(
+            "get_signal_phase_structure", {"junction_id": jid}, record, detail=False
+        )
         prompt = (
             f"You control the traffic signal of junction {jid}.\nPhases:\n{phases}\n"
             f"Current state:\n{observation}\n"

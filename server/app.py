@@ -11,7 +11,6 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from importlib.metadata import version
 
-from mcp.server.mcpserver import MCPServer
 from mcp.shared.exceptions import MCPError
 from mcp.types import INVALID_PARAMS
 
@@ -23,6 +22,7 @@ from .live_run import LiveRun
 from .prompt import system_prompt
 from .session import Session
 from .settings import ServerSettings
+from .tool_server import ToolServer
 from .toolkit import MAX_ID
 
 # in the order clients list them
@@ -32,12 +32,19 @@ TOOLSETS = (
     decision_tools.TOOLS,
     control_tools.CONTROL,
 )
-INSTRUCTIONS = (
-    "You control traffic signals in a SUMO simulation. Read a junction with the "
-    "perception tools, consult get_auxiliary_decision, check your choice with "
-    "evaluate_action_feasibility, apply it with set_phase, explain it with "
-    "justify_decision_logic, then step. The prompt 'la_light' holds the full method."
-)
+
+
+def instructions(autopilot: str) -> str:
+    return (
+        "You control traffic signals in a SUMO simulation. Read a junction with the "
+        "perception tools, consult get_auxiliary_decision, check your choice with "
+        "evaluate_action_feasibility, apply it with set_phase, explain it with "
+        "justify_decision_logic, then step. The prompt 'la_light' holds the full method. "
+        "On a big map, get_network_situation lists the junctions that need you. "
+        f"A junction you do not set_phase before a step is driven by the autopilot "
+        f"({autopilot}) during that step. Tools answer in compact text; detail=true adds "
+        "the structured JSON (schemas: resource lalight://schemas)."
+    )
 
 
 def build_server(
@@ -45,12 +52,12 @@ def build_server(
     settings: ServerSettings | None = None,
     session: Session | None = None,
     log_level: str = "INFO",
-) -> MCPServer:
+) -> ToolServer:
     """The server over ``session`` (a new one over ``spec`` unless given)."""
     session = session or Session(spec, settings)
 
     @asynccontextmanager
-    async def lifespan(_: MCPServer) -> AsyncIterator[Session]:
+    async def lifespan(_: ToolServer) -> AsyncIterator[Session]:
         # the tools reach the session through the request's lifespan context
         await session.call(session.load)
         try:
@@ -58,10 +65,10 @@ def build_server(
         finally:
             await session.call(session.close)
 
-    server = MCPServer(
+    server = ToolServer(
         name="lalight",
         title="LA-Light traffic-signal control",
-        instructions=INSTRUCTIONS,
+        instructions=instructions(session.settings.autopilot),
         version=version("lalight-mcp"),
         lifespan=lifespan,
         log_level=log_level,
@@ -75,7 +82,8 @@ def build_server(
 
 def _scenario_json(run: LiveRun) -> str:
     junctions = {
-        jid: {
+        run.names.name[jid]: {
+            "sumo_id": jid,
             "layout": run.get_intersection_layout(jid).model_dump(mode="json")["movements"],
             "phases": run.get_signal_phase_structure(jid).phases,
         }
@@ -86,7 +94,7 @@ def _scenario_json(run: LiveRun) -> str:
     )
 
 
-def _add_resources(server: MCPServer, session: Session) -> None:
+def _add_resources(server: ToolServer, session: Session) -> None:
     # static resources get no request context, so these read the session they close over
     @server.resource(
         "lalight://scenario",
@@ -95,6 +103,16 @@ def _add_resources(server: MCPServer, session: Session) -> None:
     )
     async def scenario_resource() -> str:
         return await session.call(lambda: _scenario_json(session.current()))
+
+    schemas = json.dumps({n: s for t in TOOLSETS for n, s in t.output_schemas().items()})
+
+    @server.resource(
+        "lalight://schemas",
+        mime_type="application/json",
+        description="JSON schema of each tool's structured result (sent with detail=true)",
+    )
+    async def output_schemas() -> str:
+        return schemas
 
     @server.resource(
         "lalight://decision-log",
@@ -105,7 +123,9 @@ def _add_resources(server: MCPServer, session: Session) -> None:
         return await session.call_inline(lambda: session.current().log.text())
 
 
-def _add_prompt(server: MCPServer, session: Session) -> None:
+def _add_prompt(server: ToolServer, session: Session) -> None:
+    server.expect_prompt("la_light", {"junction_id"})
+
     @server.prompt(
         name="la_light",
         title="LA-Light system prompt",
@@ -121,7 +141,9 @@ def _add_prompt(server: MCPServer, session: Session) -> None:
             run = session.current()
             jid = junction_id or next(iter(run.network.junctions))
             return system_prompt(
-                run.get_signal_phase_structure(jid), run.get_intersection_layout(jid)
+                run.get_signal_phase_structure(jid),
+                run.get_intersection_layout(jid),
+                run.settings.autopilot,
             )
 
         try:

@@ -1,4 +1,4 @@
-"""The autopilot: junctions that got no set_phase in a decision interval follow an advisor,
+"""The autopilot: junctions that got no set_phase before a step follow an advisor during it,
 so a client can drive one junction of many, or only those in trouble."""
 
 from __future__ import annotations
@@ -10,12 +10,13 @@ from sumo_runtime.simulation import Simulation
 
 
 class Autopilot:
-    """One advisor per junction. A client's set_phase holds it off that junction for the
-    interval, and a deferred client request is kept until the interlock has executed it."""
+    """One advisor per junction. A client's set_phase holds it off that junction until the
+    end of the next step (however long), and a deferred client request is kept until the
+    interlock has executed it."""
 
     def __init__(self, advisor: str, junctions: Iterable[str]):
         self.advisors: dict[str, Advisor] = {jid: make_advisor(advisor) for jid in junctions}
-        self.manual: set[str] = set()  # junctions a client set a phase on this interval
+        self.manual: set[str] = set()  # junctions a client set a phase on before this step
         self.held: set[str] = set()  # junctions whose client request is still deferred
 
     def client_set(self, junction_id: str, status: str) -> None:
@@ -26,10 +27,10 @@ class Autopilot:
         else:
             self.held.discard(junction_id)
 
-    def drive(self, sim: Simulation) -> list[tuple[str, Decision]]:
-        """Request every free junction's advisor choice; the decisions the interlock applied."""
-        applied = []
-        for jid, advisor in self.advisors.items():
+    def free(self, sim: Simulation) -> list[str]:
+        """The junctions the autopilot drives now."""
+        free = []
+        for jid in self.advisors:
             if jid in self.manual:
                 continue
             if jid in self.held:
@@ -37,12 +38,20 @@ class Autopilot:
                 if sim.interlocks[jid].pending is not None:
                     continue
                 self.held.discard(jid)
-            decision = advisor.decide(sim.observe(jid))
+            free.append(jid)
+        return free
+
+    def drive(self, sim: Simulation) -> tuple[list[str], list[tuple[str, Decision]]]:
+        """Request every free junction's advisor choice: the junctions driven, and the
+        decisions the interlock applied."""
+        free = self.free(sim)
+        applied = []
+        for jid in free:
+            decision = self.advisors[jid].decide(sim.observe(jid))
             if sim.request_phase(jid, decision.phase).status == "applied":
                 applied.append((jid, decision))
-        self.end_interval()
-        return applied
+        return free, applied
 
-    def end_interval(self) -> None:
-        """The clients' set_phase calls of the interval no longer hold the autopilot off."""
+    def end_step(self) -> None:
+        """The clients' set_phase calls before this step no longer hold the autopilot off."""
         self.manual.clear()

@@ -7,9 +7,12 @@ from pydantic import BaseModel, Field
 
 from sumo_runtime.run_setup import PreparedRun
 
+from .junction_names import JunctionNames
+
 
 class JunctionSummary(BaseModel):
-    junction_id: str
+    junction_id: str = Field(description="its name in every reply; either name is accepted")
+    sumo_id: str = Field(description="the traffic light's id in SUMO")
     approaches: int
     movements: int
     phases: list[str]
@@ -19,17 +22,22 @@ class JunctionList(BaseModel):
     network: str
     scenario: str
     time: float
+    autopilot: str = Field(description="advisor driving every junction not set before a step")
     junctions: list[JunctionSummary]
 
     @classmethod
-    def of(cls, run: PreparedRun, time: float) -> JunctionList:
+    def of(
+        cls, run: PreparedRun, time: float, names: JunctionNames, autopilot: str
+    ) -> JunctionList:
         return cls(
             network=run.source.label,
             scenario=run.spec.scenario,
             time=time,
+            autopilot=autopilot,
             junctions=[
                 JunctionSummary(
-                    junction_id=j.id,
+                    junction_id=names.name[j.id],
+                    sumo_id=j.id,
                     approaches=len(j.incoming_edges),
                     movements=len(j.movements),
                     phases=[p.label for p in j.phases],
@@ -41,9 +49,13 @@ class JunctionList(BaseModel):
     def to_text(self) -> str:
         rows = [
             f"{j.junction_id}: {j.approaches} approaches, phases {', '.join(j.phases)}"
+            + (f" (SUMO id {j.sumo_id})" if j.sumo_id != j.junction_id else "")
             for j in self.junctions
         ]
-        return f"{self.network} / {self.scenario} at t={self.time:g} s\n" + "\n".join(rows)
+        return (
+            f"{self.network} / {self.scenario} at t={self.time:g} s; autopilot {self.autopilot} "
+            "drives every junction not set before a step\n" + "\n".join(rows)
+        )
 
 
 class ScenarioLoaded(BaseModel):
@@ -52,13 +64,14 @@ class ScenarioLoaded(BaseModel):
     seed: int
     horizon: float
     junctions: list[str]
+    autopilot: str = Field(description="advisor driving every junction not set before a step")
     synthetic_network: bool
     description: str
     events: dict[str, int] = Field(description="number of scheduled events of each kind")
     sensor_outage_share: float = Field(description="share of approach-time with failed sensors")
 
     @classmethod
-    def of(cls, run: PreparedRun) -> ScenarioLoaded:
+    def of(cls, run: PreparedRun, names: JunctionNames, autopilot: str) -> ScenarioLoaded:
         src, sched, junctions = run.source, run.schedule, run.network.junctions
         approaches = sum(len(j.incoming_edges) for j in junctions.values())
         return cls(
@@ -66,7 +79,8 @@ class ScenarioLoaded(BaseModel):
             scenario=run.spec.scenario,
             seed=run.spec.seed,
             horizon=run.spec.horizon,
-            junctions=list(junctions),
+            junctions=[names.name[jid] for jid in junctions],
+            autopilot=autopilot,
             synthetic_network=bool(src.bundled and src.bundled.synthetic),
             description=src.bundled.description
             if src.bundled
@@ -82,8 +96,8 @@ class ScenarioLoaded(BaseModel):
     def to_text(self) -> str:
         return (
             f"loaded {self.network} ({self.description}) scenario {self.scenario} seed {self.seed}"
-            f" horizon {self.horizon:g} s; junctions: {', '.join(self.junctions)}; events "
-            + ", ".join(f"{k} {v}" for k, v in self.events.items())
+            f" horizon {self.horizon:g} s; junctions: {', '.join(self.junctions)}; autopilot "
+            f"{self.autopilot}; events " + ", ".join(f"{k} {v}" for k, v in self.events.items())
         )
 
 
@@ -94,9 +108,13 @@ class SetPhaseResult(BaseModel):
     status: str = Field(description="applied | kept | deferred")
     green_at: float
     reason: str
+    holds: str = Field(description="how long this request keeps the autopilot off")
 
     def to_text(self) -> str:
-        return f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}"
+        return (
+            f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}; "
+            f"{self.holds}"
+        )
 
 
 class StepResult(BaseModel):
@@ -105,14 +123,25 @@ class StepResult(BaseModel):
     arrived: int
     departed: int
     vehicles_running: int
-    new_events: list[str]
+    new_events: list[str] = Field(description="roadblocks, emergency vehicles at junctions")
+    autopilot: str
+    autopilot_drove: list[str] = Field(description="junctions the autopilot drove")
+    autopilot_switches: list[str] = Field(description='phases it switched to, "J P2 t=310"')
     done: bool
 
     def to_text(self) -> str:
         ev = f"; events: {', '.join(self.new_events)}" if self.new_events else ""
         end = " (horizon reached)" if self.done else ""
+        if not self.autopilot_drove:
+            auto = "autopilot drove no junction"
+        else:
+            drove = self.autopilot_drove
+            shown = ", ".join(drove) if len(drove) <= 4 else f"{len(drove)} junctions"
+            switched = ", ".join(self.autopilot_switches) or "no switch"
+            auto = f"autopilot {self.autopilot} drove {shown}: {switched}"
         return (
-            f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running{ev}"
+            f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running"
+            f"{ev}; {auto}"
         )
 
 
@@ -142,3 +171,20 @@ class MetricsReport(BaseModel):
             f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
             f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles{stuck}"
         )
+
+
+class NetworkSituation(BaseModel):
+    time: float
+    autopilot: str
+    junctions: int
+    unusual: dict[str, str] = Field(description="junction -> what is unusual there, one line")
+
+    def to_text(self) -> str:
+        if not self.unusual:
+            return (
+                f"t={self.time:g}: all {self.junctions} junctions normal "
+                f"(autopilot {self.autopilot} drives those you do not set)"
+            )
+        rows = [f"{j}: {line}" for j, line in self.unusual.items()]
+        head = f"t={self.time:g}: {len(rows)} of {self.junctions} junctions need attention"
+        return "\n".join([head, *rows])

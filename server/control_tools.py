@@ -23,8 +23,8 @@ from .toolkit import (
     RESET,
     SET,
     WRITE,
+    Detail,
     Explanation,
-    J,
     JunctionId,
     PhaseId,
     Toolset,
@@ -44,26 +44,29 @@ CONTROL = Toolset()
 
 @SESSION.tool(
     READ,
+    cm.JunctionList,
     doc(
-        "List the signalised junctions of the loaded network with their approaches and phases.",
+        "The signalised junctions: name (used in replies; the SUMO id is accepted too),"
+        " approaches, phases; and the autopilot advisor.",
         "none.",
-        "network, scenario, simulation time and, per junction, its id, approaches and phase ids.",
-        '{"junctions": [{"junction_id": "J", "approaches": 4, "phases": ["P1","P2","P3","P4"]}]}',
+        "network, scenario, time, autopilot, junctions.",
+        "J: 4 approaches, phases P1, P2, P3, P4",
     ),
 )
-async def list_junctions(ctx: Context) -> Annotated[CallToolResult, cm.JunctionList]:
-    return await call_run(ctx, LiveRun.list_junctions)
+async def list_junctions(ctx: Context, detail: Detail = False) -> CallToolResult:
+    return await call_run(ctx, LiveRun.list_junctions, detail=detail)
 
 
 @SESSION.tool(
     RESET,
+    cm.ScenarioLoaded,
     doc(
-        "Start a new simulation, discarding the current one. Networks: three_way, four_way, "
-        "shanghai (synthetic 18-junction grid), or the network the server was started with.",
-        "network (str), scenario (str: normal, emv, rbi, so or a combination like emv+so), "
-        "seed (int), horizon (seconds).",
-        "what was loaded and how many events are scheduled.",
-        '{"network": "four_way", "scenario": "emv", "seed": 1, "horizon": 3600}',
+        "Start a new simulation, discarding the current one. Networks: three_way,"
+        " four_way, shanghai (synthetic 18-junction grid), or the one the server started"
+        " with.",
+        "network, scenario (normal, emv, rbi, so or joined like emv+so), seed, horizon (s).",
+        "what was loaded, scheduled events.",
+        '{"network": "four_way", "scenario": "emv", "seed": 1}',
     ),
 )
 async def load_scenario(
@@ -72,44 +75,60 @@ async def load_scenario(
     scenario: Annotated[str, Field(min_length=1, max_length=40)] = "normal",
     seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = 1,
     horizon: Annotated[float, Field(ge=1, le=86400)] = 3600.0,
-) -> Annotated[CallToolResult, cm.ScenarioLoaded]:
+    detail: Detail = False,
+) -> CallToolResult:
     session = session_of(ctx)
-    return await answer(session.call(session.load_scenario, network, scenario, seed, horizon))
+    return await answer(
+        session.call(session.load_scenario, network, scenario, seed, horizon), detail
+    )
 
 
 @CONTROL.tool(
     SET,
+    cm.SetPhaseResult,
     doc(
-        "Request the next green phase. The safety interlock runs the yellow (and all-red) "
-        "and enforces minimum green: an early request is deferred, never executed early, and "
-        "the reply says when the green starts. Requesting the current phase keeps it.",
-        f'{J}; phase_id (str, e.g. "P2"); explanation (str, optional, logged).',
-        "status applied | kept | deferred, green_at, reason.",
+        "Request the next green. The interlock runs yellow, all-red and minimum green: an"
+        " early request is deferred (a newer one replaces it). The junction is yours until"
+        " your next step ends, however long; then the autopilot drives it unless you set"
+        " it again.",
+        "junction_id, phase_id, explanation (optional, logged).",
+        "applied | kept | deferred, green_at, reason, hold.",
         "P2 applied (green at t=308): transition started (yellow first)",
     ),
 )
 async def set_phase(
-    ctx: Context, junction_id: JunctionId, phase_id: PhaseId, explanation: Explanation = ""
-) -> Annotated[CallToolResult, cm.SetPhaseResult]:
-    return await call_run(ctx, LiveRun.set_phase, junction_id, str(phase_id), explanation)
+    ctx: Context,
+    junction_id: JunctionId,
+    phase_id: PhaseId,
+    explanation: Explanation = "",
+    detail: Detail = False,
+) -> CallToolResult:
+    return await call_run(
+        ctx, LiveRun.set_phase, junction_id, str(phase_id), explanation, detail=detail
+    )
 
 
 @CONTROL.tool(
     WRITE,
+    cm.StepResult,
     doc(
-        "Advance the simulation. Junctions that got no set_phase in the interval follow the "
-        "autopilot advisor. Default: one decision interval (5 s).",
-        "seconds (int, 1..3600, optional).",
-        "new time, arrivals, running vehicles, events that started or ended, done flag.",
-        "t=310 s: +4 arrived, 61 running; events: roadblock rbi0 started",
+        "Advance the simulation (default one 5 s interval). Junctions not set since the"
+        " last step follow the autopilot; the reply names them, its switches, roadblocks"
+        " and emergency vehicles reaching or leaving junctions.",
+        "seconds (optional).",
+        "time, arrivals, events, what the autopilot did, done.",
+        "t=310 s: +4 arrived, 61 running; events: emv1 approaching J; autopilot"
+        " max_pressure drove J: no switch",
     ),
 )
 async def step(
-    ctx: Context, seconds: Annotated[int | None, Field(ge=1, le=MAX_STEP)] = None
-) -> Annotated[CallToolResult, cm.StepResult]:
+    ctx: Context,
+    seconds: Annotated[int | None, Field(ge=1, le=MAX_STEP)] = None,
+    detail: Detail = False,
+) -> CallToolResult:
     # a few seconds of simulation take milliseconds: only long steps leave the loop thread
     if (seconds or session_of(ctx).spec.interval) <= 60:
-        return await call_run(ctx, LiveRun.step, seconds, None)
+        return await call_run(ctx, LiveRun.step, seconds, None, detail=detail)
     # The worker thread holds the session lock while it steps, so it must never wait on
     # the client: it drops progress into a small buffer, and a task here relays it (each
     # report bounded in time, dropped if the client is slow or gone).
@@ -123,7 +142,15 @@ async def step(
         tg.start_soon(_set_when_cancelled, gone)
         try:
             outcome.append(
-                await call_run(ctx, LiveRun.step, seconds, _progress(send), gone.is_set, slow=True)
+                await call_run(
+                    ctx,
+                    LiveRun.step,
+                    seconds,
+                    _progress(send),
+                    gone.is_set,
+                    detail=detail,
+                    slow=True,
+                )
             )
         except ToolError as exc:  # raised below, outside the task group's exception group
             outcome.append(exc)
@@ -137,16 +164,17 @@ async def step(
 
 @CONTROL.tool(
     READ,
+    cm.MetricsReport,
     doc(
-        "Average travel time (ATT), waiting time (AWT) and the same for emergency vehicles "
-        "(AETT, AEWT) so far; final values from SUMO's trip records once the horizon is reached.",
+        "ATT, AWT, AETT, AEWT (emergency vehicles) so far; final from SUMO's trip records"
+        " at the horizon.",
         "none.",
-        "att, awt, aett, aewt, vehicles, finished, unfinished, final.",
+        "the metrics, trip counts, stuck vehicles, final.",
         "t=600: ATT 85.2 s, AWT 14.1 s, AETT 80.0 s, AEWT 9.0 s over 498 vehicles",
     ),
 )
-async def get_metrics(ctx: Context) -> Annotated[CallToolResult, cm.MetricsReport]:
-    return await call_run(ctx, LiveRun.get_metrics)
+async def get_metrics(ctx: Context, detail: Detail = False) -> CallToolResult:
+    return await call_run(ctx, LiveRun.get_metrics, detail=detail)
 
 
 def _progress(send: MemoryObjectSendStream[tuple[float, float]]) -> Callable[[float, float], None]:

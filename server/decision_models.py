@@ -49,12 +49,19 @@ class Feasibility(BaseModel):
     explanation: str | None
     problems: list[str] = Field(description="why the decision cannot be executed as given")
     warnings: list[str] = Field(default_factory=list, description="executable, but note this")
+    green_at: float | None = Field(description="simulation time its green would start")
+    strands: float | None = Field(description="vehicles queued on movements it leaves red")
+    emergency_waits: list[str] = Field(description="emergency vehicles it leaves waiting")
 
     def to_text(self) -> str:
         notes = f" (note: {'; '.join(self.warnings)})" if self.warnings else ""
-        if self.feasible:
-            return f"feasible: {self.phase_id}{notes}"
-        return "not feasible: " + "; ".join(self.problems) + notes
+        if not self.feasible:
+            return "not feasible: " + "; ".join(self.problems) + notes
+        waits = f"; {', '.join(self.emergency_waits)}" if self.emergency_waits else ""
+        return (
+            f"feasible: {self.phase_id} green at t={self.green_at:g}, leaves "
+            f"{self.strands:.0f} veh queued on red{waits}{notes}"
+        )
 
 
 class Justification(BaseModel):

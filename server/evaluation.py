@@ -12,8 +12,8 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from sumo_runtime.network_model import Phase
-from sumo_runtime.situation import SituationFacts
+from sumo_runtime.network_model import Junction, Phase
+from sumo_runtime.situation import ApproachingEmergency, SituationFacts
 
 from .errors import UserError
 
@@ -52,6 +52,30 @@ def parse_decision(text: str) -> dict:
 def serving_phase(movement: str | None, phases: Sequence[Phase]) -> str | None:
     """The first phase that gives ``movement`` green; None for permissive or unknown ones."""
     return next((p.label for p in phases if movement in p.movements), None)
+
+
+def lane_sharers(movement: str | None, lanes: Sequence[str], junction: Junction) -> list[str]:
+    """The other movements that use any of ``lanes`` (a shared lane: the vehicle at its head
+    decides when the ones behind it move)."""
+    own = set(lanes)
+    return [m.id for m in junction.movements if m.id != movement and own & set(m.lanes)]
+
+
+def freeing_phases(e: ApproachingEmergency, junction: Junction) -> tuple[list[str], list[str]]:
+    """The phases whose green lets emergency vehicle ``e`` move now, and the movements whose
+    shared lane they clear. Those giving its movement green; for a movement no phase lists
+    (a permissive turn) those serving a movement it shares its lane with, which has to move
+    first. None while an incident holds it."""
+    if e.held_by is not None:
+        return [], []
+    own = [p.label for p in junction.phases if e.movement in p.movements]
+    if own:
+        return own, []
+    mine = next((m.lanes for m in junction.movements if m.id == e.movement), ())
+    lanes = [e.lane] if e.lane in mine else list(mine)
+    sharers = lane_sharers(e.movement, lanes, junction)
+    phases = [p.label for p in junction.phases if set(sharers) & set(p.movements)]
+    return phases, sharers if phases else []
 
 
 def fully_blocked(situation: SituationFacts) -> set[str]:
@@ -98,14 +122,32 @@ def phase_options(
     ]
 
 
+@dataclass(frozen=True)
+class DecisionContext:
+    """What a decision is checked against besides the phases: the junction's name in
+    replies, the time, the yellow plus all-red an immediate switch takes, halting vehicles
+    per movement (-1 where the sensor failed) and each emergency vehicle with the phases
+    that free it."""
+
+    name: str
+    now: float
+    clearance: float
+    queues: Mapping[str, float]
+    emergency: Sequence[tuple[str, Sequence[str]]]
+
+
 @dataclass
 class Verdict:
-    """Whether a decision can be executed as given (evaluate_action_feasibility)."""
+    """Whether a decision can be executed as given, and what it would do
+    (evaluate_action_feasibility)."""
 
     phase_id: str | None = None
     explanation: str | None = None
     problems: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    green_at: float | None = None  # when its green would start
+    strands: float | None = None  # vehicles queued on movements it leaves red (known sensors)
+    emergency_waits: list[str] = field(default_factory=list)  # emergency vehicles it leaves
 
     @property
     def feasible(self) -> bool:
@@ -113,32 +155,37 @@ class Verdict:
 
 
 def feasibility(
-    decision: str, junction_id: str, options: Sequence[PhaseOption], now: float, clearance: float
+    decision: str, junction: Junction, options: Sequence[PhaseOption], context: DecisionContext
 ) -> Verdict:
-    """Check the raw ``decision`` text against the phases of ``options`` at time ``now``;
-    ``clearance`` is the yellow plus all-red an immediate switch would take."""
+    """Check the raw ``decision`` (JSON text, or a bare phase id as set_phase takes it)
+    against the phases of ``options``, and say what it would do."""
     verdict = Verdict()
-    try:
-        data = parse_decision(decision)
-    except UserError as exc:
-        verdict.problems.append(str(exc))
-        return verdict
-    raw_phase, explanation = data.get("phase_id"), data.get("explanation")
+    if PHASE_RE.match(decision):
+        raw_phase, explanation = decision, None
+    else:
+        try:
+            data = parse_decision(decision)
+        except UserError as exc:
+            verdict.problems.append(str(exc))
+            return verdict
+        raw_phase, explanation = data.get("phase_id"), data.get("explanation")
     option = None
     if raw_phase is None:
         verdict.problems.append('missing "phase_id"')
     else:
         try:
-            option = options[phase_index(raw_phase, [o.phase_id for o in options], junction_id)]
+            labels = [o.phase_id for o in options]
+            option = options[phase_index(raw_phase, labels, context.name)]
             verdict.phase_id = option.phase_id
         except UserError as exc:
             verdict.problems.append(str(exc))
     if isinstance(explanation, str) and explanation.strip():
         verdict.explanation = explanation
     else:
-        verdict.problems.append('missing or empty "explanation" (say why this phase)')
+        verdict.warnings.append("no explanation: the decision log will not say why")
     if option is not None:
-        _check_option(option, now + clearance, verdict)
+        _check_option(option, context.now + context.clearance, verdict)
+        _consequences(option, junction, context, verdict)
     return verdict
 
 
@@ -153,6 +200,19 @@ def _check_option(option: PhaseOption, immediate: float, verdict: Verdict) -> No
         verdict.warnings.append(f"{name} serves blocked {', '.join(option.blocked_movements)}")
     if not option.current and option.earliest_green > immediate:
         verdict.warnings.append(f"minimum green: {name} would start at t={option.earliest_green:g}")
+
+
+def _consequences(
+    option: PhaseOption, junction: Junction, context: DecisionContext, verdict: Verdict
+) -> None:
+    verdict.green_at = context.now if option.current else option.earliest_green
+    served = set(option.movements) | set(junction.permissive)
+    verdict.strands = sum(max(q, 0.0) for mv, q in context.queues.items() if mv not in served)
+    verdict.emergency_waits = [
+        f"{vid} waits (needs {'/'.join(phases)})"
+        for vid, phases in context.emergency
+        if phases and option.phase_id not in phases
+    ]
 
 
 @dataclass(frozen=True)
@@ -215,10 +275,14 @@ def _queue_reason(
         return sum(max(queues[mv], 0.0) for mv in p.movements if mv not in full)
 
     mine = movable(phase)
-    best = max(phases, key=movable)
-    if best.index == phase.index or movable(best) == mine:
-        return True, f"{phase.label} has the largest known queue able to move ({mine:.0f} veh)"
-    return False, (
-        f"{best.label} has a larger known queue able to move "
-        f"({movable(best):.0f} vs {mine:.0f} veh)"
-    )
+    best = max(movable(p) for p in phases)
+    if best == 0:
+        return True, "no vehicle is queued where a green could move it: any phase is equivalent"
+    if mine < best:
+        leader = next(p for p in phases if movable(p) == best)
+        return False, (
+            f"{leader.label} has a larger known queue able to move ({best:.0f} vs {mine:.0f} veh)"
+        )
+    ties = [p.label for p in phases if movable(p) == best and p.index != phase.index]
+    tie = f", as large as {'/'.join(ties)}'s" if ties else ""
+    return True, f"{phase.label} has the largest known queue able to move ({mine:.0f} veh{tie})"

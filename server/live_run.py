@@ -8,6 +8,7 @@ All methods are synchronous and must be called from one thread at a time.
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable
 from dataclasses import asdict
@@ -26,8 +27,18 @@ from . import perception_models as pm
 from .autopilot import Autopilot
 from .decision_log import DecisionLog, LogEntry
 from .errors import UserError
-from .evaluation import PhaseOption, feasibility, justification, phase_index, phase_options
+from .evaluation import (
+    DecisionContext,
+    PhaseOption,
+    feasibility,
+    freeing_phases,
+    justification,
+    phase_index,
+    phase_options,
+)
+from .junction_names import JunctionNames
 from .settings import ServerSettings
+from .step_events import EmergencyWatch, unusual_line
 
 MAX_STEP = 3600
 
@@ -44,6 +55,8 @@ class LiveRun:
         except SimulationError as exc:
             raise UserError(f"{exc}; no scenario is loaded now") from None
         self.autopilot = Autopilot(settings.autopilot, self.network.junctions)
+        self.names = JunctionNames(list(self.network.junctions))
+        self.watch = EmergencyWatch()
         self.consulted: dict[tuple[str, str], Advisor] = {}
         self.log = DecisionLog()
         self.final: Metrics | None = None
@@ -55,12 +68,15 @@ class LiveRun:
         return self.final
 
     def junction(self, junction_id: str) -> Junction:
-        j = self.network.junctions.get(junction_id)
-        if j is None:
-            valid = ", ".join(self.network.junctions)
+        sumo_id = self.names.resolve(junction_id)
+        if sumo_id is None:
+            valid = ", ".join(self.names.sumo_id)
             shown = junction_id if len(junction_id) <= 60 else junction_id[:60] + "..."
             raise UserError(f"unknown junction {shown!r}; valid junction ids: {valid}")
-        return j
+        return self.network.junctions[sumo_id]
+
+    def name(self, j: Junction) -> str:
+        return self.names.name[j.id]
 
     def _running(self) -> None:
         if self.final is not None:
@@ -75,7 +91,7 @@ class LiveRun:
         return j
 
     def _phase(self, j: Junction, phase_id: str) -> int:
-        return phase_index(phase_id, [p.label for p in j.phases], j.id)
+        return phase_index(phase_id, [p.label for p in j.phases], self.name(j))
 
     def _options(self, j: Junction, facts: SituationFacts) -> list[PhaseOption]:
         il = self.sim.interlocks[j.id]
@@ -87,65 +103,83 @@ class LiveRun:
 
     # session -------------------------------------------------------------------------
     def describe(self) -> cm.ScenarioLoaded:
-        return cm.ScenarioLoaded.of(self.prepared)
+        return cm.ScenarioLoaded.of(self.prepared, self.names, self.settings.autopilot)
 
     def list_junctions(self) -> cm.JunctionList:
-        return cm.JunctionList.of(self.prepared, self.sim.time)
+        return cm.JunctionList.of(self.prepared, self.sim.time, self.names, self.settings.autopilot)
 
     # perception ----------------------------------------------------------------------
     def get_intersection_layout(self, junction_id: str) -> pm.IntersectionLayout:
-        return pm.IntersectionLayout.of(self.junction(junction_id))
+        j = self.junction(junction_id)
+        return pm.IntersectionLayout.of(j, self.name(j))
 
     def get_signal_phase_structure(self, junction_id: str) -> pm.PhaseStructure:
-        return pm.PhaseStructure.of(self.junction(junction_id), self.spec.interlock)
+        j = self.junction(junction_id)
+        return pm.PhaseStructure.of(j, self.spec.interlock, self.name(j))
 
     def get_occupancy(self, junction_id: str) -> pm.Occupancy:
-        self._live(junction_id)
-        obs = self.sim.observe(junction_id)
+        j = self._live(junction_id)
+        obs = self.sim.observe(j.id)
         return pm.Occupancy(
-            junction_id=junction_id,
+            junction_id=self.name(j),
             time=obs.time,
             occupancy={mv.movement_id: mv.occupancy for mv in obs.movements},
         )
 
     def get_queue_length(self, junction_id: str) -> pm.QueueLength:
         j = self._live(junction_id)
-        readings = self.sim.lane_readings(junction_id)
-        return pm.QueueLength.of(j, readings, self.sim.time, self.sim.config.detector_length)
+        readings = self.sim.lane_readings(j.id)
+        return pm.QueueLength.of(
+            j, readings, self.sim.time, self.sim.config.detector_length, self.name(j)
+        )
 
     def get_phase_id(self, junction_id: str) -> pm.PhaseState:
-        self._live(junction_id)
-        return pm.PhaseState.of(junction_id, self.sim.interlocks[junction_id], self.sim.time)
+        j = self._live(junction_id)
+        return pm.PhaseState.of(self.name(j), self.sim.interlocks[j.id], self.sim.time)
 
     def get_junction_situation(self, junction_id: str) -> pm.JunctionSituation:
         j = self._live(junction_id)
-        return pm.JunctionSituation.of(j, junction_situation(self.sim, junction_id))
+        return pm.JunctionSituation.of(j, junction_situation(self.sim, j.id), self.name(j))
+
+    def get_network_situation(self) -> cm.NetworkSituation:
+        self._running()
+        unusual = {}
+        for jid, j in self.network.junctions.items():
+            line = unusual_line(pm.JunctionSituation.of(j, junction_situation(self.sim, jid), ""))
+            if line:
+                unusual[self.name(j)] = line
+        return cm.NetworkSituation(
+            time=self.sim.time,
+            autopilot=self.settings.autopilot,
+            junctions=len(self.network.junctions),
+            unusual=unusual,
+        )
 
     def get_junction_snapshot(self, junction_id: str) -> pm.JunctionSnapshot:
         j = self._live(junction_id)
-        facts = junction_situation(self.sim, junction_id)
+        facts = junction_situation(self.sim, j.id)
         return pm.JunctionSnapshot(
-            junction_id=junction_id,
+            junction_id=self.name(j),
             time=self.sim.time,
-            phase=self.get_phase_id(junction_id),
-            occupancy=self.get_occupancy(junction_id).occupancy,
-            queues=self.get_queue_length(junction_id).queues,
-            situation=pm.JunctionSituation.of(j, facts),
+            phase=self.get_phase_id(j.id),
+            occupancy=self.get_occupancy(j.id).occupancy,
+            queues=self.get_queue_length(j.id).queues,
+            situation=pm.JunctionSituation.of(j, facts, self.name(j)),
             actions=self._actions(j, facts),
         )
 
     # decision support and evaluation ------------------------------------------------
     def get_auxiliary_decision(self, junction_id: str, advisor: str | None) -> dm.AuxiliaryDecision:
-        self._live(junction_id)
+        j = self._live(junction_id)
         name = advisor or self.settings.default_advisor
         if name not in ADVISORS:
             raise UserError(f"unknown advisor {name!r}; valid: {', '.join(sorted(ADVISORS))}")
-        key = (junction_id, name)
+        key = (j.id, name)
         if key not in self.consulted:
             self.consulted[key] = make_advisor(name)
-        decision = self.consulted[key].decide(self.sim.observe(junction_id))
+        decision = self.consulted[key].decide(self.sim.observe(j.id))
         return dm.AuxiliaryDecision(
-            junction_id=junction_id,
+            junction_id=self.name(j),
             time=self.sim.time,
             advisor=name,
             phase_id=phase_label(decision.phase),
@@ -154,29 +188,36 @@ class LiveRun:
 
     def get_available_actions(self, junction_id: str) -> dm.AvailableActions:
         j = self._live(junction_id)
-        actions = self._actions(j, junction_situation(self.sim, junction_id))
-        return dm.AvailableActions(junction_id=junction_id, time=self.sim.time, actions=actions)
+        actions = self._actions(j, junction_situation(self.sim, j.id))
+        return dm.AvailableActions(junction_id=self.name(j), time=self.sim.time, actions=actions)
 
-    def evaluate_action_feasibility(self, junction_id: str, decision: str) -> dm.Feasibility:
+    def evaluate_action_feasibility(self, junction_id: str, decision: str | dict) -> dm.Feasibility:
         j = self._live(junction_id)
-        options = self._options(j, junction_situation(self.sim, junction_id))
-        clearance = self.sim.interlocks[junction_id].clearance
-        v = feasibility(decision, junction_id, options, self.sim.time, clearance)
-        return dm.Feasibility(junction_id=junction_id, feasible=v.feasible, **asdict(v))
+        facts = junction_situation(self.sim, j.id)
+        text = decision if isinstance(decision, str) else json.dumps(decision)
+        context = DecisionContext(
+            name=self.name(j),
+            now=self.sim.time,
+            clearance=self.sim.interlocks[j.id].clearance,
+            queues={mv.movement_id: mv.queue for mv in self.sim.observe(j.id).movements},
+            emergency=[(e.vehicle, freeing_phases(e, j)[0]) for e in facts.emergency],
+        )
+        v = feasibility(text, j, self._options(j, facts), context)
+        return dm.Feasibility(junction_id=self.name(j), feasible=v.feasible, **asdict(v))
 
     def justify_decision_logic(
         self, junction_id: str, phase_id: str, explanation: str
     ) -> dm.Justification:
         j = self._live(junction_id)
         phase = j.phases[self._phase(j, phase_id)]
-        situation = junction_situation(self.sim, junction_id)
-        queues = {mv.movement_id: mv.queue for mv in self.sim.observe(junction_id).movements}
+        situation = junction_situation(self.sim, j.id)
+        queues = {mv.movement_id: mv.queue for mv in self.sim.observe(j.id).movements}
         reasons = justification(phase, j.phases, situation, queues)
         self.log.record(
-            LogEntry(self.sim.time, junction_id, "justify", phase.label, "recorded", explanation)
+            LogEntry(self.sim.time, self.name(j), "justify", phase.label, "recorded", explanation)
         )
         return dm.Justification(
-            junction_id=junction_id,
+            junction_id=self.name(j),
             phase_id=phase.label,
             serves=list(phase.movements),
             supporting=reasons.supporting,
@@ -194,18 +235,21 @@ class LiveRun:
         j = self._live(junction_id)
         index = self._phase(j, phase_id)
         label = phase_label(index)
-        result = self.sim.request_phase(junction_id, index)
-        self.autopilot.client_set(junction_id, result.status)
+        result = self.sim.request_phase(j.id, index)
+        self.autopilot.client_set(j.id, result.status)
+        name = self.name(j)
         self.log.record(
-            LogEntry(self.sim.time, junction_id, "set_phase", label, result.status, explanation)
+            LogEntry(self.sim.time, name, "set_phase", label, result.status, explanation)
         )
         return cm.SetPhaseResult(
-            junction_id=junction_id,
+            junction_id=name,
             time=self.sim.time,
             phase_id=label,
             status=result.status,
             green_at=result.green_at,
             reason=result.reason,
+            holds=f"{name} is yours until your next step ends, then autopilot "
+            f"{self.settings.autopilot} drives it unless you set it again",
         )
 
     def step(
@@ -230,10 +274,12 @@ class LiveRun:
             )
         arrived = departed = 0
         events: list[str] = []
+        drove: set[str] = set()
+        switches: list[str] = []
         done = 0
         while done < seconds:
             if self.sim.time % interval == 0:
-                self._drive_free_junctions()
+                self._drive_free_junctions(drove, switches)
             chunk = min(seconds - done, interval - int(self.sim.time) % interval)
             report = self.sim.step(chunk)
             done += chunk
@@ -245,7 +291,9 @@ class LiveRun:
                 progress(done, seconds)
             if abandoned() and done < seconds:
                 break
-        self.autopilot.end_interval()
+        self.autopilot.end_step()
+        if not self.sim.done:
+            events += self.watch.changes(self.sim, self.names.name)
         result = cm.StepResult(
             time=self.sim.time,
             stepped=done,
@@ -253,17 +301,25 @@ class LiveRun:
             departed=departed,
             vehicles_running=self.sim.departed - self.sim.arrived,
             new_events=events,
+            autopilot=self.settings.autopilot,
+            autopilot_drove=[
+                self.names.name[jid] for jid in self.network.junctions if jid in drove
+            ],
+            autopilot_switches=switches,
             done=self.sim.done,
         )
         if self.sim.done:
             self.close()
         return result
 
-    def _drive_free_junctions(self) -> None:
-        for jid, decision in self.autopilot.drive(self.sim):
-            label = phase_label(decision.phase)
+    def _drive_free_junctions(self, drove: set[str], switches: list[str]) -> None:
+        free, applied = self.autopilot.drive(self.sim)
+        drove.update(free)
+        for jid, decision in applied:
+            label, name = phase_label(decision.phase), self.names.name[jid]
+            switches.append(f"{name} {label} t={self.sim.time:g}")
             self.log.record(
-                LogEntry(self.sim.time, jid, "autopilot", label, "applied", decision.rationale)
+                LogEntry(self.sim.time, name, "autopilot", label, "applied", decision.rationale)
             )
 
     def get_metrics(self) -> cm.MetricsReport:

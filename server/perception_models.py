@@ -12,15 +12,19 @@ from pydantic import BaseModel, Field
 from advisors.base import phase_label
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
 from sumo_runtime.network_model import Junction
-from sumo_runtime.situation import SituationFacts
+from sumo_runtime.situation import ApproachingEmergency, SituationFacts
 
 from .decision_models import ActionOption, AvailableActions
-from .evaluation import serving_phase
+from .evaluation import freeing_phases, lane_sharers, serving_phase
 
 
 def pct(value: float) -> str:
     # a failed sensor reads -1, which the paper shows to the LLM as -100%
     return "-100%" if value < 0 else f"{value:.0f}%"
+
+
+def shared_note(q: MovementQueue) -> str:
+    return f"; lane shared with {', '.join(q.shared_with)}" if q.shared_with else ""
 
 
 class MovementLayout(BaseModel):
@@ -29,6 +33,7 @@ class MovementLayout(BaseModel):
     lanes: list[str]
     feeds: list[str] = Field(description="outgoing edges this movement leads to")
     permissive: bool = Field(description="green in every phase (yields to conflicting traffic)")
+    shares_lane_with: list[str] = Field(description="movements that use one of its lanes too")
 
 
 class IntersectionLayout(BaseModel):
@@ -36,9 +41,9 @@ class IntersectionLayout(BaseModel):
     movements: dict[str, MovementLayout]
 
     @classmethod
-    def of(cls, j: Junction) -> IntersectionLayout:
+    def of(cls, j: Junction, name: str) -> IntersectionLayout:
         return cls(
-            junction_id=j.id,
+            junction_id=name,
             movements={
                 mv.id: MovementLayout(
                     direction=mv.direction,
@@ -46,6 +51,7 @@ class IntersectionLayout(BaseModel):
                     lanes=list(mv.lanes),
                     feeds=list(mv.out_edges),
                     permissive=mv.id in j.permissive,
+                    shares_lane_with=lane_sharers(mv.id, mv.lanes, j),
                 )
                 for mv in j.movements
             },
@@ -55,6 +61,7 @@ class IntersectionLayout(BaseModel):
         return "\n".join(
             f"{mid}: {m.direction}, {m.number_of_lanes} lane(s)"
             + (" (permissive)" if m.permissive else "")
+            + (f", lane shared with {', '.join(m.shares_lane_with)}" if m.shares_lane_with else "")
             for mid, m in self.movements.items()
         )
 
@@ -69,9 +76,9 @@ class PhaseStructure(BaseModel):
     max_green: float | None
 
     @classmethod
-    def of(cls, j: Junction, cfg: InterlockConfig) -> PhaseStructure:
+    def of(cls, j: Junction, cfg: InterlockConfig, name: str) -> PhaseStructure:
         return cls(
-            junction_id=j.id,
+            junction_id=name,
             phases={p.label: list(p.movements) for p in j.phases},
             permissive_movements=list(j.permissive),
             yellow=cfg.yellow,
@@ -100,6 +107,9 @@ class Occupancy(BaseModel):
 class MovementQueue(BaseModel):
     vehicles: float = Field(description="halting vehicles in the detection zone; -1 = failed")
     metres: float = Field(description="queue length in metres; -1 = failed")
+    shared_with: list[str] = Field(
+        default_factory=list, description="movements sharing a lane: the same vehicles count"
+    )
 
 
 class QueueLength(BaseModel):
@@ -115,22 +125,28 @@ class QueueLength(BaseModel):
         readings: dict[str, tuple[float, float, float]],
         time: float,
         detection_range_m: float,
+        name: str,
     ) -> QueueLength:
         """``readings``: lane -> (occupancy, halting vehicles, queue metres), -1 if failed."""
         queues = {}
         for mv in j.movements:
             lanes = [readings[lane] for lane in mv.lanes]
+            shared = lane_sharers(mv.id, mv.lanes, j)
             if any(r[1] < 0 for r in lanes):
-                queues[mv.id] = MovementQueue(vehicles=-1, metres=-1)
+                queues[mv.id] = MovementQueue(vehicles=-1, metres=-1, shared_with=shared)
             else:
                 queues[mv.id] = MovementQueue(
-                    vehicles=sum(r[1] for r in lanes), metres=round(max(r[2] for r in lanes), 1)
+                    vehicles=sum(r[1] for r in lanes),
+                    metres=round(max(r[2] for r in lanes), 1),
+                    shared_with=shared,
                 )
-        return cls(junction_id=j.id, time=time, detection_range_m=detection_range_m, queues=queues)
+        return cls(junction_id=name, time=time, detection_range_m=detection_range_m, queues=queues)
 
     def to_text(self) -> str:
         return ", ".join(
-            f"{m}: failed" if q.vehicles < 0 else f"{m}: {q.vehicles:.0f} veh ({q.metres:.0f} m)"
+            f"{m}: failed"
+            if q.vehicles < 0
+            else f"{m}: {q.vehicles:.0f} veh ({q.metres:.0f} m{shared_note(q)})"
             for m, q in self.queues.items()
         )
 
@@ -169,9 +185,52 @@ class EmergencyInfo(BaseModel):
     vehicle: str
     movement: str | None
     phase_id: str | None = Field(description="a phase that gives its movement green")
-    distance_m: float
+    freed_by: list[str] = Field(description="phases whose green lets it move now")
+    clears_lane_of: list[str] = Field(
+        description="movements sharing its lane that those phases serve (they go first)"
+    )
+    distance_m: float = Field(description="metres to the stop line")
     speed: float
-    eta_s: float
+    stopped: bool
+    queued_ahead: int = Field(description="vehicles ahead of it on its lane")
+    held_by: str | None = Field(description="incident closing its lane: no phase frees it")
+    eta_s: float = Field(description="s to the stop line at the speed limit (not its speed)")
+
+    def to_text(self) -> str:
+        state = (
+            f"stopped behind {self.queued_ahead} veh"
+            if self.stopped
+            else (f"{self.speed:.0f} m/s, {self.queued_ahead} veh ahead")
+        )
+        if self.held_by:
+            frees = f"held by {self.held_by}: no phase frees it"
+        elif self.freed_by:
+            frees = f"freed by {'/'.join(self.freed_by)}"
+            if self.clears_lane_of:
+                frees += f" (clears its lane shared with {', '.join(self.clears_lane_of)})"
+        else:
+            frees = "no phase needed"
+        return (
+            f"EMERGENCY {self.vehicle} on {self.movement or '?'} {self.distance_m:.0f} m, "
+            f"{state}, ETA {self.eta_s:.0f} s; {frees}"
+        )
+
+    @classmethod
+    def of(cls, e: ApproachingEmergency, j: Junction) -> EmergencyInfo:
+        freed_by, sharers = freeing_phases(e, j)
+        return cls(
+            vehicle=e.vehicle,
+            movement=e.movement,
+            phase_id=serving_phase(e.movement, j.phases),
+            freed_by=freed_by,
+            clears_lane_of=sharers,
+            distance_m=e.distance,
+            speed=e.speed,
+            stopped=e.stopped,
+            queued_ahead=e.queued_ahead,
+            held_by=e.held_by,
+            eta_s=e.eta,
+        )
 
 
 class BlockedInfo(BaseModel):
@@ -202,21 +261,11 @@ class JunctionSituation(BaseModel):
     anomaly: bool = Field(description="an emergency vehicle, a blocked movement or a failed sensor")
 
     @classmethod
-    def of(cls, j: Junction, s: SituationFacts) -> JunctionSituation:
+    def of(cls, j: Junction, s: SituationFacts, name: str) -> JunctionSituation:
         return cls(
-            junction_id=j.id,
+            junction_id=name,
             time=s.time,
-            emergency_vehicles=[
-                EmergencyInfo(
-                    vehicle=e.vehicle,
-                    movement=e.movement,
-                    phase_id=serving_phase(e.movement, j.phases),
-                    distance_m=e.distance,
-                    speed=e.speed,
-                    eta_s=e.eta,
-                )
-                for e in s.emergency
-            ],
+            emergency_vehicles=[EmergencyInfo.of(e, j) for e in s.emergency],
             blocked_movements=[
                 BlockedInfo(
                     movement=b.movement,
@@ -240,12 +289,7 @@ class JunctionSituation(BaseModel):
         )
 
     def to_text(self) -> str:
-        parts = []
-        for e in self.emergency_vehicles:
-            parts.append(
-                f"EMERGENCY {e.vehicle} on {e.movement or '?'} ({e.phase_id or 'no phase'}) "
-                f"{e.distance_m:.0f} m away, ETA {e.eta_s:.0f} s"
-            )
+        parts = [e.to_text() for e in self.emergency_vehicles]
         for b in self.blocked_movements:
             kind = "BLOCKED" if b.fully_blocked else "partly blocked"
             parts.append(f"{b.movement} {kind} by {b.incident} since t={b.since:g}")
@@ -277,6 +321,7 @@ class JunctionSnapshot(BaseModel):
         occ = ", ".join(f"{m}: {pct(v)}" for m, v in self.occupancy.items())
         q = ", ".join(
             f"{m}: {'failed' if v.vehicles < 0 else f'{v.vehicles:.0f}'}"
+            + (f" (={'+'.join(v.shared_with)} lane)" if v.shared_with else "")
             for m, v in self.queues.items()
         )
         actions = AvailableActions(

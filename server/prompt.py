@@ -5,10 +5,11 @@ from __future__ import annotations
 from .perception_models import IntersectionLayout, PhaseStructure
 
 
-def system_prompt(phases: PhaseStructure, layout: IntersectionLayout) -> str:
+def system_prompt(phases: PhaseStructure, layout: IntersectionLayout, autopilot: str) -> str:
     phase_lines = "\n".join(f"- {p}: {' + '.join(ms)}" for p, ms in phases.phases.items())
     movement_lines = "\n".join(
         f"- {mid}: {mv.direction}, {mv.number_of_lanes} lane(s)"
+        + (f", lane shared with {', '.join(mv.shares_lane_with)}" if mv.shares_lane_with else "")
         for mid, mv in layout.movements.items()
     )
     return f"""## Task description
@@ -19,11 +20,13 @@ failed sensors) are handled the way an experienced traffic engineer would.
 
 ## Tools synopsis
 Perception: get_intersection_layout, get_signal_phase_structure (static); get_occupancy,
-get_queue_length, get_phase_id, get_junction_situation, get_junction_snapshot (dynamic).
+get_queue_length, get_phase_id, get_junction_situation, get_junction_snapshot (dynamic);
+get_network_situation (which junctions of the map need attention).
 Decision support: get_auxiliary_decision (a conventional controller's choice and its reason),
 get_available_actions. Evaluation: evaluate_action_feasibility (check your decision before it
 is executed), justify_decision_logic (record your reasoning; returns facts for and against).
-Control: set_phase, step.
+Control: set_phase, step. A set_phase holds the junction until your next step ends; a
+junction you do not set before a step is driven by the autopilot ({autopilot}) during it.
 
 ## Observations
 Movements of this junction:
@@ -34,12 +37,16 @@ Yellow {phases.yellow:g} s and minimum green {phases.min_green:g} s are enforced
 safety interlock: an early request is deferred, never executed early.
 
 ## Attention points
-1. Emergency vehicles first: if one approaches, give green to the phase serving its movement.
+1. Emergency vehicles first: give green to a phase that frees it ("freed by"), unless an
+   incident holds it (no phase helps) or it is far away and moving.
 2. Never give green to a phase whose movements are all blocked by an incident: it discharges
    nobody. Prefer phases whose vehicles can actually move.
 3. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the
    opposite approach and recent history.
-4. In normal traffic the auxiliary decision is usually sound; deviate only with a reason.
+4. The auxiliary decision sees queues only: no advisor sees emergency vehicles, incidents or
+   failed sensors (a failed sensor looks like an empty road to it), and unitsa only keeps
+   the current phase or moves to the next in program order. In normal traffic follow it
+   unless the queues say otherwise.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
 
 ## Output format

@@ -8,15 +8,16 @@ from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
 from typing import Annotated, Any, Protocol, TypeVar
 
-from mcp.server.mcpserver import Context, MCPServer
+from mcp.server.mcpserver import Context
 from mcp.server.mcpserver.exceptions import ToolError
 from mcp.types import CallToolResult, TextContent, ToolAnnotations
-from pydantic import Field
+from pydantic import BaseModel, Field
 
 from sumo_runtime.simulation import SimulationError
 
 from .errors import UserError
 from .session import Session
+from .tool_server import ToolServer
 
 Tool = TypeVar("Tool", bound=Callable[..., Awaitable[CallToolResult]])
 
@@ -30,13 +31,17 @@ class Output(Protocol):
 
 
 MAX_ID = 200  # characters of a junction id a client may send
-JunctionId = Annotated[
-    str, Field(min_length=1, max_length=MAX_ID, description="traffic-light id from list_junctions")
-]
+# no length bounds in the schema (bytes in every listing): an unknown id, however long, gets
+# "unknown junction" with the valid ids, its echo cut to 60 characters
+JunctionId = Annotated[str, Field(description="from list_junctions")]
+# strict: a boolean is not a phase number (lax pydantic would read true as 1, P1)
 PhaseId = Annotated[
-    Annotated[str, Field(min_length=1, max_length=16)] | Annotated[int, Field(ge=0, le=999)],
-    Field(description='phase id "P1".."Pn" (a bare number n means Pn)'),
+    Annotated[str, Field(strict=True, min_length=1, max_length=16)]
+    | Annotated[int, Field(strict=True, ge=0, le=999)],
+    Field(description='"P1".."Pn" (a bare number n means Pn)'),
 ]
+# every tool takes it; the server's instructions say what it does, once
+Detail = Annotated[bool, Field(strict=True)]
 Explanation = Annotated[str, Field(max_length=4000)]
 
 READ = ToolAnnotations(
@@ -52,8 +57,6 @@ RESET = ToolAnnotations(
     read_only_hint=False, destructive_hint=True, idempotent_hint=False, open_world_hint=False
 )
 
-J = 'junction_id (str): a traffic-light id from list_junctions, e.g. "J"'
-
 
 def doc(description: str, inputs: str, output: str, example: str) -> str:
     """A tool description in the paper's tool-prompt format."""
@@ -64,6 +67,7 @@ def doc(description: str, inputs: str, output: str, example: str) -> str:
 class _Entry:
     fn: Callable[..., Awaitable[CallToolResult]]
     annotations: ToolAnnotations
+    output: type[BaseModel]
     description: str
 
 
@@ -74,16 +78,25 @@ class Toolset:
     def __init__(self) -> None:
         self._entries: list[_Entry] = []
 
-    def tool(self, annotations: ToolAnnotations, description: str) -> Callable[[Tool], Tool]:
+    def tool(
+        self, annotations: ToolAnnotations, output: type[BaseModel], description: str
+    ) -> Callable[[Tool], Tool]:
+        """A tool whose result is ``output`` (sent as text; as structure too with detail)."""
+
         def add(fn: Tool) -> Tool:
-            self._entries.append(_Entry(fn, annotations, description))
+            self._entries.append(_Entry(fn, annotations, output, description))
             return fn
 
         return add
 
-    def register(self, server: MCPServer) -> None:
+    def register(self, server: ToolServer) -> None:
         for e in self._entries:
-            server.add_tool(e.fn, description=e.description, annotations=e.annotations)
+            server.add_checked_tool(e.fn, description=e.description, annotations=e.annotations)
+
+    def output_schemas(self) -> dict[str, dict[str, Any]]:
+        """Tool name -> JSON schema of its structured result (the lalight://schemas resource:
+        listed once there instead of in every tools/list)."""
+        return {e.fn.__name__: e.output.model_json_schema() for e in self._entries}
 
 
 def session_of(ctx: Context) -> Session:
@@ -92,7 +105,11 @@ def session_of(ctx: Context) -> Session:
 
 
 async def call_run(
-    ctx: Context, method: Callable[..., Output], *args: Any, slow: bool = False
+    ctx: Context,
+    method: Callable[..., Output],
+    *args: Any,
+    detail: bool = False,
+    slow: bool = False,
 ) -> CallToolResult:
     """``method`` of the current run with ``args``, serialized by the session; slow calls
     leave the event loop for a worker thread."""
@@ -101,11 +118,12 @@ async def call_run(
     def work() -> Output:
         return method(session.current(), *args)
 
-    return await answer(session.call(work) if slow else session.call_inline(work))
+    return await answer(session.call(work) if slow else session.call_inline(work), detail)
 
 
-async def answer(pending: Awaitable[Output]) -> CallToolResult:
-    """The structured result with its text rendering; a caller's mistake as a ToolError."""
+async def answer(pending: Awaitable[Output], detail: bool = False) -> CallToolResult:
+    """The compact text rendering, with the structured result too when ``detail`` is asked
+    for; a caller's mistake as a ToolError."""
     try:
         model = await pending
     except UserError as exc:
@@ -114,5 +132,5 @@ async def answer(pending: Awaitable[Output]) -> CallToolResult:
         raise ToolError(f"simulation error: {exc}") from None
     return CallToolResult(
         content=[TextContent(type="text", text=model.to_text())],
-        structured_content=model.model_dump(mode="json"),
+        structured_content=model.model_dump(mode="json") if detail else None,
     )

@@ -136,28 +136,34 @@ class SignalInterlock:
     def request(self, phase: int, now: float) -> RequestResult:
         self._check(phase)
         green = self.stage is Stage.GREEN
+        # a queued request this one replaces is named in the reply: nothing is dropped silently
+        replaced = self.pending if self.pending not in (None, phase) else None
+        note = "" if replaced is None else f"; replaces the queued request for P{replaced + 1}"
         if phase == self.phase:
             self.pending = None
             reason = "phase is already green" if green else "already switching to it"
-            return RequestResult("kept", phase, self._green_start(), reason)
+            return RequestResult("kept", phase, self._green_start(), reason + note)
         age = now - self.green_since
         if green and age >= self.config.min_green:
             self.pending = None
             self._start_transition(phase, now)
             return RequestResult(
-                "applied", phase, self._green_start(), "transition started (yellow first)"
+                "applied", phase, self._green_start(), "transition started (yellow first)" + note
             )
         self.pending = phase
         if green:
             why = f"minimum green {self.config.min_green:g} s: current phase green for {age:g} s"
         else:
             why = (
-                f"a transition to phase {self.phase} is running and that green must last "
+                f"a transition to P{self.phase + 1} is running and that green must last "
                 f"{self.config.min_green:g} s"
             )
         at = self.earliest_switch(now)
         return RequestResult(
-            "deferred", phase, self.earliest_green(phase, now), f"{why}; switch queued for t={at:g}"
+            "deferred",
+            phase,
+            self.earliest_green(phase, now),
+            f"{why}; switch queued for t={at:g}{note}",
         )
 
     def _start_transition(self, target: int, now: float) -> None:

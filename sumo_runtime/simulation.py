@@ -91,6 +91,20 @@ def write_detectors(network: NetworkModel, layout: DetectionLayout, path: Path) 
     ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
 
 
+@dataclass(frozen=True)
+class EmergencyPosition:
+    """An emergency vehicle on a junction's approach (``Simulation.emergency_approaching``)."""
+
+    vehicle: str
+    edge: str  # the junction's incoming edge it will arrive on
+    next_edge: str | None  # the edge after it: which movement it takes
+    lane: str  # the lane it is on now
+    distance: float  # metres to the stop line
+    speed: float
+    speed_limit: float  # of the lane it is on
+    ahead_on_lane: int  # vehicles ahead of it on its lane
+
+
 @dataclass
 class StepReport:
     time: float
@@ -350,33 +364,48 @@ class Simulation:
                         out.append((v, lane, waited))
         return out
 
-    def emergency_approaching(
-        self, junction_id: str
-    ) -> list[tuple[str, str, str | None, float, float]]:
+    def emergency_approaching(self, junction_id: str) -> list[EmergencyPosition]:
         """Emergency vehicles on a junction's approaches, upstream detection zones included
-        (on real maps the stop-line edge is often a few metres long): (id, incoming edge,
-        the edge after it, metres to the stop line, speed)."""
+        (on real maps the stop-line edge is often a few metres long)."""
         incoming = set(self.network.junctions[junction_id].incoming_edges)
         watched = self._zone_edges[junction_id]
         out = []
         with SUMO_LOCK:
             self._require_running()
+            vehicle = self.sumo.vehicle
             for vid in sorted(self.emergency_active):
-                road = self.sumo.vehicle.getRoadID(vid)
+                road = vehicle.getRoadID(vid)
                 if road not in watched:
                     continue
-                route = self.sumo.vehicle.getRoute(vid)
-                k = self.sumo.vehicle.getRouteIndex(vid)
-                length = self.sumo.lane.getLength(self.sumo.vehicle.getLaneID(vid))
-                distance = max(0.0, length - self.sumo.vehicle.getLanePosition(vid))
+                route = vehicle.getRoute(vid)
+                k = vehicle.getRouteIndex(vid)
+                lane = vehicle.getLaneID(vid)
+                position = vehicle.getLanePosition(vid)
+                distance = max(0.0, self.sumo.lane.getLength(lane) - position)
                 # walk the route down to the junction (each edge in between adds its length)
                 while route[k] not in incoming and k + 1 < len(route) and route[k + 1] in watched:
                     k += 1
                     distance += self._edge_length(route[k])
                 if route[k] not in incoming:
                     continue  # it turns off before reaching this junction
-                nxt = route[k + 1] if k + 1 < len(route) else None
-                out.append((vid, route[k], nxt, distance, self.sumo.vehicle.getSpeed(vid)))
+                ahead = sum(
+                    vehicle.getLanePosition(other) > position
+                    for other in self.sumo.lane.getLastStepVehicleIDs(lane)
+                )
+                out.append(
+                    EmergencyPosition(
+                        vehicle=vid,
+                        edge=route[k],
+                        next_edge=route[k + 1] if k + 1 < len(route) else None,
+                        lane=lane,
+                        distance=distance,
+                        speed=vehicle.getSpeed(vid),
+                        speed_limit=self.network.lanes[lane].speed
+                        if lane in self.network.lanes
+                        else vehicle.getAllowedSpeed(vid),
+                        ahead_on_lane=ahead,
+                    )
+                )
         return out
 
     def _edge_length(self, edge: str) -> float:

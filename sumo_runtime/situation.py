@@ -11,13 +11,31 @@ from .simulation import SUMO_LOCK, Simulation
 SPILLBACK_OCCUPANCY = 70.0  # % on a downstream detector: the exit is backing up
 
 
+STOPPED_SPEED = 1.0  # m/s: slower than this an emergency vehicle is standing, not moving
+MAX_ETA = 999.0
+
+
+def eta(distance: float, speed: float, speed_limit: float) -> float:
+    """Seconds to the stop line at the speed limit (or its own speed when faster): when it
+    can be at the line once the way is clear. It shrinks as the vehicle comes closer and does
+    not grow when it stops; ``stopped`` and ``queued_ahead`` say what holds it."""
+    return round(min(distance / max(speed, speed_limit, 0.1), MAX_ETA), 1)
+
+
 @dataclass(frozen=True)
 class ApproachingEmergency:
     vehicle: str
     movement: str | None  # None when its next edge is not a movement of this junction
     distance: float  # metres to the stop line
     speed: float
-    eta: float  # seconds to the stop line at the current speed (capped for stopped vehicles)
+    eta: float  # seconds to the stop line (see ``eta``)
+    lane: str | None = None  # the lane it is on now
+    queued_ahead: int = 0  # vehicles ahead of it on its lane
+    held_by: str | None = None  # an incident closing its lane or its movement: no green helps
+
+    @property
+    def stopped(self) -> bool:
+        return self.speed < STOPPED_SPEED
 
 
 @dataclass(frozen=True)
@@ -57,23 +75,36 @@ class SituationFacts:
 def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
     junction = sim.network.junctions[junction_id]
     with SUMO_LOCK:
+        incidents = [
+            i for i in sim.schedule.active_incidents(sim.time) if i.junction == junction_id
+        ]
         emergency = []
         movement_by = {(m.edge, out): m.id for m in junction.movements for out in m.out_edges}
-        for vid, road, nxt, distance, speed in sim.emergency_approaching(junction_id):
+        for p in sim.emergency_approaching(junction_id):
+            movement = movement_by.get((p.edge, p.next_edge)) if p.next_edge else None
+            held = next(
+                (
+                    i.id
+                    for i in incidents
+                    if p.lane in i.lanes or (movement and movement in i.blocked_movements)
+                ),
+                None,
+            )
             emergency.append(
                 ApproachingEmergency(
-                    vehicle=vid,
-                    movement=movement_by.get((road, nxt)) if nxt else None,
-                    distance=round(distance, 1),
-                    speed=round(speed, 2),
-                    eta=round(min(distance / max(speed, 0.1), 999.0), 1),
+                    vehicle=p.vehicle,
+                    movement=movement,
+                    distance=round(p.distance, 1),
+                    speed=round(p.speed, 2),
+                    eta=eta(p.distance, p.speed, p.speed_limit),
+                    lane=p.lane,
+                    queued_ahead=p.ahead_on_lane,
+                    held_by=held,
                 )
             )
         emergency.sort(key=lambda e: e.distance)
         blocked = []
-        for inc in sim.schedule.active_incidents(sim.time):
-            if inc.junction != junction_id:
-                continue
+        for inc in incidents:
             for mid in inc.affected_movements:
                 lanes = junction.movement(mid).lanes
                 closed = sum(lane in inc.lanes for lane in lanes)

@@ -20,6 +20,7 @@ TOOLS = (
     "get_queue_length",
     "get_phase_id",
     "get_junction_situation",
+    "get_network_situation",
     "get_junction_snapshot",
     "get_auxiliary_decision",
     "get_available_actions",
@@ -33,7 +34,9 @@ WRITING = {"load_scenario", "justify_decision_logic", "set_phase", "step"}
 READ_ONLY = set(TOOLS) - WRITING
 # the tools that take a junction_id
 JUNCTION_TOOLS = [
-    t for t in TOOLS if t not in {"list_junctions", "load_scenario", "step", "get_metrics"}
+    t
+    for t in TOOLS
+    if t not in {"list_junctions", "load_scenario", "get_network_situation", "step", "get_metrics"}
 ]
 
 

@@ -7,17 +7,20 @@ import pytest
 
 from server.errors import UserError
 from server.evaluation import (
+    DecisionContext,
     PhaseOption,
     feasibility,
+    freeing_phases,
     justification,
     parse_decision,
     phase_index,
     phase_options,
     serving_phase,
 )
+from server.perception_models import JunctionSituation
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
-from sumo_runtime.network_model import Phase
-from sumo_runtime.situation import ApproachingEmergency, BlockedMovement, SituationFacts
+from sumo_runtime.network_model import Junction, Movement, Phase
+from sumo_runtime.situation import ApproachingEmergency, BlockedMovement, SituationFacts, eta
 
 # the bundled four_way's phases; E1-r turns right on every phase (permissive)
 PHASES = (
@@ -29,6 +32,20 @@ PHASES = (
 P1, P2, P3, P4 = PHASES
 MOVEMENTS = [mv for p in PHASES for mv in p.movements]
 LABELS = ["P1", "P2", "P3", "P4"]
+
+
+def movement(mid: str, *lanes: str) -> Movement:
+    edge, direction = mid.split("-")
+    return Movement(mid, edge, direction, lanes, (), (), ())
+
+
+# one lane per movement, except E1-r, the permissive right turn, which shares E1-s's lane
+JUNCTION = Junction(
+    "J",
+    tuple(movement(m, f"{m}_0") for m in MOVEMENTS) + (movement("E1-r", "E1-s_0"),),
+    PHASES,
+    ("E1-r",),
+)
 
 
 def facts(
@@ -106,7 +123,7 @@ def test_the_largest_queue_supports_its_phase_and_contradicts_the_others() -> No
 def test_an_equal_queue_counts_as_the_largest() -> None:
     # P1 comes first among the largest, yet P3's equal queue is no reason against P3
     r = justification(P3, PHASES, facts(), queues(E1_s=3, E2_s=3))
-    assert "P3 has the largest known queue able to move (4 veh)" in r.supporting
+    assert "P3 has the largest known queue able to move (4 veh, as large as P1's)" in r.supporting
     assert r.contradicting == []
 
 
@@ -158,8 +175,14 @@ def options(situation: SituationFacts | None = None, p3_green: float = NOW + CLE
     return phase_options(PHASES, situation or facts(), greens, current=0)
 
 
-def check(decision: str, opts: list[PhaseOption] | None = None):
-    return feasibility(decision, "J", opts or options(), NOW, CLEARANCE)
+def check(
+    decision: str,
+    opts: list[PhaseOption] | None = None,
+    emergency: tuple[tuple[str, list[str]], ...] = (),
+    **given: float,
+):
+    context = DecisionContext("J", NOW, CLEARANCE, queues(**given), emergency)
+    return feasibility(decision, JUNCTION, opts or options(), context)
 
 
 def test_a_well_formed_decision_is_feasible() -> None:
@@ -169,13 +192,29 @@ def test_a_well_formed_decision_is_feasible() -> None:
     assert check('{"phase_id": 4, "explanation": "x"}').phase_id == "P4"
 
 
+@pytest.mark.parametrize("bare", ["P3", "3", " p3 "])
+def test_a_bare_phase_id_is_checked_as_set_phase_takes_it(bare: str) -> None:
+    v = check(bare)
+    assert v.feasible and v.phase_id == "P3" and v.explanation is None
+    assert v.warnings == ["no explanation: the decision log will not say why"]
+
+
+def test_a_feasible_decision_says_when_its_green_starts_what_it_strands_and_who_waits() -> None:
+    # every movement queues 1 vehicle, E2-s 6: P1 leaves the six others (E1-r is permissive)
+    v = check('{"phase_id": "P1", "explanation": "x"}', E2_s=6, emergency=(("emv1", ["P3"]),))
+    assert v.green_at == NOW and v.strands == 6 + 5
+    assert v.emergency_waits == ["emv1 waits (needs P3)"]
+    w = check('{"phase_id": "P3", "explanation": "x"}', E2_s=6, emergency=(("emv1", ["P3"]),))
+    assert w.green_at == NOW + CLEARANCE and w.strands == 6 and w.emergency_waits == []
+    # an emergency vehicle no phase can free (held by an incident) waits for none of them
+    assert check("P1", emergency=(("emv2", []),)).emergency_waits == []
+
+
 @pytest.mark.parametrize(
     "decision, problem",
     [
         ('{"explanation": "why"}', 'missing "phase_id"'),
         ('{"phase_id": "P7", "explanation": "x"}', "junction J has no phase 'P7'; valid: P1, P2"),
-        ('{"phase_id": "P2", "explanation": "  "}', 'missing or empty "explanation"'),
-        ('{"phase_id": "P2", "explanation": 5}', 'missing or empty "explanation"'),
         ('{"phase_id": "P2", "explanation": "x",}', "malformed JSON"),
         ('{"phase_id": ' + "[" * 3000 + "]" * 3000 + "}", "JSON nested too deeply"),
         ('["P2", "because"]', "no JSON object found"),
@@ -188,9 +227,11 @@ def test_a_bad_decision_names_its_problem(decision: str, problem: str) -> None:
     assert any(problem in p for p in v.problems), v.problems
 
 
-def test_both_problems_of_a_decision_are_reported() -> None:
-    v = check('{"phase_id": "P7"}')
-    assert len(v.problems) == 2 and v.phase_id is None and v.explanation is None
+@pytest.mark.parametrize("explanation", ['"  "', "5"])
+def test_an_empty_explanation_is_a_warning_not_a_problem(explanation: str) -> None:
+    v = check('{"phase_id": "P2", "explanation": ' + explanation + "}")
+    assert v.feasible and v.explanation is None
+    assert v.warnings == ["no explanation: the decision log will not say why"]
 
 
 def test_a_fully_blocked_phase_is_a_problem_a_partly_blocked_one_a_warning() -> None:
@@ -204,6 +245,33 @@ def test_a_fully_blocked_phase_is_a_problem_a_partly_blocked_one_a_warning() -> 
     partly = options(facts(blocked=(block("E1-l", True),)))
     w = check('{"phase_id": "P2", "explanation": "x"}', partly)
     assert w.feasible and w.warnings == ["P2 serves blocked E1-l"]
+
+
+# which phase frees an emergency vehicle ------------------------------------------------------
+def at(movement: str | None, lane: str | None, speed: float = 0.0, **extra) -> ApproachingEmergency:
+    return ApproachingEmergency("emv1", movement, 8.0, speed, 1.6, lane=lane, **extra)
+
+
+def test_an_emergency_vehicle_stopped_at_the_line_is_freed_by_its_phase() -> None:
+    e = at("E2-s", "E2-s_0", queued_ahead=0)
+    assert e.stopped
+    assert freeing_phases(e, JUNCTION) == (["P3"], [])
+
+
+def test_an_emergency_vehicle_behind_a_roadblock_is_freed_by_no_phase() -> None:
+    assert freeing_phases(at("E2-s", "E2-s_0", held_by="rbi0"), JUNCTION) == ([], [])
+
+
+def test_a_permissive_turn_on_a_shared_lane_is_freed_by_the_phase_clearing_that_lane() -> None:
+    # E1-r needs no phase itself, but the through traffic ahead of it on E1-s's lane does
+    assert freeing_phases(at("E1-r", "E1-s_0"), JUNCTION) == (["P1"], ["E1-s"])
+
+
+def test_several_emergency_vehicles_each_get_their_own_phases() -> None:
+    vehicles = [at("E2-s", "E2-s_0"), at("E1-r", "E1-s_0"), at("E4-l", "E4-l_0", speed=9.0)]
+    assert [freeing_phases(e, JUNCTION)[0] for e in vehicles] == [["P3"], ["P1"], ["P4"]]
+    # a vehicle whose movement is unknown (it leaves the junction's movements) needs none
+    assert freeing_phases(at(None, None), JUNCTION) == ([], [])
 
 
 def test_minimum_green_warns_when_the_green_comes_later_than_the_clearance() -> None:
@@ -253,3 +321,24 @@ def test_during_a_transition_the_target_and_the_others() -> None:
 def test_earliest_green_of_an_unknown_phase_is_refused() -> None:
     with pytest.raises(ValueError, match="valid phases are 0..2"):
         SignalInterlock(GREENS, CFG).earliest_green(3, now=0)
+
+
+def test_the_eta_of_an_emergency_vehicle_does_not_grow_when_it_stops() -> None:
+    moving, slowing, stopped = (eta(80.0, v, speed_limit=10.0) for v in (10.0, 4.0, 0.0))
+    assert moving == slowing == stopped == 8.0
+    assert eta(40.0, 0.0, 10.0) < stopped  # closer, sooner
+    assert eta(80.0, 20.0, 10.0) == 4.0  # faster than the limit: its own speed
+
+
+def test_the_situation_text_names_the_phase_that_frees_each_emergency_vehicle() -> None:
+    vehicles = [
+        ApproachingEmergency("emv1", "E2-s", 8.0, 0.0, 0.6, lane="E2-s_0", queued_ahead=0),
+        ApproachingEmergency("emv2", "E1-r", 30.0, 0.0, 2.1, lane="E1-s_0", queued_ahead=3),
+        ApproachingEmergency("emv3", "E4-s", 46.0, 0.0, 3.3, lane="E4-s_0", held_by="rbi0"),
+    ]
+    text = JunctionSituation.of(JUNCTION, facts(emergency=tuple(vehicles)), "J").to_text()
+    lines = text.split("; EMERGENCY ")
+    assert "emv1 on E2-s 8 m, stopped behind 0 veh, ETA 1 s; freed by P3" in lines[0]
+    assert "emv2 on E1-r 30 m, stopped behind 3 veh" in lines[1]
+    assert "freed by P1 (clears its lane shared with E1-s)" in lines[1]
+    assert "emv3 on E4-s 46 m" in lines[2] and "held by rbi0: no phase frees it" in lines[2]

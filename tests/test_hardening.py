@@ -53,13 +53,13 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server(tmp_path: Path) -
         http = httpx2.AsyncClient(timeout=60)
         async with http, Client(streamable_http_client(url, http_client=http)) as c:
             with anyio.move_on_after(3):
-                await c.call_tool("step", {"seconds": 3000}, progress_callback=seen)
+                await c.call_tool("step", {"detail": True, "seconds": 3000}, progress_callback=seen)
 
     async def other() -> float:
         http = httpx2.AsyncClient(timeout=60)
         async with http, Client(streamable_http_client(url, http_client=http)) as c:
             with anyio.fail_after(5):
-                r = await c.call_tool("get_phase_id", {"junction_id": "J11"})
+                r = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J11"})
             assert not r.is_error
             return r.structured_content["time"]
 
@@ -159,15 +159,17 @@ def test_reloads_leave_no_temporary_folders_and_the_decision_log_is_capped(monke
         held = []
         async with Client(server) as c:
             for seed in range(1, 6):
-                r = await c.call_tool("load_scenario", {"seed": seed, "horizon": 600})
+                r = await c.call_tool(
+                    "load_scenario", {"detail": True, "seed": seed, "horizon": 600}
+                )
                 assert not r.is_error
                 held.append(len(_serve_folders() - before))
-            bad = await c.call_tool("load_scenario", {"network": "atlantis"})
+            bad = await c.call_tool("load_scenario", {"detail": True, "network": "atlantis"})
             assert bad.is_error
             for _ in range(40):
                 await c.call_tool(
                     "justify_decision_logic",
-                    {"junction_id": "J", "phase_id": "P1", "explanation": "why"},
+                    {"detail": True, "junction_id": "J", "phase_id": "P1", "explanation": "why"},
                 )
             log = (await c.read_resource("lalight://decision-log")).contents[0].text
         return held, log

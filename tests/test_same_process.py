@@ -43,9 +43,11 @@ def test_reloaded_scenario_repeats_a_fresh_run(
     load = {"network": network, "scenario": scenario, "seed": seed, "horizon": horizon}
 
     async def run_to_end(c: Client) -> dict:
-        while not (await c.call_tool("step", {"seconds": 300})).structured_content["done"]:
+        while not (await c.call_tool("step", {"detail": True, "seconds": 300})).structured_content[
+            "done"
+        ]:
             pass
-        metrics = (await c.call_tool("get_metrics", {})).structured_content
+        metrics = (await c.call_tool("get_metrics", {"detail": True})).structured_content
         return {k: v for k, v in metrics.items() if k not in ("time", "final")}
 
     async def go() -> list[dict]:

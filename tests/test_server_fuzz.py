@@ -110,7 +110,7 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
 
             async def stepper():
                 for _ in range(20):
-                    r = await c.call_tool("step", {"seconds": 30})
+                    r = await c.call_tool("step", {"detail": True, "seconds": 30})
                     assert not r.is_error, r.content[0].text
 
             async with anyio.create_task_group() as tg:
@@ -119,15 +119,17 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
                     tg.start_soon(fire, calls[k::4])
             # the simulation still runs to its horizon afterwards
             while True:
-                t = await c.call_tool("get_phase_id", {"junction_id": "J"})
+                t = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J"})
                 if t.is_error:
                     break
                 now = t.structured_content["time"]
                 if now >= horizon:
                     break
-                r = await c.call_tool("step", {"seconds": int(min(600, horizon - now))})
+                r = await c.call_tool(
+                    "step", {"detail": True, "seconds": int(min(600, horizon - now))}
+                )
                 assert not r.is_error, r.content[0].text
-            return (await c.call_tool("get_metrics", {})).structured_content
+            return (await c.call_tool("get_metrics", {"detail": True})).structured_content
 
     final = anyio.run(go)
     assert answered["ok"] + answered["error"] == len(calls) >= 2000

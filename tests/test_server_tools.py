@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import anyio
@@ -19,26 +20,32 @@ def run_async(fn):
     return anyio.run(fn)
 
 
-def test_tool_list_is_complete_and_described(tmp_path: Path) -> None:
+def test_tool_list_is_complete_described_and_small(tmp_path: Path) -> None:
     srv = MonitoredServer(RunSpec(horizon=60), ServerSettings(out_dir=tmp_path))
 
     async def go():
         async with Client(srv.server) as c:
-            return (await c.list_tools()).tools
+            listed = await c.list_tools()
+            schemas = (await c.read_resource("lalight://schemas")).contents[0].text
+            return listed, json.loads(schemas)
 
-    tools = run_async(go)
+    listed, schemas = run_async(go)
+    tools = listed.tools
     assert [t.name for t in tools] == list(TOOLS)
     for t in tools:
         for part in ("Description:", "Input:", "Output:", "Example:"):
             assert part in t.description, (t.name, part)
-        assert t.output_schema and t.output_schema.get("properties"), t.name
+        # results are text unless detail is asked for: their schemas are listed once, apart
+        assert t.output_schema is None and schemas[t.name].get("properties"), t.name
+        assert "detail" in t.input_schema["properties"], t.name
+        assert "title" not in json.dumps(t.input_schema), t.name
         assert t.annotations is not None
         assert t.annotations.read_only_hint is (t.name in READ_ONLY), t.name
+    size = len(listed.model_dump_json(by_alias=True, exclude_none=True))
+    assert size <= 12 * 1024, size
     by_name = {t.name: t for t in tools}
     step_schema = by_name["step"].input_schema["properties"]["seconds"]
     assert '"maximum": 3600' in str(step_schema).replace("'", '"')
-    junction = by_name["get_occupancy"].input_schema["properties"]["junction_id"]
-    assert junction["maxLength"] == 200
 
 
 @pytest.mark.slow
@@ -136,7 +143,11 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
         ("get_occupancy", {"junction_id": "nope"}, "valid junction ids: J"),
         ("set_phase", {"junction_id": "J", "phase_id": "P9"}, "valid: P1, P2, P3, P4"),
         ("set_phase", {"junction_id": "J", "phase_id": "left"}, "not of the form P<n>"),
-        ("step", {"seconds": 5000}, "less than or equal to 3600"),
+        (
+            "step",
+            {"seconds": 5000},
+            "step: seconds=5000 is not valid; expected an integer from 1 to 3600",
+        ),
         ("step", {"seconds": 120}, "only 60 s remain"),
         ("get_auxiliary_decision", {"junction_id": "J", "advisor": "oracle"}, "max_pressure"),
         ("load_scenario", {"network": "/etc/passwd"}, "valid: four_way, shanghai, three_way"),
@@ -149,7 +160,7 @@ def test_user_mistakes_are_clear_tool_errors(name, args, expected, tmp_path: Pat
     async def go():
         async with Client(srv.server) as c:
             r = await c.call_tool(name, args)
-            after = await c.call_tool("get_phase_id", {"junction_id": "J"})
+            after = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J"})
             return r, after
 
     r, after = run_async(go)
@@ -172,12 +183,17 @@ def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
             done = False
             while not done:
                 aux = await c.call_tool(
-                    "get_auxiliary_decision", {"junction_id": "J", "advisor": "max_pressure"}
+                    "get_auxiliary_decision",
+                    {"detail": True, "junction_id": "J", "advisor": "max_pressure"},
                 )
                 phase = aux.structured_content["phase_id"]
-                await c.call_tool("set_phase", {"junction_id": "J", "phase_id": phase})
-                done = (await c.call_tool("step", {"seconds": 5})).structured_content["done"]
-            return (await c.call_tool("get_metrics", {})).structured_content
+                await c.call_tool(
+                    "set_phase", {"detail": True, "junction_id": "J", "phase_id": phase}
+                )
+                done = (
+                    await c.call_tool("step", {"detail": True, "seconds": 5})
+                ).structured_content["done"]
+            return (await c.call_tool("get_metrics", {"detail": True})).structured_content
 
     via_mcp = run_async(go)
     prepared = prepare_run(RunSpec(scenario="emv+so", seed=3, horizon=horizon), tmp_path / "direct")
@@ -194,11 +210,13 @@ def test_default_steps_end_exactly_at_an_odd_horizon(tmp_path: Path) -> None:
         async with Client(srv.server) as c:
             times = []
             while True:
-                r = await c.call_tool("step", {})
+                r = await c.call_tool("step", {"detail": True})
                 assert not r.is_error, r.content[0].text
                 times.append(r.structured_content["time"])
                 if r.structured_content["done"]:
-                    return times, (await c.call_tool("get_metrics", {})).structured_content
+                    return times, (
+                        await c.call_tool("get_metrics", {"detail": True})
+                    ).structured_content
 
     times, metrics = run_async(go)
     assert times[-2:] == [60.0, 62.0] and metrics["final"]
@@ -214,12 +232,16 @@ def test_autopilot_keeps_a_deferred_client_request(tmp_path: Path) -> None:
 
     async def go():
         async with Client(srv.server) as c:
-            await c.call_tool("step", {"seconds": 5})
-            r = await c.call_tool("set_phase", {"junction_id": "J", "phase_id": "P3"})
+            await c.call_tool("step", {"detail": True, "seconds": 5})
+            r = await c.call_tool(
+                "set_phase", {"detail": True, "junction_id": "J", "phase_id": "P3"}
+            )
             assert r.structured_content["status"] == "deferred"
             # fixed_time (30 s greens) would keep P1 at t=10 and so cancel the request
-            await c.call_tool("step", {"seconds": 15})
-            return (await c.call_tool("get_phase_id", {"junction_id": "J"})).structured_content
+            await c.call_tool("step", {"detail": True, "seconds": 15})
+            return (
+                await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J"})
+            ).structured_content
 
     state = run_async(go)
     assert state["phase_id"] == "P3" and not state["in_yellow"] and state["time"] == 20
@@ -232,7 +254,8 @@ def test_feasibility_survives_deeply_nested_json(tmp_path: Path) -> None:
     async def go():
         async with Client(srv.server) as c:
             return await c.call_tool(
-                "evaluate_action_feasibility", {"junction_id": "J", "decision": decision}
+                "evaluate_action_feasibility",
+                {"detail": True, "junction_id": "J", "decision": decision},
             )
 
     r = run_async(go)
@@ -246,10 +269,10 @@ def test_live_metrics_agree_with_the_final_ones(tmp_path: Path) -> None:
 
     async def go():
         async with Client(srv.server) as c:
-            await c.call_tool("step", {"seconds": 1199})
-            live = (await c.call_tool("get_metrics", {})).structured_content
-            await c.call_tool("step", {"seconds": 1})
-            return live, (await c.call_tool("get_metrics", {})).structured_content
+            await c.call_tool("step", {"detail": True, "seconds": 1199})
+            live = (await c.call_tool("get_metrics", {"detail": True})).structured_content
+            await c.call_tool("step", {"detail": True, "seconds": 1})
+            return live, (await c.call_tool("get_metrics", {"detail": True})).structured_content
 
     live, final = run_async(go)
     assert not live["final"] and final["final"]

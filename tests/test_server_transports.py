@@ -29,15 +29,18 @@ def stdio_params(*args: str) -> StdioServerParameters:
 async def _drive(params: StdioServerParameters) -> dict:
     async with Client(params) as c:
         tools = {t.name for t in (await c.list_tools()).tools}
-        junctions = (await c.call_tool("list_junctions", {})).structured_content["junctions"]
+        junctions = (await c.call_tool("list_junctions", {"detail": True})).structured_content[
+            "junctions"
+        ]
         jid = junctions[0]["junction_id"]
-        layout = await c.call_tool("get_intersection_layout", {"junction_id": jid})
-        aux = await c.call_tool("get_auxiliary_decision", {"junction_id": jid})
+        layout = await c.call_tool("get_intersection_layout", {"detail": True, "junction_id": jid})
+        aux = await c.call_tool("get_auxiliary_decision", {"detail": True, "junction_id": jid})
         await c.call_tool(
-            "set_phase", {"junction_id": jid, "phase_id": aux.structured_content["phase_id"]}
+            "set_phase",
+            {"detail": True, "junction_id": jid, "phase_id": aux.structured_content["phase_id"]},
         )
-        step = await c.call_tool("step", {"seconds": 60})
-        metrics = await c.call_tool("get_metrics", {})
+        step = await c.call_tool("step", {"detail": True, "seconds": 60})
+        metrics = await c.call_tool("get_metrics", {"detail": True})
         return {
             "tools": tools,
             "jid": jid,
@@ -78,11 +81,13 @@ def test_cancelled_step_never_leaves_a_half_step(tmp_path: Path) -> None:
                 async def cancel_on_progress(done: float, total: float, message) -> None:
                     scope.cancel()  # the step is certainly under way: give up on it
 
-                await c.call_tool("step", {"seconds": 600}, progress_callback=cancel_on_progress)
+                await c.call_tool(
+                    "step", {"detail": True, "seconds": 600}, progress_callback=cancel_on_progress
+                )
             assert scope.cancel_called
             # the next call waits for the shielded step, which ends at the next decision
             # interval: whole intervals, and the lock is not held for the rest of the 600 s
-            state = await c.call_tool("get_phase_id", {"junction_id": "J11"})
+            state = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J11"})
             return state.structured_content["time"]
 
     time = anyio.run(go)
@@ -142,9 +147,11 @@ def test_two_http_clients_interleave_safely(http_server) -> None:
         async with http, Client(streamable_http_client(url, http_client=http)) as c:
             times = []
             for k in range(steps):
-                await c.call_tool("get_occupancy", {"junction_id": "J"})
-                await c.call_tool("set_phase", {"junction_id": "J", "phase_id": f"P{k % 4 + 1}"})
-                r = await c.call_tool("step", {"seconds": 5})
+                await c.call_tool("get_occupancy", {"detail": True, "junction_id": "J"})
+                await c.call_tool(
+                    "set_phase", {"detail": True, "junction_id": "J", "phase_id": f"P{k % 4 + 1}"}
+                )
+                r = await c.call_tool("step", {"detail": True, "seconds": 5})
                 assert not r.is_error
                 times.append(r.structured_content["time"])
             results[name] = times
