@@ -17,7 +17,8 @@ from mcp.types import CallToolResult
 from pydantic import Field
 
 from . import control_models as cm
-from .live_run import MAX_STEP, LiveRun
+from .live_run import LiveRun
+from .stepping import MAX_STEP
 from .toolkit import (
     READ,
     RESET,

@@ -86,7 +86,8 @@ async def get_available_actions(
 async def evaluate_action_feasibility(
     ctx: Context,
     junction_id: JunctionId,
-    decision: Annotated[str, Field(max_length=8000)] | dict[str, Any],
+    # a list arrives when a client sends JSON text that parses to one: reported, not refused
+    decision: Annotated[str, Field(max_length=8000)] | dict[str, Any] | list[Any],
     detail: Detail = False,
 ) -> CallToolResult:
     return await call_run(

@@ -9,7 +9,6 @@ All methods are synchronous and must be called from one thread at a time.
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Callable
 from dataclasses import asdict
 
@@ -24,6 +23,7 @@ from sumo_runtime.situation import SituationFacts, junction_situation
 from . import control_models as cm
 from . import decision_models as dm
 from . import perception_models as pm
+from . import situation_models as sm
 from .autopilot import Autopilot
 from .decision_log import DecisionLog, LogEntry
 from .errors import UserError
@@ -38,9 +38,7 @@ from .evaluation import (
 )
 from .junction_names import JunctionNames
 from .settings import ServerSettings
-from .step_events import EmergencyWatch, unusual_line
-
-MAX_STEP = 3600
+from .stepping import Stepper
 
 
 class LiveRun:
@@ -55,10 +53,10 @@ class LiveRun:
         except SimulationError as exc:
             raise UserError(f"{exc}; no scenario is loaded now") from None
         self.autopilot = Autopilot(settings.autopilot, self.network.junctions)
-        self.names = JunctionNames(list(self.network.junctions))
-        self.watch = EmergencyWatch()
-        self.consulted: dict[tuple[str, str], Advisor] = {}
         self.log = DecisionLog()
+        self.names = JunctionNames(list(self.network.junctions))
+        self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, settings.autopilot)
+        self.consulted: dict[tuple[str, str], Advisor] = {}
         self.final: Metrics | None = None
 
     # helpers --------------------------------------------------------------------
@@ -137,15 +135,15 @@ class LiveRun:
         j = self._live(junction_id)
         return pm.PhaseState.of(self.name(j), self.sim.interlocks[j.id], self.sim.time)
 
-    def get_junction_situation(self, junction_id: str) -> pm.JunctionSituation:
+    def get_junction_situation(self, junction_id: str) -> sm.JunctionSituation:
         j = self._live(junction_id)
-        return pm.JunctionSituation.of(j, junction_situation(self.sim, j.id), self.name(j))
+        return sm.JunctionSituation.of(j, junction_situation(self.sim, j.id), self.name(j))
 
     def get_network_situation(self) -> cm.NetworkSituation:
         self._running()
         unusual = {}
         for jid, j in self.network.junctions.items():
-            line = unusual_line(pm.JunctionSituation.of(j, junction_situation(self.sim, jid), ""))
+            line = sm.JunctionSituation.of(j, junction_situation(self.sim, jid), "").summary()
             if line:
                 unusual[self.name(j)] = line
         return cm.NetworkSituation(
@@ -164,7 +162,7 @@ class LiveRun:
             phase=self.get_phase_id(j.id),
             occupancy=self.get_occupancy(j.id).occupancy,
             queues=self.get_queue_length(j.id).queues,
-            situation=pm.JunctionSituation.of(j, facts, self.name(j)),
+            situation=sm.JunctionSituation.of(j, facts, self.name(j)),
             actions=self._actions(j, facts),
         )
 
@@ -191,7 +189,9 @@ class LiveRun:
         actions = self._actions(j, junction_situation(self.sim, j.id))
         return dm.AvailableActions(junction_id=self.name(j), time=self.sim.time, actions=actions)
 
-    def evaluate_action_feasibility(self, junction_id: str, decision: str | dict) -> dm.Feasibility:
+    def evaluate_action_feasibility(
+        self, junction_id: str, decision: str | dict | list
+    ) -> dm.Feasibility:
         j = self._live(junction_id)
         facts = junction_situation(self.sim, j.id)
         text = decision if isinstance(decision, str) else json.dumps(decision)
@@ -258,69 +258,11 @@ class LiveRun:
         progress: Callable[[float, float], None] | None = None,
         abandoned: Callable[[], bool] = lambda: False,
     ) -> cm.StepResult:
-        """``abandoned``: asked at each decision interval; True (the caller has gone) ends
-        the step there, a whole number of intervals in."""
         self._running()
-        interval = int(self.spec.interval)
-        remaining = math.ceil(self.spec.horizon - self.sim.time)
-        # the default step never overshoots: the last one may be shorter than an interval
-        seconds = min(interval, remaining) if seconds is None else int(seconds)
-        if not 1 <= seconds <= MAX_STEP:
-            raise UserError(f"seconds must be between 1 and {MAX_STEP}, got {seconds}")
-        if seconds > remaining:
-            raise UserError(
-                f"cannot step {seconds} s: only {remaining} s remain until the horizon "
-                f"(t={self.spec.horizon:g} s)"
-            )
-        arrived = departed = 0
-        events: list[str] = []
-        drove: set[str] = set()
-        switches: list[str] = []
-        done = 0
-        while done < seconds:
-            if self.sim.time % interval == 0:
-                self._drive_free_junctions(drove, switches)
-            chunk = min(seconds - done, interval - int(self.sim.time) % interval)
-            report = self.sim.step(chunk)
-            done += chunk
-            arrived += report.arrived
-            departed += report.departed
-            events += [f"roadblock {i} started" for i in report.started_incidents]
-            events += [f"roadblock {i} cleared" for i in report.ended_incidents]
-            if progress is not None:
-                progress(done, seconds)
-            if abandoned() and done < seconds:
-                break
-        self.autopilot.end_step()
-        if not self.sim.done:
-            events += self.watch.changes(self.sim, self.names.name)
-        result = cm.StepResult(
-            time=self.sim.time,
-            stepped=done,
-            arrived=arrived,
-            departed=departed,
-            vehicles_running=self.sim.departed - self.sim.arrived,
-            new_events=events,
-            autopilot=self.settings.autopilot,
-            autopilot_drove=[
-                self.names.name[jid] for jid in self.network.junctions if jid in drove
-            ],
-            autopilot_switches=switches,
-            done=self.sim.done,
-        )
+        result = self.stepper.step(seconds, progress, abandoned)
         if self.sim.done:
             self.close()
         return result
-
-    def _drive_free_junctions(self, drove: set[str], switches: list[str]) -> None:
-        free, applied = self.autopilot.drive(self.sim)
-        drove.update(free)
-        for jid, decision in applied:
-            label, name = phase_label(decision.phase), self.names.name[jid]
-            switches.append(f"{name} {label} t={self.sim.time:g}")
-            self.log.record(
-                LogEntry(self.sim.time, name, "autopilot", label, "applied", decision.rationale)
-            )
 
     def get_metrics(self) -> cm.MetricsReport:
         final = self.final is not None

@@ -12,10 +12,10 @@ from pydantic import BaseModel, Field
 from advisors.base import phase_label
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
 from sumo_runtime.network_model import Junction
-from sumo_runtime.situation import ApproachingEmergency, SituationFacts
 
 from .decision_models import ActionOption, AvailableActions
-from .evaluation import freeing_phases, lane_sharers, serving_phase
+from .evaluation import lane_sharers
+from .situation_models import JunctionSituation
 
 
 def pct(value: float) -> str:
@@ -179,133 +179,6 @@ class PhaseState(BaseModel):
             head = f"{self.phase_id} green for {self.phase_age:g} s"
         pending = f", {self.pending_phase} queued" if self.pending_phase else ""
         return f"{head}{pending}; earliest switch t={self.earliest_switch:g}"
-
-
-class EmergencyInfo(BaseModel):
-    vehicle: str
-    movement: str | None
-    phase_id: str | None = Field(description="a phase that gives its movement green")
-    freed_by: list[str] = Field(description="phases whose green lets it move now")
-    clears_lane_of: list[str] = Field(
-        description="movements sharing its lane that those phases serve (they go first)"
-    )
-    distance_m: float = Field(description="metres to the stop line")
-    speed: float
-    stopped: bool
-    queued_ahead: int = Field(description="vehicles ahead of it on its lane")
-    held_by: str | None = Field(description="incident closing its lane: no phase frees it")
-    eta_s: float = Field(description="s to the stop line at the speed limit (not its speed)")
-
-    def to_text(self) -> str:
-        state = (
-            f"stopped behind {self.queued_ahead} veh"
-            if self.stopped
-            else (f"{self.speed:.0f} m/s, {self.queued_ahead} veh ahead")
-        )
-        if self.held_by:
-            frees = f"held by {self.held_by}: no phase frees it"
-        elif self.freed_by:
-            frees = f"freed by {'/'.join(self.freed_by)}"
-            if self.clears_lane_of:
-                frees += f" (clears its lane shared with {', '.join(self.clears_lane_of)})"
-        else:
-            frees = "no phase needed"
-        return (
-            f"EMERGENCY {self.vehicle} on {self.movement or '?'} {self.distance_m:.0f} m, "
-            f"{state}, ETA {self.eta_s:.0f} s; {frees}"
-        )
-
-    @classmethod
-    def of(cls, e: ApproachingEmergency, j: Junction) -> EmergencyInfo:
-        freed_by, sharers = freeing_phases(e, j)
-        return cls(
-            vehicle=e.vehicle,
-            movement=e.movement,
-            phase_id=serving_phase(e.movement, j.phases),
-            freed_by=freed_by,
-            clears_lane_of=sharers,
-            distance_m=e.distance,
-            speed=e.speed,
-            stopped=e.stopped,
-            queued_ahead=e.queued_ahead,
-            held_by=e.held_by,
-            eta_s=e.eta,
-        )
-
-
-class BlockedInfo(BaseModel):
-    movement: str
-    incident: str
-    since: float
-    fully_blocked: bool = Field(description="every lane of the movement is closed")
-    lanes_blocked: int
-    lanes: int
-
-
-class StuckInfo(BaseModel):
-    vehicle: str
-    movement: str | None = Field(description="its movement; null upstream or on a shared lane")
-    standing_s: float = Field(description="seconds standing still, at least 300")
-
-
-class JunctionSituation(BaseModel):
-    junction_id: str
-    time: float
-    emergency_vehicles: list[EmergencyInfo]
-    blocked_movements: list[BlockedInfo]
-    sensor_status: dict[str, str] = Field(description="movement -> ok | failed")
-    spillback: list[str] = Field(description="movements whose exit lanes are backing up")
-    stuck_vehicles: list[StuckInfo] = Field(
-        default_factory=list, description="vehicles standing still >= 300 s on its approaches"
-    )
-    anomaly: bool = Field(description="an emergency vehicle, a blocked movement or a failed sensor")
-
-    @classmethod
-    def of(cls, j: Junction, s: SituationFacts, name: str) -> JunctionSituation:
-        return cls(
-            junction_id=name,
-            time=s.time,
-            emergency_vehicles=[EmergencyInfo.of(e, j) for e in s.emergency],
-            blocked_movements=[
-                BlockedInfo(
-                    movement=b.movement,
-                    incident=b.incident,
-                    since=b.since,
-                    fully_blocked=b.fully_blocked,
-                    lanes_blocked=b.lanes_blocked,
-                    lanes=b.lanes,
-                )
-                for b in s.blocked
-            ],
-            sensor_status={
-                mv.id: "failed" if mv.id in s.failed_sensors else "ok" for mv in j.movements
-            },
-            spillback=s.spillback,
-            stuck_vehicles=[
-                StuckInfo(vehicle=v.vehicle, movement=v.movement, standing_s=v.seconds)
-                for v in s.stuck
-            ],
-            anomaly=s.anomalous,
-        )
-
-    def to_text(self) -> str:
-        parts = [e.to_text() for e in self.emergency_vehicles]
-        for b in self.blocked_movements:
-            kind = "BLOCKED" if b.fully_blocked else "partly blocked"
-            parts.append(f"{b.movement} {kind} by {b.incident} since t={b.since:g}")
-        failed = [m for m, s in self.sensor_status.items() if s != "ok"]
-        if failed:
-            parts.append(f"sensors failed (read -100%): {', '.join(failed)}")
-        if self.spillback:
-            parts.append(f"spillback at exits of: {', '.join(self.spillback)}")
-        if self.stuck_vehicles:
-            longest = self.stuck_vehicles[0]
-            parts.append(
-                f"STUCK: {len(self.stuck_vehicles)} vehicle(s) standing >= 300 s "
-                f"(longest {longest.vehicle} on {longest.movement or 'an approach'}, "
-                f"{longest.standing_s:.0f} s): a deadlock, not a queue"
-            )
-        return "; ".join(parts) if parts else "normal: no emergency vehicle, block or failure"
 
 
 class JunctionSnapshot(BaseModel):

@@ -8,6 +8,7 @@ from mcp.types import CallToolResult
 
 from . import control_models as cm
 from . import perception_models as pm
+from . import situation_models as sm
 from .live_run import LiveRun
 from .toolkit import READ, Detail, JunctionId, Toolset, call_run, doc
 
@@ -110,7 +111,7 @@ async def get_phase_id(
 
 @TOOLS.tool(
     READ,
-    pm.JunctionSituation,
+    sm.JunctionSituation,
     doc(
         "Unusual conditions: emergency vehicles (distance, stopped or moving, vehicles "
         "ahead, incident holding it, phases that free it, ETA), blocked movements, "

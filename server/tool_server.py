@@ -10,11 +10,11 @@ from typing import Any
 
 from mcp.server.mcpserver import Context, MCPServer
 from mcp.server.mcpserver.exceptions import ToolError
-from mcp.server.mcpserver.utilities.func_metadata import func_metadata
+from mcp.server.mcpserver.utilities.func_metadata import FuncMetadata, func_metadata
 from mcp.shared.exceptions import MCPError
 from mcp.types import INVALID_PARAMS, CallToolResult, GetPromptResult
 from mcp.types import Tool as MCPTool
-from pydantic import BaseModel, ValidationError
+from pydantic import ValidationError
 
 SHOWN = 40  # characters of a received value quoted back
 
@@ -63,16 +63,17 @@ def without_titles(schema: Any) -> Any:
 
 
 def argument_problem(
-    tool: str, arguments: dict[str, Any], model: type[BaseModel], schema: dict[str, Any]
+    tool: str, arguments: dict[str, Any], meta: FuncMetadata, schema: dict[str, Any]
 ) -> str | None:
-    """One line saying what is wrong with ``arguments`` for ``tool``, or None."""
+    """One line saying what is wrong with ``arguments`` for ``tool``, or None. Validated
+    as the SDK will (JSON text pre-parsed where a field takes more than a string)."""
     props: dict[str, Any] = schema.get("properties", {})
     valid = ", ".join(props) or "none"
     for name in arguments:
         if name not in props:
             return f"{tool}: unknown argument {name!r}; valid arguments: {valid}"
     try:
-        model.model_validate(arguments)
+        meta.validate_arguments(arguments)
     except ValidationError as exc:
         error = exc.errors()[0]
         name = str(error["loc"][0]) if error["loc"] else "arguments"
@@ -92,13 +93,13 @@ class ToolServer(MCPServer):
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
-        self._arguments: dict[str, tuple[type[BaseModel], dict[str, Any]]] = {}
+        self._arguments: dict[str, tuple[FuncMetadata, dict[str, Any]]] = {}
         self._prompt_arguments: dict[str, set[str]] = {}
 
     def add_checked_tool(self, fn: Callable[..., Any], **kwargs: Any) -> None:
         self.add_tool(fn, **kwargs)
-        model = func_metadata(fn, skip_names=["ctx"]).arg_model
-        self._arguments[fn.__name__] = (model, model.model_json_schema())
+        meta = func_metadata(fn, skip_names=["ctx"])
+        self._arguments[fn.__name__] = (meta, meta.arg_model.model_json_schema())
 
     async def list_tools(self) -> list[MCPTool]:
         # pydantic's titles ("Junction Id") repeat the property names: tokens for nothing

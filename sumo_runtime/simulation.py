@@ -294,6 +294,9 @@ class Simulation:
             self._scan_standstills()
         for hook in self.on_second:
             hook(self)
+        # incidents due at the new time start or end now (the next second's call finds
+        # nothing left to do): what a step reports matches what the situation shows
+        self._apply_incidents(report)
 
     def _track_emergency(self) -> None:
         for v in self.sumo.simulation.getDepartedIDList():

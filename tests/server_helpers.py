@@ -3,12 +3,19 @@ by an independent safety monitor reading SUMO's displayed signal state."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
+from benchmarks.local_port import free_port, wait_listening
 from benchmarks.safety_monitor import SafetyMonitor
 from server.app import build_server
 from server.live_run import LiveRun
 from server.session import Session
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
+
+from .conftest import ROOT
 
 # the tools the server must list, in its order: written out, not read from the server
 TOOLS = (
@@ -63,3 +70,20 @@ class MonitoredServer:
     @property
     def violations(self) -> list:
         return [v for mon in self.monitors.values() for v in mon.violations]
+
+
+def start_http_server(*args: str) -> tuple[subprocess.Popen, str]:
+    """``python -m server`` over HTTP on a free loopback port, without a token; its URL."""
+    port = free_port()
+    env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "server", "--transport", "http", "--port", str(port), *args],
+        cwd=ROOT,
+        env={**env, "PYTHONPATH": str(ROOT)},
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+    if wait_listening(port):
+        return proc, f"http://127.0.0.1:{port}/mcp"
+    proc.kill()
+    raise AssertionError("the HTTP server did not start")

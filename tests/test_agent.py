@@ -76,7 +76,9 @@ def test_normal_multi_tool_cycle(tmp_path: Path) -> None:
     offered = {t["function"]["name"] for t in first["tools"]}
     assert "get_junction_snapshot" in offered and "set_phase" not in offered
     snapshot = next(t for t in first["tools"] if t["function"]["name"] == "get_junction_snapshot")
-    assert snapshot["function"]["parameters"]["properties"]["junction_id"]["maxLength"] == 200
+    # the tool's own schema, without the detail switch the LLM does not need
+    assert set(snapshot["function"]["parameters"]["properties"]) == {"junction_id"}
+    assert snapshot["function"]["parameters"]["required"] == ["junction_id"]
     # the memory M carries the previous decision and its explanation into the next cycle
     assert "Previous decision" in fake.requests[3]["messages"][1]["content"]
     assert "advisor agrees" in fake.requests[3]["messages"][1]["content"]

@@ -17,7 +17,7 @@ from server.evaluation import (
     phase_options,
     serving_phase,
 )
-from server.perception_models import JunctionSituation
+from server.situation_models import JunctionSituation
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
 from sumo_runtime.network_model import Junction, Movement, Phase
 from sumo_runtime.situation import ApproachingEmergency, BlockedMovement, SituationFacts, eta
@@ -342,3 +342,11 @@ def test_the_situation_text_names_the_phase_that_frees_each_emergency_vehicle() 
     assert "emv2 on E1-r 30 m, stopped behind 3 veh" in lines[1]
     assert "freed by P1 (clears its lane shared with E1-s)" in lines[1]
     assert "emv3 on E4-s 46 m" in lines[2] and "held by rbi0: no phase frees it" in lines[2]
+
+
+def test_with_no_queue_anywhere_justification_says_any_phase_is_equivalent() -> None:
+    r = justification(P2, PHASES, facts(), dict.fromkeys(MOVEMENTS, 0.0))
+    assert r.supporting == [
+        "no vehicle is queued where a green could move it: any phase is equivalent"
+    ]
+    assert r.contradicting == []

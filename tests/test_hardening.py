@@ -17,25 +17,8 @@ import pytest
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
-from benchmarks.local_port import free_port, wait_listening
-
 from .conftest import ROOT
-
-
-def _start_http_server(*args: str) -> tuple[subprocess.Popen, str]:
-    port = free_port()
-    env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "server", "--transport", "http", "--port", str(port), *args],
-        cwd=ROOT,
-        env={**env, "PYTHONPATH": str(ROOT)},
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-    )
-    if wait_listening(port):
-        return proc, f"http://127.0.0.1:{port}/mcp"
-    proc.kill()
-    raise AssertionError("the HTTP server did not start")
+from .server_helpers import start_http_server
 
 
 @pytest.mark.slow
@@ -43,7 +26,7 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server(tmp_path: Path) -
     """A step of 3,000 s with a progress token whose client disconnects mid-step: the
     server once blocked for good, holding the session lock, and ignored SIGINT."""
     out = tmp_path / "out"
-    proc, url = _start_http_server("--network", "shanghai", "--horizon", "3600", "--out", str(out))
+    proc, url = start_http_server("--network", "shanghai", "--horizon", "3600", "--out", str(out))
     progress: list[float] = []
 
     async def leaver() -> None:
@@ -206,7 +189,7 @@ def test_the_prompt_refuses_an_overlong_or_unknown_junction_in_one_short_error()
 
 @pytest.mark.slow
 def test_idle_sessions_are_closed_and_slow_bodies_refused() -> None:
-    proc, url = _start_http_server(
+    proc, url = start_http_server(
         "--horizon", "60", "--session-idle-timeout", "1", "--request-timeout", "1"
     )
     headers = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}

@@ -6,6 +6,8 @@ from pathlib import Path
 import anyio
 import pytest
 from mcp import Client
+from mcp.shared.exceptions import MCPError
+from mcp.types import INVALID_PARAMS
 
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
@@ -86,6 +88,15 @@ def random_call(rng: random.Random) -> tuple[str, dict]:
     return name, args
 
 
+def random_prompt_args(rng: random.Random) -> dict:
+    args = {}
+    if rng.random() < 0.8:
+        args["junction_id"] = rng.choice(["J", str(random_value(rng))])
+    if rng.random() < 0.2:
+        args[rng.choice(["extra", "junction", ""])] = str(random_value(rng))
+    return args
+
+
 @pytest.mark.slow
 def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
     horizon = 1800
@@ -94,6 +105,10 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
     )
     rng = random.Random(2024)
     calls = [random_call(rng) for _ in range(2400)]
+    prompt_calls = [
+        (rng.choice(["la_light", "la_light", "nope", ""]), random_prompt_args(rng))
+        for _ in range(100)
+    ]
     answered = {"ok": 0, "error": 0}
 
     async def go():
@@ -104,9 +119,11 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
                     with anyio.fail_after(60):  # a hang fails the test
                         r = await c.call_tool(name, args)
                     answered["error" if r.is_error else "ok"] += 1
-                    if r.is_error:  # a message that says what was wrong, never the bare
-                        # sanitized text an unexpected exception turns into
-                        assert r.content[0].text.strip() != f"Error executing tool {name}"
+                    if r.is_error:  # one line that says what was wrong: never the bare
+                        # sanitized text an unexpected exception turns into, nor a dump
+                        message = r.content[0].text
+                        assert message.strip() != f"Error executing tool {name}"
+                        assert "\n" not in message and "pydantic" not in message, message
 
             async def stepper():
                 for _ in range(20):
@@ -117,6 +134,12 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
                 tg.start_soon(stepper)
                 for k in range(4):  # concurrent callers, interleaving with the steps
                     tg.start_soon(fire, calls[k::4])
+            for name, args in prompt_calls:  # a prompt mistake is invalid params, not -32603
+                try:
+                    await c.get_prompt(name, args)
+                except MCPError as exc:
+                    assert exc.error.code == INVALID_PARAMS, exc.error
+                    assert "\n" not in exc.error.message and "pydantic" not in exc.error.message
             # the simulation still runs to its horizon afterwards
             while True:
                 t = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J"})

@@ -59,7 +59,7 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
         async with Client(srv.server) as c:
 
             async def call(name, **args):
-                r = await c.call_tool(name, args)
+                r = await c.call_tool(name, {**args, "detail": True})
                 assert not r.is_error, (name, r.content[0].text)
                 out[name] = r
                 return r.structured_content
@@ -71,6 +71,7 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
                 "lanes": ["E1_0", "E1_1"],
                 "feeds": ["-E3"],
                 "permissive": False,
+                "shares_lane_with": ["E1-r"],  # the right turn uses its outer lane
             }
             phases = await call("get_signal_phase_structure", junction_id="J")
             assert phases["phases"]["P2"] == ["E1-l", "E3-l"]
@@ -95,7 +96,7 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
             bad = await call(
                 "evaluate_action_feasibility", junction_id="J", decision='{"phase_id": "P7"}'
             )
-            assert not bad["feasible"] and len(bad["problems"]) == 2
+            assert not bad["feasible"] and len(bad["problems"]) == 1 and bad["warnings"]
             just = await call(
                 "justify_decision_logic",
                 junction_id="J",

@@ -32,7 +32,7 @@ async def _drive(params: StdioServerParameters) -> dict:
         junctions = (await c.call_tool("list_junctions", {"detail": True})).structured_content[
             "junctions"
         ]
-        jid = junctions[0]["junction_id"]
+        jid, sumo_id = junctions[0]["junction_id"], junctions[0]["sumo_id"]
         layout = await c.call_tool("get_intersection_layout", {"detail": True, "junction_id": jid})
         aux = await c.call_tool("get_auxiliary_decision", {"detail": True, "junction_id": jid})
         await c.call_tool(
@@ -44,6 +44,7 @@ async def _drive(params: StdioServerParameters) -> dict:
         return {
             "tools": tools,
             "jid": jid,
+            "sumo_id": sumo_id,
             "layout": layout.structured_content,
             "step": step.structured_content,
             "metrics": metrics.structured_content,
@@ -53,7 +54,7 @@ async def _drive(params: StdioServerParameters) -> dict:
 @pytest.mark.slow
 def test_stdio_subprocess_four_way() -> None:
     out = anyio.run(_drive, stdio_params("--network", "four_way", "--horizon", "600"))
-    assert len(out["tools"]) == 16 and out["jid"] == "J"
+    assert len(out["tools"]) == 17 and out["jid"] == "J"
     assert out["layout"]["movements"]["E2-l"]["number_of_lanes"] == 1
     assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
 
@@ -63,7 +64,8 @@ def test_stdio_subprocess_four_way() -> None:
 def test_stdio_subprocess_cologne1() -> None:
     cfg = str(COLOGNE1 / "cologne1.sumocfg")
     out = anyio.run(_drive, stdio_params("--network", cfg, "--scenario", "so", "--horizon", "900"))
-    assert out["jid"] == "GS_cluster_357187_359543"
+    # its SUMO id is 24 characters: replies name it by its short name, L1
+    assert out["jid"] == "L1" and out["sumo_id"] == "GS_cluster_357187_359543"
     assert len(out["layout"]["movements"]) == 16
     assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
 
