@@ -70,7 +70,8 @@ def emergency_choice(
         # the current green may serve its movement too (a permitted turn), not only phase_id
         green_now = e["movement"] in mem.phases.get(current, ())
         phase = current if green_now else e["phase_id"]
-        e = {**e, "phase_id": phase}
+        # its own ETA at its current speed (the server's assumes the speed limit)
+        e = {**e, "phase_id": phase, "eta_s": min(distance / max(e["speed"], 0.1), 999.0)}
         stopped = e["speed"] < STOPPED
         why = None
         if vid in mem.futile:

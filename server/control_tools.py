@@ -62,10 +62,10 @@ async def list_junctions(ctx: Context, detail: Detail = False) -> CallToolResult
     RESET,
     cm.ScenarioLoaded,
     doc(
-        "Start a new simulation, discarding the current one. Networks: three_way,"
-        " four_way, shanghai (synthetic 18-junction grid), or the one the server started"
-        " with.",
-        "network, scenario (normal, emv, rbi, so or joined like emv+so), seed, horizon (s).",
+        "Start a new simulation, discarding the current one. Networks: three_way, "
+        "four_way, shanghai (synthetic 18-junction grid), the one the server started "
+        "with.",
+        "network, scenario (normal, emv, rbi, so or joined: emv+so), seed, horizon (s).",
         "what was loaded, scheduled events.",
         '{"network": "four_way", "scenario": "emv", "seed": 1}',
     ),
@@ -88,10 +88,10 @@ async def load_scenario(
     SET,
     cm.SetPhaseResult,
     doc(
-        "Request the next green. The interlock runs yellow, all-red and minimum green: an"
-        " early request is deferred (a newer one replaces it). The junction is yours until"
-        " your next step ends, however long; then the autopilot drives it unless you set"
-        " it again.",
+        "Request the next green. The interlock runs yellow, all-red and minimum green: "
+        "an early request is deferred (a newer one replaces it). The junction is yours "
+        "until your next step ends; then the autopilot drives it unless you set it "
+        "again.",
         "junction_id, phase_id, explanation (optional, logged).",
         "applied | kept | deferred, green_at, reason, hold.",
         "P2 applied (green at t=308): transition started (yellow first)",

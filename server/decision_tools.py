@@ -33,9 +33,8 @@ AdvisorName = Literal[tuple(ADVISORS)]  # the registry's names, in its order
     READ,
     dm.AuxiliaryDecision,
     doc(
-        "A conventional controller's choice now, with its rationale: unitsa (default; "
-        "RL, keeps or moves to the next phase), max_pressure, webster, sotl, "
-        "fixed_time, intellilight, presslight, attendlight. None sees emergency "
+        "A conventional controller's choice now, with its rationale; unitsa by default "
+        "(RL: keeps the phase or moves to the next). No advisor sees emergency "
         "vehicles, incidents or failed sensors.",
         "junction_id, advisor (optional).",
         "phase_id, rationale.",

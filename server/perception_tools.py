@@ -113,11 +113,11 @@ async def get_phase_id(
     READ,
     sm.JunctionSituation,
     doc(
-        "Unusual conditions: emergency vehicles (distance, stopped or moving, vehicles "
-        "ahead, incident holding it, phases that free it, ETA), blocked movements, "
-        "failed sensors, spillback, vehicles standing >= 300 s.",
+        "Unusual conditions: emergency vehicles (distance, stopped or not, vehicles "
+        "ahead, incident holding it, phases freeing it, ETA), blocked movements, failed"
+        " sensors, spillback, vehicles standing >= 300 s.",
         "junction_id.",
-        "emergency vehicles, blocked movements, sensors, spillback, stuck, anomaly.",
+        "emergency vehicles, blocks, sensors, spillback, stuck, anomaly.",
         "EMERGENCY emv3 on E4-s 120 m, 12 m/s, 2 veh ahead, ETA 10 s; freed by P3",
     ),
 )

@@ -79,7 +79,8 @@ def test_normal_traffic_follows_the_advisor() -> None:
 
 
 def emv(vid: str, movement: str, phase: str | None, distance: float, speed: float) -> dict:
-    eta = min(distance / max(speed, 0.1), 999.0)
+    # the server's ETA, at the speed limit (13.9 m/s); the reasoner uses its own, at its speed
+    eta = min(distance / max(speed, 13.9), 999.0)
     return {
         "vehicle": vid,
         "movement": movement,
