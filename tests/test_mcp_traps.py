@@ -96,11 +96,11 @@ def test_a_set_phase_holds_through_a_long_step_and_the_autopilot_resumes_after(c
         return held, long, state, after, log_entries(log)
 
     held, long, state, after, log = run(connect, script)
-    assert "J is yours until your next step ends, then autopilot max_pressure" in held["holds"]
     # before: the autopilot took J over after the first 5 s interval of the step
-    assert long["autopilot_drove"] == [] and long["autopilot_switches"] == []
-    assert state["phase_id"] == "P3"
     assert not [e for e in log if e["source"] == "autopilot" and 10 <= e["time"] < 130]
+    assert state["phase_id"] == "P3"
+    assert "J is yours until your next step ends, then autopilot max_pressure" in held["holds"]
+    assert long["autopilot_drove"] == [] and long["autopilot_switches"] == []
     assert after["autopilot_drove"] == ["J"] and after["autopilot"] == "max_pressure"
 
 
@@ -158,14 +158,16 @@ def test_unknown_arguments_are_rejected_naming_the_valid_ones(connect) -> None:
 def test_a_boolean_is_not_a_phase_id(connect) -> None:
     async def script(c: Client):
         await data(c, "step", seconds=10)
-        answer = await text(c, "set_phase", junction_id="J", phase_id=False)
-        phase = await data(c, "get_phase_id", junction_id="J")
-        return answer, phase
+        await data(c, "set_phase", junction_id="J", phase_id="P3")
+        await data(c, "step", seconds=20)
+        answers = [await text(c, "set_phase", junction_id="J", phase_id=b) for b in (True, False)]
+        return answers, await data(c, "get_phase_id", junction_id="J")
 
-    (reply, error), phase = run(connect, script)
-    # before: false was read as 0, then as P0 or (true) as P1, and changed the signal
-    assert error and reply.startswith("set_phase: phase_id=false is not valid; expected")
-    assert phase["phase_id"] == "P1" and not phase["in_yellow"]
+    answers, phase = run(connect, script)
+    # before: true was read as 1, so P1, and switched the signal away from P3
+    for (reply, error), shown in zip(answers, ("true", "false"), strict=True):
+        assert error and reply.startswith(f"set_phase: phase_id={shown} is not valid; expected")
+    assert phase["phase_id"] == "P3" and not phase["in_yellow"]
 
 
 @pytest.mark.parametrize("connect", TRANSPORTS, indirect=True)
