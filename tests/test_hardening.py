@@ -35,7 +35,7 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server(tmp_path: Path) -
 
         http = httpx2.AsyncClient(timeout=60)
         async with http, Client(streamable_http_client(url, http_client=http)) as c:
-            with anyio.move_on_after(3):
+            with anyio.move_on_after(1):  # the whole step takes about 3 s here
                 await c.call_tool("step", {"detail": True, "seconds": 3000}, progress_callback=seen)
 
     async def other() -> float:
