@@ -9,7 +9,8 @@ Reports, on four_way ``emv+rbi+so``:
 - the bundled agent in ``la-light`` mode with an LLM (the fake OpenAI-compatible endpoint,
   scripted to observe with the snapshot, consult the advisor and follow it): characters
   sent to the LLM per decision (every request body, tool specs and system prompt included)
-  and the tokenizer-free estimate of characters / 4.
+  and the tokenizer-free estimate of characters / 4;
+and, on stderr, each figure beside the one in ``--before`` (the surface before its rework).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import argparse
 import json
 import logging
 import statistics
+import sys
 import tempfile
 from pathlib import Path
 
@@ -35,6 +37,8 @@ from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 
 SCENARIO = "emv+rbi+so"
+# measured on the surface before the MCP-surface rework (32 KB tools/list, text + structure)
+BEFORE = Path(__file__).resolve().parent.parent / "docs" / "mcp_tokens_before.json"
 
 
 def wire_bytes(model) -> int:
@@ -83,6 +87,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.mcp_tokens")
     parser.add_argument("--horizon", type=float, default=300.0, help="simulated seconds")
     parser.add_argument("--out", default=None, help="also write the figures to this JSON file")
+    parser.add_argument(
+        "--before",
+        default=str(BEFORE),
+        help="figures of an earlier version to print beside these (default: %(default)s)",
+    )
     args = parser.parse_args(argv)
     logging.getLogger("httpx").setLevel(logging.WARNING)  # one line per LLM request
     spec = RunSpec(scenario=SCENARIO, horizon=args.horizon)
@@ -90,6 +99,11 @@ def main(argv: list[str] | None = None) -> int:
         row = {"network": spec.network, "scenario": SCENARIO}
         row |= anyio.run(surface, spec, Path(tmp) / "surface")
         row |= agent_exchange(spec, Path(tmp) / "agent")
+    before = Path(args.before)
+    if before.is_file():
+        earlier = json.loads(before.read_text())[0]
+        for key in ("tools_list_bytes", "snapshot_bytes", "chars_per_decision"):
+            print(f"{key}: before {earlier[key]:,}, now {row[key]:,}", file=sys.stderr)
     return report([row], args.out)
 
 
