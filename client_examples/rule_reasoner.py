@@ -3,7 +3,7 @@
 It follows the reasoning of the paper's case studies:
 1. an approaching emergency vehicle's phase is served first where a green helps it (see
    ``emergency_choice``: within an ETA of 30 s or standing in its queue, not held by an
-   incident or a backed-up exit, not already served in vain, not stranding a long queue; one
+   incident or a backed-up exit, not crawling under its green, not stranding a long queue; one
    on a permissive turn gets the phase that clears its shared lane); otherwise it is left to
    the auxiliary decision, and the reason is logged either way;
 2. a movement whose lanes are all blocked by an incident cannot discharge, so its queue
@@ -28,8 +28,9 @@ SERVE_ETA = 30.0  # s: a moving emergency vehicle is served once it is this clos
 STOPPED = 1.0  # m/s: slower than this it is standing in a queue
 CAR_SPACE = 7.5  # m of queue per standing car (5 m car, 2.5 m gap)
 STRAND_SLACK = 8  # vehicles a switch may strand on top of twice what it serves
-FUTILE_AFTER = 30.0  # s of green given to one vehicle without progress: stop chasing it
-PROGRESS = 5.0  # m it must move in that time
+FUTILE_AFTER = 30.0  # s of green given to one vehicle: it must have made progress by then
+PROGRESS = 2 * 7.5  # m it must move in each such window: two standing cars' worth
+RETRY_AFTER = 60.0  # s a vehicle a green did not move is left to the advisor, then reconsidered
 IMMINENT = 8.0  # s: this close it is served even if the switch strands a larger queue
 STRAND_RATIO = 2.0  # a switch that strands this many times the queue it serves waits
 ToolCaller = Callable[[str, dict[str, Any]], Awaitable[dict[str, Any]]]
@@ -41,9 +42,10 @@ class JunctionMemory:
     partners: dict[str, str] = field(default_factory=dict)
     phases: dict[str, list[str]] = field(default_factory=dict)
     lanes: dict[str, list[str]] = field(default_factory=dict)  # movement -> its lanes
-    # emergency vehicle -> (time its phase was first given for it, its distance then)
+    # emergency vehicle -> (start of the current window of green for it, its distance then)
     served: dict[str, tuple[float, float]] = field(default_factory=dict)
-    futile: set[str] = field(default_factory=set)  # vehicles a green did not move
+    # vehicles a green did not move -> until when they are left to the advisor
+    futile: dict[str, float] = field(default_factory=dict)
 
 
 def emergency_choice(
@@ -62,7 +64,7 @@ def emergency_choice(
     present = {e["vehicle"] for e in emergencies}
     for vid in [v for v in mem.served if v not in present]:
         del mem.served[vid]
-    mem.futile &= present
+    mem.futile = {v: until for v, until in mem.futile.items() if v in present and until > now}
     serve: list[tuple[int, float, dict[str, Any]]] = []
     skipped = []
     for e in emergencies:
@@ -75,7 +77,10 @@ def emergency_choice(
         stopped = e["speed"] < STOPPED
         why = None
         if vid in mem.futile:
-            why = f"a green for it did not move it within {FUTILE_AFTER:g} s"
+            why = (
+                f"{FUTILE_AFTER:g} s of green moved it less than {PROGRESS:g} m: "
+                f"left to the advisor until t={mem.futile[vid]:g}"
+            )
         elif e["movement"] in spillback:
             why = f"the exit of {e['movement']} is backing up: a green would not move it"
         elif stopped and e["movement"] in affected:
@@ -98,11 +103,18 @@ def emergency_choice(
     _, _, e = min(serve, key=lambda x: (x[0], x[1]))
     vid, phase = e["vehicle"], e["phase_id"]
     if phase == current and not in_yellow:
-        first, at = mem.served.setdefault(vid, (now, e["distance_m"]))
-        if now - first >= FUTILE_AFTER and at - e["distance_m"] < PROGRESS:
-            mem.futile.add(vid)
-            note = f"{vid} did not move in {now - first:.0f} s of green; no longer held for"
-            return None, "; ".join([note, *skipped])
+        # a crawl is no better than a standstill: each window of green must move it
+        start, at = mem.served.setdefault(vid, (now, e["distance_m"]))
+        if now - start >= FUTILE_AFTER:
+            if at - e["distance_m"] < PROGRESS:
+                del mem.served[vid]
+                mem.futile[vid] = now + RETRY_AFTER
+                note = (
+                    f"{vid} moved {at - e['distance_m']:.0f} m in {now - start:.0f} s of green: "
+                    "what holds it is not this signal; not held for"
+                )
+                return None, "; ".join([note, *skipped])
+            mem.served[vid] = (now, e["distance_m"])
     how = "keeps its green" if phase == current else "serves it first"
     state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
     reason = (

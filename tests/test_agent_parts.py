@@ -154,7 +154,32 @@ def test_a_green_that_does_not_move_the_vehicle_stops_being_held() -> None:
             reasoner=reasoner,
         )
         assert decision.phase_id == expected, (t, decision.explanation)
-    assert "did not move" in decision.explanation
+    assert "left to the advisor until t=190" in decision.explanation
+
+
+def test_a_crawl_under_green_is_not_held_for_and_is_reconsidered_later() -> None:
+    reasoner = RuleReasoner()
+    # it crawls 10 m in every 30 s of green (a queue held further on, not by this signal)
+    timeline = [(100.0, 120.0, "P3"), (130.0, 110.0, "P1"), (180.0, 100.0, "P1")]
+    timeline += [(200.0, 60.0, "P3")]  # after a minute it is reconsidered, and served again
+    for t, distance, expected in timeline:
+        vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
+        decision, _ = decide(
+            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
+            aux_phase="P1",
+            reasoner=reasoner,
+        )
+        assert decision.phase_id == expected, (t, decision.explanation)
+    first = RuleReasoner()
+    moving = [(100.0, 120.0), (130.0, 100.0), (160.0, 80.0), (190.0, 60.0)]
+    for t, distance in moving:  # 20 m in each window: it keeps its green
+        vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
+        decision, _ = decide(
+            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
+            aux_phase="P1",
+            reasoner=first,
+        )
+        assert decision.phase_id == "P3", (t, decision.explanation)
 
 
 def test_fully_blocked_phase_is_never_chosen() -> None:
