@@ -63,9 +63,12 @@ COLUMNS: tuple[str, ...] = (
     "incidents",
     "sensor_outage_share",
     "synthetic_network",
-    "wall_seconds",
     "error",
 )
+# wall time is not a result: it goes to timings.csv, so results.csv repeats byte for byte
+TIMING_COLUMNS: tuple[str, ...] = ("network", "scenario", "controller", "seed", "status")
+TIMING_COLUMNS += ("wall_seconds",)
+EXECUTORS = ("local", "ray")
 STATUSES = ("ran", "resumed", "failed")
 TIMING_FILE = "bench_timing.json"  # run() does not store its wall time in summary.json
 LOCK_FILE = "sweep.lock"  # held (flock) by the one process running a sweep in this folder
@@ -208,6 +211,30 @@ def load_done(run: BenchRun, out_dir: Path) -> dict | None:
 # --- scheduling ---------------------------------------------------------------------------
 
 
+class RunProcessDied(RuntimeError):
+    """The process running a simulation died abruptly (a crash in SUMO, a kill)."""
+
+
+def _run_pool() -> ProcessPoolExecutor:
+    """A pool of one fresh spawned process, which ends with this one."""
+    return ProcessPoolExecutor(
+        max_workers=1,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=_die_with_parent,
+        initargs=(os.getpid(),),
+    )
+
+
+def run_in_child(runner: Runner, run: BenchRun, folder: str) -> dict:
+    """``execute_run`` in a fresh process of its own (libsumo: one simulation per process);
+    RunProcessDied when that process dies."""
+    with _run_pool() as pool:
+        try:
+            return pool.submit(execute_run, runner, run, folder).result()
+        except BrokenProcessPool:
+            raise RunProcessDied(f"the process running {run.controller} died") from None
+
+
 def _outcome(future: Future) -> dict:
     try:
         return future.result()
@@ -225,19 +252,13 @@ def execute_all(
     on_done: Callable[[BenchRun, dict], None],
 ) -> None:
     """Run ``runs``, at most ``jobs`` at a time, each in a fresh spawned process."""
-    context = multiprocessing.get_context("spawn")
     queue = deque(runs)
     in_flight: dict[Future, tuple[BenchRun, ProcessPoolExecutor]] = {}
     try:
         while queue or in_flight:
             while queue and len(in_flight) < jobs:
                 spec = queue.popleft()
-                pool = ProcessPoolExecutor(
-                    max_workers=1,
-                    mp_context=context,
-                    initializer=_die_with_parent,
-                    initargs=(os.getpid(),),
-                )
+                pool = _run_pool()
                 future = pool.submit(execute_run, runner, spec, str(spec.folder(out_dir)))
                 in_flight[future] = (spec, pool)
             done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
@@ -254,7 +275,7 @@ def execute_all(
 
 
 def make_row(run: BenchRun, status: str, data: dict) -> dict:
-    row = {c: data.get(c, "") for c in COLUMNS}
+    row = {c: data.get(c, "") for c in (*COLUMNS, "wall_seconds")}
     row.update(
         network=run.label,
         scenario=run.spec.scenario,
@@ -275,9 +296,9 @@ def failed_rows(rows: Iterable[dict]) -> list[dict]:
     return [r for r in rows if r["status"] == "failed"]
 
 
-def write_csv(rows: Sequence[dict], path: Path) -> None:
+def write_csv(rows: Sequence[dict], path: Path, columns: Sequence[str] = COLUMNS) -> None:
     with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(COLUMNS))
+        writer = csv.DictWriter(f, fieldnames=list(columns), extrasaction="ignore")
         writer.writeheader()
         writer.writerows(rows)
 
@@ -296,6 +317,7 @@ def write_outputs(
     labels = [network_label(n) for n in sweep["networks"]]
     scenarios, controllers = sweep["scenarios"], sweep["controllers"]
     write_csv(rows, out / "results.csv")
+    write_csv(rows, out / "timings.csv", TIMING_COLUMNS)
     text = render_tables(rows, sweep["seeds"], sweep["horizon"], labels, scenarios, controllers)
     (out / "tables.md").write_text(text)
     write_charts(rows, out, labels, scenarios, controllers)
@@ -326,8 +348,14 @@ def run_sweep(
     runner: Runner,
     progress: bool = True,
     command: Sequence[str] | None = None,
+    executor: str = "local",
+    ray_address: str | None = None,
 ) -> list[dict]:
     """Run (or resume) the whole sweep and write its outputs; returns the sorted rows.
+
+    ``executor``: "local" (a spawned process per run on this machine, at most ``jobs`` at
+    once) or "ray" (a Ray task per run; see ``benchmarks.ray_executor``), with the same
+    folder layout and the same results.
 
     ``runner`` runs one controller on one spec into a folder (``lalight bench`` passes
     ``lalight.run_command.run_controller``); it must be importable by name, as each run is
@@ -337,6 +365,8 @@ def run_sweep(
     """
     if jobs < 1:
         raise ValueError(f"jobs must be >= 1, got {jobs}")
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; valid: {', '.join(EXECUTORS)}")
     check_networks(networks)
     runs = plan(networks, scenarios, controllers, seeds, base)
     sweep = {
@@ -350,12 +380,22 @@ def run_sweep(
             if k not in ("network", "routes", "scenario", "seed")
         },
         "jobs": int(jobs),
+        "executor": executor,
         "out_dir": str(out_dir),
     }
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    if executor == "ray":
+        from .ray_executor import execute_all_ray, ray_module
+
+        ray_module()  # a missing extra stops the sweep before anything runs
+
+        def execute(pending, out_dir, jobs, runner, on_done) -> None:
+            execute_all_ray(pending, out_dir, jobs, runner, on_done, ray_address)
+    else:
+        execute = execute_all
     with sweep_lock(out):
-        return _run_locked(runs, sweep, out, jobs, runner, progress, command)
+        return _run_locked(runs, sweep, out, jobs, runner, progress, command, execute)
 
 
 @contextlib.contextmanager
@@ -388,6 +428,7 @@ def _run_locked(
     runner: Runner,
     progress: bool,
     command: Sequence[str] | None,
+    execute: Callable[..., None],
 ) -> list[dict]:
     started = time.perf_counter()
     results: dict[BenchRun, dict] = {}
@@ -411,7 +452,7 @@ def _run_locked(
             bar.set_postfix(failed=failed)
 
     try:
-        execute_all(pending, out, jobs, runner, finished)
+        execute(pending, out, jobs, runner, finished)
     finally:
         bar.close()
     rows = sorted(results.values(), key=sort_key)

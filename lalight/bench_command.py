@@ -29,6 +29,8 @@ class BenchConfig:
     jobs: int
     out: Path
     progress: bool
+    executor: str
+    ray_address: str | None
 
 
 def _default_controllers() -> str:
@@ -63,6 +65,17 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         default=str(os.cpu_count() or 1),
         help="runs in parallel, one process each (default: CPU count)",
     )
+    p.add_argument(
+        "--executor",
+        default="local",
+        help="local (processes on this machine) or ray (Ray tasks; pip install -e '.[cluster]')",
+    )
+    p.add_argument(
+        "--ray-address",
+        default=None,
+        help="with --executor ray: auto or ray://HOST:PORT (default: a local Ray with --jobs "
+        "CPUs, started for the sweep)",
+    )
     p.add_argument("--out", default="runs/bench", help="sweep folder (resumed if it exists)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     return p
@@ -83,7 +96,7 @@ def _number(kind: str, text: str, cast: type) -> float | int:
 
 def parse_config(args: argparse.Namespace) -> BenchConfig:
     """Turn the parsed arguments into a validated config; ValueError says what is wrong."""
-    from benchmarks.harness import check_networks, plan
+    from benchmarks.harness import EXECUTORS, check_networks, plan
 
     networks = split_list(args.networks)
     scenarios = split_list(args.scenarios)
@@ -95,6 +108,14 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
     jobs = int(_number("jobs", str(args.jobs), int))
     if jobs < 1:
         raise ValueError(f"jobs must be at least 1, got {jobs}")
+    if args.executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {args.executor!r}; valid: {', '.join(EXECUTORS)}")
+    if args.ray_address is not None and args.executor != "ray":
+        raise ValueError("--ray-address needs --executor ray")
+    if args.executor == "ray":
+        from benchmarks.ray_executor import ray_module
+
+        ray_module()  # one clear error naming the extra when Ray is not installed
     check_networks(networks)
     for c in controllers:
         check_controller(c)
@@ -108,6 +129,8 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
         jobs,
         Path(args.out),
         not args.no_progress,
+        args.executor,
+        args.ray_address,
     )
 
 
@@ -130,12 +153,14 @@ def cmd_bench(args: argparse.Namespace, argv: Sequence[str] | None = None) -> in
         run_controller,
         progress=cfg.progress,
         command=list(argv if argv is not None else sys.argv),
+        executor=cfg.executor,
+        ray_address=cfg.ray_address,
     )
     ran = sum(r["status"] == "ran" for r in rows)
     resumed = sum(r["status"] == "resumed" for r in rows)
     failed = failed_rows(rows)
     print(f"{len(rows)} runs: {ran} ran, {resumed} resumed, {len(failed)} failed")
-    print(f"  wrote {cfg.out}/results.csv, tables.md, sweep.json and the charts")
+    print(f"  wrote {cfg.out}/results.csv, timings.csv, tables.md, sweep.json and the charts")
     for r in failed:
         print(
             f"  FAILED {r['network']}/{r['scenario']}/{r['controller']}/seed{r['seed']}: "

@@ -89,6 +89,21 @@ def build_parser() -> argparse.ArgumentParser:
         "default for unitsa), an advisor name, or none",
     )
     train.add_argument(
+        "--seeds",
+        default=None,
+        help="comma separated: train one candidate per seed and ship the best on the "
+        "validation hours (every candidate is kept under OUT/candidates/)",
+    )
+    train.add_argument(
+        "--executor",
+        default="local",
+        choices=("local", "ray"),
+        help="where candidates train: here one after the other, or as Ray tasks",
+    )
+    train.add_argument(
+        "--ray-address", default=None, help="with --executor ray: auto or ray://HOST:PORT"
+    )
+    train.add_argument(
         "--eval-every",
         type=int,
         default=10_000,
@@ -138,9 +153,31 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 def _cmd_train(args: argparse.Namespace) -> int:
     spec = from_args(args)
+    candidates = args.seeds is not None or args.executor == "ray"
+    if candidates:
+        from .bench_command import split_list
+        from .train_command import TrainJob
+
+        try:
+            seeds = [int(k) for k in split_list(args.seeds or str(spec.seed))]
+        except ValueError:
+            raise ValueError(
+                f"--seeds must be comma separated integers, got {args.seeds!r}"
+            ) from None
+        if args.executor == "ray":
+            from benchmarks.ray_executor import ray_module
+
+            ray_module()  # one clear error naming the extra when Ray is not installed
     out = output_folder(args.out) if args.out is not None else None
     from rl_training.train import WEIGHTS, train  # torch loads only when training
 
+    if candidates:
+        from .train_command import train_candidates
+
+        job = TrainJob(args.advisor, args.steps, args.jobs, spec, args.imitate, args.eval_every)
+        record = train_candidates(job, seeds, out or WEIGHTS, args.executor, args.ray_address)
+        print(json.dumps(record, indent=1))
+        return 0
     record = train(
         args.advisor,
         args.steps,

@@ -1,0 +1,98 @@
+"""Sweep runs as Ray tasks: the same runs as the local executor, on a laptop, a workstation or
+a cluster. Ray is an optional extra (``pip install -e '.[cluster]'``), imported only here.
+
+What travels: to a worker, the run (its ``RunSpec`` and controller) and the runner, by name;
+back, the run's outcome and every file it wrote, as bytes. A worker runs in a temporary
+folder of its own and removes it; only the driver writes into the sweep folder, so no
+shared filesystem is assumed. Each task takes one CPU and runs its simulation in a fresh
+process spawned by the worker, as the local executor does (libsumo: one simulation per
+process), so Ray's workers are reused: a fresh Ray worker per task (``max_calls=1``) cost
+0.35 s more per run here. A task is run again when its simulation's process or its worker
+dies.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any
+
+from .harness import BenchRun, Runner, RunProcessDied, run_in_child
+
+EXTRA = "pip install -e '.[cluster]'"
+RETRIES = 2  # a task whose worker dies (crash, kill, lost node) is run again this often
+
+
+def ray_module() -> Any:
+    """The ray package, or ValueError naming the extra that installs it."""
+    try:
+        import ray
+    except ImportError:
+        raise ValueError(f"--executor ray needs Ray, which is not installed: {EXTRA}") from None
+    return ray
+
+
+def run_in_scratch(runner: Runner, run: BenchRun) -> tuple[dict, dict[str, bytes]]:
+    """One run in a temporary folder of this process: its outcome and its files (relative
+    path -> bytes). The folder is removed before returning."""
+    scratch = Path(tempfile.mkdtemp(prefix="lalight-ray-"))
+    try:
+        outcome = run_in_child(runner, run, str(scratch))
+        files = {
+            str(p.relative_to(scratch)): p.read_bytes() for p in scratch.rglob("*") if p.is_file()
+        }
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    return outcome, files
+
+
+def write_files(folder: Path, files: dict[str, bytes]) -> None:
+    for name, data in files.items():
+        path = folder / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(data)
+
+
+def execute_all_ray(
+    runs: Iterable[BenchRun],
+    out_dir: Path,
+    jobs: int,
+    runner: Runner,
+    on_done: Callable[[BenchRun, dict], None],
+    address: str | None = None,
+) -> None:
+    """Run ``runs`` as Ray tasks and write each run's files into its folder under
+    ``out_dir``. Uses the Ray this process is connected to, else connects to ``address``
+    ("auto", "ray://HOST:PORT"), else starts a local Ray with ``jobs`` CPUs for the sweep.
+    Ctrl-C cancels the tasks still outstanding."""
+    ray = ray_module()
+    started_here = not ray.is_initialized()
+    if started_here:
+        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
+        if address is None:
+            options["num_cpus"] = jobs
+        ray.init(address=address, configure_logging=False, **options)
+    task = ray.remote(num_cpus=1, max_retries=RETRIES, retry_exceptions=[RunProcessDied])(
+        run_in_scratch
+    )
+    pending = {task.remote(runner, run): run for run in runs}
+    try:
+        while pending:
+            done, _ = ray.wait(list(pending), num_returns=1)
+            for ref in done:
+                run = pending.pop(ref)
+                try:
+                    outcome, files = ray.get(ref)
+                except ray.exceptions.RayError as exc:
+                    outcome, files = {"error": f"ray task failed: {type(exc).__name__}"}, {}
+                folder = run.folder(out_dir)
+                folder.mkdir(parents=True, exist_ok=True)
+                write_files(folder, files)
+                on_done(run, outcome)
+    finally:
+        for ref in pending:  # only left over on an interrupt
+            ray.cancel(ref, force=True)
+        if started_here:
+            ray.shutdown()

@@ -1,0 +1,116 @@
+"""``lalight train --seeds``: one training candidate per seed, on this machine one after the
+other or as Ray tasks, and the candidate with the best validation ATT shipped.
+
+A candidate trains in a temporary folder of its own and hands back its record and its files
+(weights and record) as bytes, so Ray workers need no shared filesystem with the driver.
+Every candidate's files are kept under ``<out>/candidates/seed<k>/``; the shipped record
+lists all candidates and says which one was chosen.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from sumo_runtime.run_spec import RunSpec
+
+
+@dataclass(frozen=True)
+class TrainJob:
+    advisor: str
+    steps: int
+    jobs: int  # environments of one candidate, one SUMO process each
+    spec: RunSpec  # its seed is the candidate's
+    imitate: str | None
+    eval_every: int
+
+
+def train_in_scratch(job: TrainJob) -> tuple[dict, dict[str, bytes]]:
+    """Train one candidate in a temporary folder: its record and files (name -> bytes)."""
+    from rl_training.train import train  # torch loads only when training
+
+    scratch = Path(tempfile.mkdtemp(prefix="lalight-train-"))
+    try:
+        record = train(
+            job.advisor,
+            job.steps,
+            job.jobs,
+            job.spec,
+            scratch,
+            None,
+            job.imitate,
+            job.eval_every,
+        )
+        files = {p.name: p.read_bytes() for p in scratch.iterdir() if p.is_file()}
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    return record, files
+
+
+def _on_ray(jobs: list[TrainJob], address: str | None) -> list[tuple[dict, dict[str, bytes]]]:
+    from benchmarks.ray_executor import ray_module
+
+    ray = ray_module()
+    started_here = not ray.is_initialized()
+    if started_here:
+        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
+        if address is None:
+            options["num_cpus"] = max(j.jobs for j in jobs)
+        ray.init(address=address, configure_logging=False, **options)
+    try:
+        task = ray.remote(num_cpus=max(j.jobs for j in jobs), max_retries=2)(train_in_scratch)
+        return ray.get([task.remote(j) for j in jobs])
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
+def train_candidates(
+    job: TrainJob,
+    seeds: list[int],
+    out_dir: Path,
+    executor: str = "local",
+    ray_address: str | None = None,
+) -> dict:
+    """Train ``job`` once per seed and ship the best candidate's weights and record to
+    ``out_dir``; returns the shipped record."""
+    if not seeds:
+        raise ValueError("no seed given; e.g. --seeds 1,2,3")
+    jobs = [replace(job, spec=replace(job.spec, seed=k)) for k in seeds]
+    if executor == "ray":
+        results = _on_ray(jobs, ray_address)
+    elif executor == "local":
+        results = [train_in_scratch(j) for j in jobs]
+    else:
+        raise ValueError(f"unknown executor {executor!r}; valid: local, ray")
+    for seed, (_, files) in zip(seeds, results, strict=True):
+        folder = out_dir / "candidates" / f"seed{seed}"
+        folder.mkdir(parents=True, exist_ok=True)
+        for name, data in files.items():
+            (folder / name).write_bytes(data)
+    best_seed, (best, _) = min(
+        zip(seeds, results, strict=True), key=lambda c: c[1][0]["validation"]["shipped_att"]
+    )
+    for suffix in (".pt", ".json"):
+        name = f"{job.advisor}{suffix}"
+        shutil.copyfile(out_dir / "candidates" / f"seed{best_seed}" / name, out_dir / name)
+    shipped = {
+        **best,
+        "candidates": [
+            {
+                "seed": seed,
+                "validation_att": record["validation"]["shipped_att"],
+                "wall_seconds": record["wall_seconds"],
+                "files": f"candidates/seed{seed}/",
+            }
+            for seed, (record, _) in zip(seeds, results, strict=True)
+        ],
+        "chosen_seed": best_seed,
+        "executor": executor,
+    }
+    (out_dir / f"{job.advisor}.json").write_text(json.dumps(shipped, indent=1))
+    return shipped
