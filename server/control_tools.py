@@ -63,11 +63,10 @@ async def list_junctions(ctx: Context, detail: Detail = False) -> CallToolResult
     cm.ScenarioLoaded,
     doc(
         "Start a new simulation, discarding the current one. Networks: three_way, "
-        "four_way, shanghai (synthetic 18-junction grid), the one the server started "
-        "with.",
+        "four_way, shanghai (synthetic 18-junction grid), the served one.",
         "network, scenario (normal, emv, rbi, so or joined: emv+so), seed, horizon (s).",
         "what was loaded, scheduled events.",
-        '{"network": "four_way", "scenario": "emv", "seed": 1}',
+        '{"network": "four_way", "scenario": "emv"}',
     ),
 )
 async def load_scenario(
@@ -88,13 +87,12 @@ async def load_scenario(
     SET,
     cm.SetPhaseResult,
     doc(
-        "Request the next green. The interlock runs yellow, all-red and minimum green: "
+        "Request the next green. The interlock runs yellow, all-red and minimum green; "
         "an early request is deferred (a newer one replaces it). The junction is yours "
-        "until your next step ends; then the autopilot drives it unless you set it "
-        "again.",
+        "until your next step ends, then the autopilot's unless you set it again.",
         "junction_id, phase_id, explanation (optional, logged).",
         "applied | kept | deferred, green_at, reason, hold.",
-        "P2 applied (green at t=308): transition started (yellow first)",
+        "P2 applied (green at t=308)",
     ),
 )
 async def set_phase(
@@ -114,12 +112,11 @@ async def set_phase(
     cm.StepResult,
     doc(
         "Advance the simulation (default one 5 s interval). Junctions not set since the"
-        " last step follow the autopilot; the reply names them, its switches, roadblocks"
-        " and emergency vehicles reaching or leaving junctions.",
+        " last step follow the autopilot; the reply says what it did, and lists "
+        "roadblocks and emergency vehicles reaching or leaving junctions.",
         "seconds (optional).",
-        "time, arrivals, events, what the autopilot did, done.",
-        "t=310 s: +4 arrived, 61 running; events: emv1 approaching J; autopilot"
-        " max_pressure drove J: no switch",
+        "time, arrivals, events, autopilot, done.",
+        "t=310 s: +4 arrived, 61 running; events: emv1 approaching J",
     ),
 )
 async def step(

@@ -74,12 +74,12 @@ async def get_available_actions(
     READ,
     dm.Feasibility,
     doc(
-        "Check a decision before set_phase: a phase id, JSON text or object {phase_id, "
-        "explanation}. Says what is wrong, or when its green starts, the queue it "
-        "leaves on red and the emergency vehicles it leaves waiting.",
+        "Check a decision before set_phase (a phase id, JSON text or object {phase_id, "
+        "explanation}): what is wrong, or when its green starts, the queue it leaves on"
+        " red, the emergency vehicles it leaves waiting.",
         "junction_id, decision.",
         "feasible, problems or consequences.",
-        "feasible: P3 green at t=308, leaves 6 veh queued on red; emv1 waits (needs P1)",
+        "feasible: P3 green at t=308, leaves 6 veh queued on red",
     ),
 )
 async def evaluate_action_feasibility(
@@ -99,11 +99,10 @@ async def evaluate_action_feasibility(
     dm.Justification,
     doc(
         "Log the reasoning behind a decision; returns the facts for and against it "
-        "(emergency vehicles, blocked movements, failed sensors, queues against the other"
-        " phases).",
+        "(emergency vehicles, blocks, failed sensors, queues against other phases).",
         "junction_id, phase_id, explanation.",
         "serves, supporting, contradicting.",
-        "P3 serves E2-s, E4-s. For: serves emergency vehicle emv3 on E4-s. Against: none.",
+        "P3 serves E2-s, E4-s. For: serves emergency vehicle emv3. Against: none.",
     ),
 )
 async def justify_decision_logic(

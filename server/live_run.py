@@ -37,6 +37,7 @@ from .evaluation import (
     phase_options,
 )
 from .junction_names import JunctionNames
+from .junction_picture import draw_junction, junction_drawing
 from .settings import ServerSettings
 from .stepping import Stepper
 
@@ -164,6 +165,28 @@ class LiveRun:
             queues=self.get_queue_length(j.id).queues,
             situation=sm.JunctionSituation.of(j, facts, self.name(j)),
             actions=self._actions(j, facts),
+        )
+
+    def render_junction(self, junction_id: str) -> pm.JunctionPicture:
+        j = self._live(junction_id)
+        il = self.sim.interlocks[j.id]
+        facts = junction_situation(self.sim, j.id)
+        closed = {
+            lane for i in self.sim.schedule.active_incidents(self.sim.time) for lane in i.lanes
+        }
+        lanes, marks = junction_drawing(
+            j, self.network.lanes, il.state, self.sim.lane_readings(j.id), closed, facts.emergency
+        )
+        situation = sm.JunctionSituation.of(j, facts, self.name(j)).summary() or "normal"
+        state = pm.PhaseState.of(self.name(j), il, self.sim.time).to_text().split(";")[0]
+        caption = f"{self.name(j)} t={self.sim.time:g}: {state}; {situation}"
+        png = draw_junction(lanes, marks, caption)
+        return pm.JunctionPicture(
+            junction_id=self.name(j),
+            time=self.sim.time,
+            caption=caption,
+            png_bytes=len(png),
+            png=png,
         )
 
     # decision support and evaluation ------------------------------------------------

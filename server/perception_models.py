@@ -204,3 +204,14 @@ class JunctionSnapshot(BaseModel):
             f"{self.phase.to_text()}\noccupancy: {occ}\nqueues (veh): {q}\n"
             f"situation: {self.situation.to_text()}\nactions:\n{actions}"
         )
+
+
+class JunctionPicture(BaseModel):
+    junction_id: str
+    time: float
+    caption: str
+    png_bytes: int = Field(description="size of the PNG sent as image content")
+    png: bytes = Field(exclude=True, repr=False)
+
+    def to_text(self) -> str:
+        return self.caption

@@ -160,3 +160,21 @@ async def get_junction_snapshot(
     detail: Detail = False,
 ) -> CallToolResult:
     return await call_run(ctx, LiveRun.get_junction_snapshot, junction_id, detail=detail)
+
+
+@TOOLS.tool(
+    READ,
+    pm.JunctionPicture,
+    doc(
+        "A picture of the junction now, for vision models: lanes to scale, signal colour at"
+        " each stop line, queue bars, emergency vehicles (blue stars), blocked lanes (x),"
+        " failed sensors (grey, ?).",
+        "junction_id.",
+        "a PNG and a one-line caption.",
+        "J t=310: P3 green for 5 s; normal",
+    ),
+)
+async def render_junction(
+    ctx: Context, junction_id: JunctionId, detail: Detail = False
+) -> CallToolResult:
+    return await call_run(ctx, LiveRun.render_junction, junction_id, detail=detail, slow=True)

@@ -50,15 +50,17 @@ def expected(prop: dict[str, Any]) -> str:
     )
 
 
-def without_titles(schema: Any) -> Any:
+def compact_schema(schema: Any) -> Any:
+    """An input schema without what costs a model tokens and tells it nothing: pydantic's
+    titles ("Junction Id" for junction_id) and a false default (an optional switch is off)."""
     if isinstance(schema, dict):
         return {
-            k: without_titles(v)
+            k: compact_schema(v)
             for k, v in schema.items()
-            if not (k == "title" and isinstance(v, str))
+            if not (k == "title" and isinstance(v, str)) and not (k == "default" and v is False)
         }
     if isinstance(schema, list):
-        return [without_titles(v) for v in schema]
+        return [compact_schema(v) for v in schema]
     return schema
 
 
@@ -102,9 +104,8 @@ class ToolServer(MCPServer):
         self._arguments[fn.__name__] = (meta, meta.arg_model.model_json_schema())
 
     async def list_tools(self) -> list[MCPTool]:
-        # pydantic's titles ("Junction Id") repeat the property names: tokens for nothing
         return [
-            t.model_copy(update={"input_schema": without_titles(t.input_schema)})
+            t.model_copy(update={"input_schema": compact_schema(t.input_schema)})
             for t in await super().list_tools()
         ]
 

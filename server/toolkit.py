@@ -4,13 +4,14 @@ types, and the paper's tool-prompt format."""
 
 from __future__ import annotations
 
+import base64
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
 from typing import Annotated, Any, Protocol, TypeVar
 
 from mcp.server.mcpserver import Context
 from mcp.server.mcpserver.exceptions import ToolError
-from mcp.types import CallToolResult, TextContent, ToolAnnotations
+from mcp.types import CallToolResult, ImageContent, TextContent, ToolAnnotations
 from pydantic import BaseModel, Field
 
 from sumo_runtime.simulation import SimulationError
@@ -130,7 +131,12 @@ async def answer(pending: Awaitable[Output], detail: bool = False) -> CallToolRe
         raise ToolError(str(exc)) from None
     except SimulationError as exc:
         raise ToolError(f"simulation error: {exc}") from None
+    content: list[TextContent | ImageContent] = [TextContent(type="text", text=model.to_text())]
+    png = getattr(model, "png", None)
+    if png:  # a picture goes first, its text is the caption
+        data = base64.b64encode(png).decode()
+        content.insert(0, ImageContent(type="image", data=data, mime_type="image/png"))
     return CallToolResult(
-        content=[TextContent(type="text", text=model.to_text())],
+        content=content,
         structured_content=model.model_dump(mode="json") if detail else None,
     )

@@ -80,6 +80,7 @@ class LaneInfo:
     index: int
     length: float
     speed: float
+    shape: tuple[tuple[float, float], ...] = ()  # the lane's centre line, start to end (m)
 
 
 @dataclass
@@ -115,6 +116,17 @@ def _allows_cars(lane: ET.Element) -> bool:
     return "passenger" not in disallow and "all" not in disallow
 
 
+def _shape(text: str) -> tuple[tuple[float, float], ...]:
+    points = []
+    for pair in text.split():
+        x, _, y = pair.partition(",")
+        try:
+            points.append((float(x), float(y.split(",")[0])))
+        except ValueError:
+            return ()
+    return tuple(points)
+
+
 def load_network(path: str | Path) -> NetworkModel:
     path = Path(path)
     try:
@@ -145,6 +157,7 @@ def load_network(path: str | Path) -> NetworkModel:
                 index=int(lane.get("index", "0")),
                 length=float(lane.get("length", "0")),
                 speed=float(lane.get("speed", "13.9")),
+                shape=_shape(lane.get("shape", "")),
             )
             lanes[info.id] = info
             ids.append(info.id)

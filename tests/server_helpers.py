@@ -29,6 +29,7 @@ TOOLS = (
     "get_junction_situation",
     "get_network_situation",
     "get_junction_snapshot",
+    "render_junction",
     "get_auxiliary_decision",
     "get_available_actions",
     "evaluate_action_feasibility",

@@ -54,7 +54,7 @@ async def _drive(params: StdioServerParameters) -> dict:
 @pytest.mark.slow
 def test_stdio_subprocess_four_way() -> None:
     out = anyio.run(_drive, stdio_params("--network", "four_way", "--horizon", "600"))
-    assert len(out["tools"]) == 17 and out["jid"] == "J"
+    assert len(out["tools"]) == 18 and out["jid"] == "J"
     assert out["layout"]["movements"]["E2-l"]["number_of_lanes"] == 1
     assert out["step"]["time"] == 60 and out["metrics"]["vehicles"] > 0
 

@@ -1,0 +1,100 @@
+"""The junction picture: geometry helpers and the drawing on hand-made lanes, and the
+render_junction tool on a running four_way (image content and a one-line caption)."""
+
+from __future__ import annotations
+
+import base64
+from pathlib import Path
+
+import anyio
+import pytest
+from mcp import Client
+
+from server.app import build_server
+from server.junction_picture import (
+    EmergencyMark,
+    LaneDrawing,
+    draw_junction,
+    head,
+    lane_signal,
+    length,
+    point_back,
+    tail,
+)
+from server.settings import ServerSettings
+from sumo_runtime.run_spec import RunSpec
+
+from .conftest import needs_shared, shared_config
+
+PNG = b"\x89PNG\r\n\x1a\n"
+LIMIT = 100 * 1024  # bytes: sized for a vision model
+
+
+def test_polyline_pieces_measure_along_the_line() -> None:
+    bent = ((0.0, 0.0), (0.0, 60.0), (40.0, 60.0))  # 100 m with a corner
+    assert length(bent) == 100.0
+    assert tail(bent, 30.0) == [(10.0, 60.0), (40.0, 60.0)]
+    assert head(bent, 70.0) == [(0.0, 0.0), (0.0, 60.0), (10.0, 60.0)]
+    assert point_back(bent, 50.0) == (0.0, 50.0)
+    assert point_back(bent, 500.0) == (0.0, 0.0)  # never past the start
+
+
+def test_a_shared_lane_shows_its_most_permissive_signal() -> None:
+    assert lane_signal(["r", "g"]) == "g" and lane_signal(["y", "G", "r"]) == "G"
+    assert lane_signal(["r"]) == "r" and lane_signal([]) == "r"
+
+
+def test_the_drawing_is_a_small_png() -> None:
+    lanes = [
+        LaneDrawing(((0.0, -100.0), (0.0, -8.0)), True, "G", queue_m=35.0),
+        LaneDrawing(((-100.0, 0.0), (-8.0, 0.0)), True, "r", failed=True),
+        LaneDrawing(((100.0, 0.0), (8.0, 0.0)), True, "r", queue_m=12.0, blocked=True),
+        LaneDrawing(((8.0, 0.0), (100.0, 3.0)), False),
+    ]
+    emv = [EmergencyMark("emv1", lanes[0].shape, 40.0)]
+    png = draw_junction(lanes, emv, "J t=100: P1 green for 12 s")
+    assert png.startswith(PNG) and 1_000 < len(png) <= LIMIT
+
+
+def picture(spec: RunSpec, tmp_path: Path, junction: str | None, until_emergency: bool):
+    """render_junction's answer for ``junction`` (None: the first with a long SUMO id)."""
+    server = build_server(spec, ServerSettings(out_dir=tmp_path))
+
+    async def go():
+        async with Client(server) as c:
+            nonlocal junction
+            if junction is None:
+                listed = await c.call_tool("list_junctions", {"detail": True})
+                junction = next(
+                    j["junction_id"]
+                    for j in listed.structured_content["junctions"]
+                    if len(j["sumo_id"]) > 60
+                )
+            for _ in range(200):
+                r = await c.call_tool("render_junction", {"junction_id": junction})
+                if not until_emergency or "EMERGENCY" in r.content[-1].text:
+                    return r
+                await c.call_tool("step", {"seconds": 5})
+            raise AssertionError("no emergency vehicle reached the junction")
+
+    return anyio.run(go)
+
+
+def test_render_junction_returns_an_image_and_a_caption(tmp_path: Path) -> None:
+    r = picture(RunSpec(scenario="emv+rbi+so", horizon=1800), tmp_path, "J", True)
+    assert not r.is_error and [c.type for c in r.content] == ["image", "text"]
+    image, caption = r.content
+    png = base64.b64decode(image.data)
+    assert image.mime_type == "image/png" and png.startswith(PNG) and len(png) <= LIMIT
+    assert caption.text.startswith("J t=") and "\n" not in caption.text
+    assert "EMERGENCY" in caption.text
+
+
+@pytest.mark.slow
+@needs_shared("ingolstadt21")
+def test_a_clustered_real_junction_renders_within_the_size_limit(tmp_path: Path) -> None:
+    spec = RunSpec(network=str(shared_config("ingolstadt21")), horizon=120)
+    r = picture(spec, tmp_path, None, False)
+    assert [c.type for c in r.content] == ["image", "text"], r.content
+    png = base64.b64decode(r.content[0].data)
+    assert png.startswith(PNG) and len(png) <= LIMIT
