@@ -7,16 +7,18 @@ Wiring only: the tools live by category in ``perception_tools``, ``decision_tool
 from __future__ import annotations
 
 import json
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Callable
 from contextlib import asynccontextmanager
 from importlib.metadata import version
 
 from mcp.shared.exceptions import MCPError
 from mcp.types import INVALID_PARAMS
+from starlette.requests import Request
+from starlette.responses import HTMLResponse, JSONResponse, Response
 
 from sumo_runtime.run_spec import RunSpec
 
-from . import control_tools, decision_tools, perception_tools
+from . import control_tools, decision_tools, live_view, perception_tools
 from .errors import UserError
 from .live_run import LiveRun
 from .prompt import system_prompt
@@ -77,6 +79,7 @@ def build_server(
         tools.register(server)
     _add_resources(server, session)
     _add_prompt(server, session)
+    _add_view(server, session)
     return server
 
 
@@ -150,3 +153,25 @@ def _add_prompt(server: ToolServer, session: Session) -> None:
             return await session.call_inline(work)
         except UserError as exc:
             raise MCPError(INVALID_PARAMS, str(exc)) from None
+
+
+def _add_view(server: ToolServer, session: Session) -> None:
+    """The live web view, served beside /mcp over HTTP (stdio has no pages)."""
+
+    async def run_json(read: Callable[[LiveRun], object]) -> Response:
+        try:
+            return JSONResponse(await session.call_inline(lambda: read(session.current())))
+        except UserError as exc:
+            return JSONResponse({"error": str(exc)}, status_code=503)
+
+    @server.custom_route("/view", methods=["GET"])
+    async def view_page(_: Request) -> Response:
+        return HTMLResponse(live_view.page())
+
+    @server.custom_route("/view/network", methods=["GET"])
+    async def view_network(_: Request) -> Response:
+        return await run_json(live_view.network_geometry)
+
+    @server.custom_route("/view/state", methods=["GET"])
+    async def view_state(_: Request) -> Response:
+        return await run_json(live_view.view_state)

@@ -13,6 +13,7 @@ from collections.abc import MutableMapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+from urllib.parse import unquote_to_bytes
 
 import anyio
 import uvicorn
@@ -24,17 +25,35 @@ from starlette.types import ASGIApp, Receive, Scope, Send
 TOKEN_ENV = "LALIGHT_TOKEN"
 
 
+VIEW = "/view"  # the live web view's page and data
+
+
+def is_view(scope: Scope) -> bool:
+    path = scope.get("path", "")
+    return path == VIEW or path.startswith(VIEW + "/")
+
+
 class BearerAuth:
     """Rejects every HTTP request that lacks ``Authorization: Bearer <token>`` with 401 (the
-    scheme's case does not matter, as in RFC 9110)."""
+    scheme's case does not matter, as in RFC 9110). A browser cannot send that header for a
+    page, so a GET of the live view may carry the token as ``?token=`` instead."""
 
     def __init__(self, app: ASGIApp, token: str):
         self.app = app
         self.expected = token.encode()
 
+    def _given(self, scope: Scope) -> tuple[bytes, bytes]:
+        scheme, _, given = dict(scope["headers"]).get(b"authorization", b"").partition(b" ")
+        if not given and scope.get("method") == "GET" and is_view(scope):
+            for pair in scope.get("query_string", b"").split(b"&"):
+                key, _, value = pair.partition(b"=")
+                if key == b"token":
+                    return b"bearer", unquote_to_bytes(value)
+        return scheme, given
+
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http":
-            scheme, _, given = dict(scope["headers"]).get(b"authorization", b"").partition(b" ")
+            scheme, given = self._given(scope)
             if scheme.lower() != b"bearer" or not hmac.compare_digest(given.strip(), self.expected):
                 response = JSONResponse(
                     {"error": "unauthorized: send Authorization: Bearer <token>"},
@@ -117,8 +136,35 @@ def http_app(
         session_idle_timeout=limits.session_idle_timeout,
         max_sessions=limits.max_sessions,
     )
-    app = BodyDeadline(app, limits.request_timeout)
+    app = ViewGuard(BodyDeadline(app, limits.request_timeout), hosts, port)
     return BearerAuth(app, token) if token else app
+
+
+class ViewGuard:
+    """The DNS-rebinding checks of /mcp for the live view's pages too: a Host that is not
+    allowed gets 421, a cross-site Origin 403."""
+
+    def __init__(self, app: ASGIApp, hosts: set[str], port: int):
+        self.app = app
+        self.hosts = {*hosts, *(f"{h}:{port}" for h in hosts)}
+        self.origins = {f"http://{h}:{port}" for h in hosts}
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http" and is_view(scope):
+            headers = dict(scope["headers"])
+            host = headers.get(b"host", b"").decode(errors="replace")
+            origin = headers.get(b"origin", b"").decode(errors="replace")
+            problem = None
+            if host not in self.hosts:
+                problem = (421, f"host {host!r} is not allowed")
+            elif origin and origin not in self.origins:
+                problem = (403, f"origin {origin!r} is not allowed")
+            if problem is not None:
+                await JSONResponse({"error": problem[1]}, status_code=problem[0])(
+                    scope, receive, send
+                )
+                return
+        await self.app(scope, receive, send)
 
 
 class BodyDeadline:

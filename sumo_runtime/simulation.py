@@ -411,6 +411,12 @@ class Simulation:
                 )
         return out
 
+    def emergency_positions(self) -> list[tuple[str, float, float]]:
+        """Every emergency vehicle on the road: (id, x, y) in network coordinates."""
+        with SUMO_LOCK:
+            self._require_running()
+            return [(v, *self.sumo.vehicle.getPosition(v)) for v in sorted(self.emergency_active)]
+
     def _edge_length(self, edge: str) -> float:
         return max(self.network.lanes[lane].length for lane in self.network.edge_lanes[edge])
 

@@ -1,0 +1,96 @@
+"""What the live web view shows, as JSON: the network drawn from its own lane shapes (once),
+and the signals, queues, emergency vehicles, incidents, sensors, decisions and metrics now
+(polled). Reads the run the way the tools do; the page itself is ``view/index.html``."""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+from importlib.resources import files
+from typing import Any
+
+from sumo_runtime.situation import junction_situation
+
+from .junction_picture import lane_signal
+from .live_run import LiveRun
+from .situation_models import JunctionSituation
+
+DECISIONS_SHOWN = 12  # newest decisions per junction in the state
+PAGE = files("server").joinpath("view/index.html")
+
+
+def page() -> str:
+    return PAGE.read_text()
+
+
+def _points(shape: tuple[tuple[float, float], ...]) -> list[list[float]]:
+    return [[round(x, 1), round(y, 1)] for x, y in shape]
+
+
+def network_geometry(run: LiveRun) -> dict[str, Any]:
+    """Every car lane's centre line, and each junction's name, SUMO id and incoming lanes."""
+    net = run.network
+    lanes = {lid: _points(info.shape) for lid, info in net.lanes.items() if len(info.shape) >= 2}
+    xs = [p[0] for shape in lanes.values() for p in shape] or [0.0]
+    ys = [p[1] for shape in lanes.values() for p in shape] or [0.0]
+    junctions = {}
+    for jid, j in net.junctions.items():
+        ends = [net.lanes[lane].shape[-1] for lane in j.incoming_lanes if net.lanes[lane].shape]
+        centre = [sum(p[i] for p in ends) / len(ends) for i in (0, 1)] if ends else [0.0, 0.0]
+        junctions[run.names.name[jid]] = {
+            "sumo_id": jid,
+            "centre": [round(c, 1) for c in centre],
+            "incoming": list(j.incoming_lanes),
+        }
+    return {
+        "network": run.prepared.source.label,
+        "scenario": run.spec.scenario,
+        "bounds": [min(xs), min(ys), max(xs), max(ys)],
+        "lanes": lanes,
+        "junctions": junctions,
+    }
+
+
+def view_state(run: LiveRun) -> dict[str, Any]:
+    """The state of every junction now, with the newest decisions and the running metrics."""
+    sim = run.sim
+    if run.final is not None:  # the simulation is closed: only its final metrics remain
+        return {"time": sim.time, "final": True, "metrics": run.final.as_dict(), "emergency": [],
+                "junctions": {}}  # fmt: skip
+    readings = sim.lane_readings_all()
+    closed = {lane for i in sim.schedule.active_incidents(sim.time) for lane in i.lanes}
+    decisions: dict[str, list[dict[str, Any]]] = {}
+    for entry in run.log.entries:
+        decisions.setdefault(entry.junction_id, []).append(asdict(entry))
+    junctions = {}
+    for jid, j in run.network.junctions.items():
+        name, il = run.names.name[jid], sim.interlocks[jid]
+        states: dict[str, list[str]] = {}
+        for mv in j.movements:
+            for lane in mv.lanes:
+                states.setdefault(lane, []).extend(
+                    il.state[i] for i in mv.links if i < len(il.state)
+                )
+        lanes = {}
+        for lane, signals in states.items():
+            occupancy, _, queue = readings.get(lane, (0.0, 0.0, 0.0))
+            lanes[lane] = {
+                "signal": lane_signal(signals),
+                "queue_m": max(queue, 0.0),
+                "failed": occupancy < 0,
+                "blocked": lane in closed,
+            }
+        facts = junction_situation(sim, jid)
+        junctions[name] = {
+            "phase": f"P{il.phase + 1}",
+            "changing": il.stage.value != "green",
+            "lanes": lanes,
+            "situation": JunctionSituation.of(j, facts, name).summary(),
+            "decisions": decisions.get(name, [])[-DECISIONS_SHOWN:],
+        }
+    return {
+        "time": sim.time,
+        "final": False,
+        "metrics": sim.live_metrics().as_dict(),
+        "emergency": [list(p) for p in sim.emergency_positions()],
+        "junctions": junctions,
+    }

@@ -1,0 +1,75 @@
+"""The live web view over real HTTP: the page, the network's geometry, the state moving with
+the simulation, and the same Host, Origin and token checks as /mcp."""
+
+from __future__ import annotations
+
+import anyio
+import httpx2
+import pytest
+from mcp import Client
+from mcp.client.streamable_http import streamable_http_client
+
+from .server_helpers import start_http_server
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def served():
+    proc, url = start_http_server("--scenario", "emv+rbi+so", "--horizon", "900")
+    yield url.removesuffix("/mcp")
+    proc.terminate()
+    proc.wait(timeout=20)
+
+
+def test_the_page_is_plain_html_with_no_outside_resource(served: str) -> None:
+    page = httpx2.get(served + "/view")
+    assert page.status_code == 200 and page.headers["content-type"].startswith("text/html")
+    assert "<canvas" in page.text and "/view/state" in page.text
+    assert "http://" not in page.text and "https://" not in page.text  # no CDN, no internet
+
+
+def test_geometry_and_state_follow_the_simulation(served: str) -> None:
+    net = httpx2.get(served + "/view/network").json()
+    assert net["network"] == "four_way" and set(net["junctions"]) == {"J"}
+    assert all(len(shape) >= 2 for shape in net["lanes"].values())
+    assert set(net["junctions"]["J"]["incoming"]) <= set(net["lanes"])
+
+    async def drive() -> None:
+        http = httpx2.AsyncClient(timeout=60)
+        async with http, Client(streamable_http_client(served + "/mcp", http_client=http)) as c:
+            await c.call_tool("set_phase", {"junction_id": "J", "phase_id": "P3"})
+            await c.call_tool("step", {"seconds": 300})
+
+    before = httpx2.get(served + "/view/state").json()
+    anyio.run(drive)
+    after = httpx2.get(served + "/view/state").json()
+    assert before["time"] < after["time"] == 300 and after["metrics"]["vehicles"] > 0
+    j = after["junctions"]["J"]
+    assert j["phase"].startswith("P") and set(j["lanes"]) == set(net["junctions"]["J"]["incoming"])
+    assert {lane["signal"] for lane in j["lanes"].values()} <= set("GgyrO")
+    assert [d["source"] for d in j["decisions"]][:1] == ["set_phase"]  # the timeline
+
+
+def test_the_view_has_the_host_and_origin_checks_of_mcp(served: str) -> None:
+    assert httpx2.get(served + "/view/state", headers={"Host": "evil.example"}).status_code == 421
+    cross = httpx2.get(served + "/view/state", headers={"Origin": "http://evil.example"})
+    assert cross.status_code == 403
+
+
+def test_with_a_token_the_view_takes_it_in_the_query(tmp_path) -> None:
+    token = tmp_path / "token"
+    token.write_text("s3cret token")
+    proc, url = start_http_server("--token-file", str(token), "--horizon", "60")
+    base = url.removesuffix("/mcp")
+    try:
+        assert httpx2.get(base + "/view").status_code == 401
+        assert httpx2.get(base + "/view?token=wrong").status_code == 401
+        assert httpx2.get(base + "/view?token=s3cret%20token").status_code == 200
+        assert httpx2.get(base + "/view/state?token=s3cret%20token").json()["time"] == 0
+        # the query string is for the view only: /mcp still needs the header
+        mcp = httpx2.post(base + "/mcp?token=s3cret%20token", json={})
+        assert mcp.status_code == 401
+    finally:
+        proc.terminate()
+        proc.wait(timeout=20)
