@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import signal
+import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any, TextIO
@@ -38,7 +42,9 @@ class AgentOptions:
     mode: str = "la-light"
     llm: str = "rule"
     url: str | None = None  # an MCP server already running; it keeps its own scenario
-    transport: str = "stdio"  # stdio | memory (in this process, still over MCP)
+    # stdio | memory (in this process, still over MCP) | http (a server of ours on a free
+    # loopback port, whose live view can be watched)
+    transport: str = "stdio"
     deadline: float = 20.0
     concurrency: int = 4
     use_snapshot: bool = True
@@ -55,6 +61,8 @@ class AgentOptions:
             )
         if self.url is not None and not self.url.startswith(("http://", "https://")):
             raise ValueError(f"--url must be an http:// or https:// URL, got {self.url!r}")
+        if self.url is not None and self.transport == "http":
+            raise ValueError("--view serves a run of its own: it cannot be combined with --url")
         if self.autopilot not in ADVISORS:
             raise ValueError(
                 f"unknown autopilot {self.autopilot!r}; valid: {', '.join(sorted(ADVISORS))}"
@@ -91,18 +99,48 @@ def _target(spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO)
         )
     server = StdioServerParameters(
         command=sys.executable,
-        args=[
-            "-m",
-            "server",
-            *spec.to_argv(),
-            "--autopilot",
-            options.autopilot,
-            "--out",
-            str(sim_out),
-        ],  # fmt: skip
-        env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)},
+        args=["-m", "server", *_serve_argv(spec, options, sim_out)],
+        env=_server_env(),
     )
     return stdio_client(server, errlog=errlog)
+
+
+def _serve_argv(spec: RunSpec, options: AgentOptions, sim_out: Path) -> list[str]:
+    return [*spec.to_argv(), "--autopilot", options.autopilot, "--out", str(sim_out)]
+
+
+def _server_env() -> dict[str, str]:
+    return {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
+
+
+@contextlib.contextmanager
+def _http_server(
+    spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO
+) -> Iterator[str]:
+    """Our server over HTTP on a free loopback port for the run; its /mcp URL. The live view
+    is printed for the user to open."""
+    from benchmarks.local_port import free_port, wait_listening
+
+    port = free_port()
+    argv = ["-m", "server", "--transport", "http", "--port", str(port)]
+    env = {k: v for k, v in _server_env().items() if k != TOKEN_ENV}  # loopback: no token
+    proc = subprocess.Popen(
+        [sys.executable, *argv, *_serve_argv(spec, options, sim_out)],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=errlog,
+    )
+    try:
+        if not wait_listening(port):
+            raise RuntimeError(f"the MCP server did not start; see {errlog.name}")
+        print(f"live view: http://127.0.0.1:{port}/view", file=sys.stderr, flush=True)
+        yield f"http://127.0.0.1:{port}/mcp"
+    finally:
+        proc.send_signal(signal.SIGTERM)  # a clean stop (uvicorn shuts the lifespan down)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
 
 
 def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Exception | None:
@@ -131,8 +169,12 @@ def _connect_and_run(
     lines, or why it stopped) goes to ``out/server.log``."""
     server_log = out / SERVER_LOG
     try:
-        with server_log.open("w") as errlog:
-            target = _target(spec, options, out / SERVER_FOLDER, errlog)
+        with server_log.open("w") as errlog, contextlib.ExitStack() as stack:
+            if options.transport == "http":
+                url = stack.enter_context(_http_server(spec, options, out / SERVER_FOLDER, errlog))
+                target: Any = url
+            else:
+                target = _target(spec, options, out / SERVER_FOLDER, errlog)
             try:
                 return anyio.run(run_loop, target, *loop_args)
             except Exception as exc:

@@ -71,6 +71,11 @@ def build_parser() -> argparse.ArgumentParser:
     agent.add_argument(
         "--autopilot", default="max_pressure", help="advisor for junctions the agent leaves alone"
     )
+    agent.add_argument(
+        "--view",
+        action="store_true",
+        help="serve the run over HTTP on a free loopback port and print its live-view URL",
+    )
     agent.add_argument("--out", default="runs/agent", help="output folder")
     report = sub.add_parser("report", help="summarise a decision trace and plot it")
     report.add_argument("trace", help="trace.jsonl written by lalight agent")
@@ -135,6 +140,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         use_snapshot=not args.no_snapshot,
         base_url=args.base_url,
         autopilot=args.autopilot,
+        transport="http" if args.view else "stdio",
     )
     out = output_folder(args.out)
     summary = run_agent(spec, options, out)

@@ -73,3 +73,18 @@ def test_with_a_token_the_view_takes_it_in_the_query(tmp_path) -> None:
     finally:
         proc.terminate()
         proc.wait(timeout=20)
+
+
+def test_the_agent_can_serve_its_run_with_a_view_and_gets_the_same_run(tmp_path, capsys) -> None:
+    from lalight.cli import main
+    from sumo_runtime.run_summary import RunSummary
+
+    args = ["agent", "--network", "four_way", "--scenario", "emv", "--horizon", "120"]
+    assert main([*args, "--view", "--out", str(tmp_path / "view")]) == 0
+    said = capsys.readouterr().err
+    assert "live view: http://127.0.0.1:" in said and "/view" in said
+    assert main([*args, "--out", str(tmp_path / "stdio")]) == 0
+    viewed = RunSummary.read(tmp_path / "view" / "summary.json")
+    plain = RunSummary.read(tmp_path / "stdio" / "summary.json")
+    assert viewed.metrics == plain.metrics and viewed.metrics.vehicles > 0
+    assert (tmp_path / "view" / "tripinfo.xml").is_file()
