@@ -16,6 +16,7 @@ Point = tuple[float, float]
 
 APPROACH_M = 80.0  # metres of each incoming lane drawn back from its stop line
 EXIT_M = 30.0  # metres of each outgoing lane drawn
+MIN_WINDOW_M = 120.0  # the picture spans at least this much
 SIZE_PX = 360
 COLOURS = {"G": "#1a9e2f", "g": "#8fd19e", "y": "#f2c200", "r": "#d62728", "": "#9e9e9e"}
 RANK = "rygG"  # a lane used by several movements shows its most permissive signal
@@ -95,20 +96,39 @@ def draw_junction(
                 ax.annotate(f"{e.label} {e.distance_m:.0f} m", (x, y), xytext=(4, 4),
                             textcoords="offset points", fontsize=7, color="#1f5fd6",
                             zorder=7)  # fmt: skip
-        ax.set_aspect("equal")
+        _square_window(ax, lanes)
         ax.axis("off")
         ax.set_title(title, fontsize=8)
         buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=90, bbox_inches="tight")
+        fig.savefig(buffer, format="png", dpi=90)
     finally:
         plt.close(fig)
     return buffer.getvalue()
 
 
-def _draw_lane(ax, lane: LaneDrawing) -> None:
+def _square_window(ax, lanes: Sequence[LaneDrawing]) -> None:
+    """A square view of what is drawn, at least MIN_WINDOW_M across, so a junction with one
+    approach is not squeezed into a sliver."""
+    points = [p for lane in lanes for p in _drawn_part(lane)]
+    if points:
+        xs, ys = [p[0] for p in points], [p[1] for p in points]
+        cx, cy = (min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2
+        half = max(max(xs) - min(xs), max(ys) - min(ys), MIN_WINDOW_M) / 2 + 5
+        ax.set_xlim(cx - half, cx + half)
+        ax.set_ylim(cy - half, cy + half)
+    ax.set_aspect("equal")
+
+
+def _drawn_part(lane: LaneDrawing) -> list[Point]:
     if len(lane.shape) < 2:
+        return []
+    return tail(lane.shape, APPROACH_M) if lane.incoming else head(lane.shape, EXIT_M)
+
+
+def _draw_lane(ax, lane: LaneDrawing) -> None:
+    part = _drawn_part(lane)
+    if not part:
         return
-    part = tail(lane.shape, APPROACH_M) if lane.incoming else head(lane.shape, EXIT_M)
     xs, ys = zip(*part, strict=True)
     style = "--" if lane.failed else "-"
     ax.plot(xs, ys, style, color="#cfcfcf" if lane.failed else "#7a7a7a", linewidth=5,

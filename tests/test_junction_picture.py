@@ -98,3 +98,33 @@ def test_a_clustered_real_junction_renders_within_the_size_limit(tmp_path: Path)
     assert [c.type for c in r.content] == ["image", "text"], r.content
     png = base64.b64decode(r.content[0].data)
     assert png.startswith(PNG) and len(png) <= LIMIT
+
+
+def colour_pixels(png: bytes, rgb: tuple[int, int, int], tolerance: int = 40) -> int:
+    """How many pixels of the PNG are within ``tolerance`` of ``rgb``."""
+    import io
+
+    import numpy as np
+    from matplotlib import image
+
+    pixels = (image.imread(io.BytesIO(png))[..., :3] * 255).astype(int)
+    return int((np.abs(pixels - np.array(rgb)).max(axis=-1) <= tolerance).sum())
+
+
+GREEN, RED, BLUE, BLACK = (26, 158, 47), (214, 39, 40), (31, 95, 214), (0, 0, 0)
+NORTH = ((0.0, 100.0), (0.0, 8.0))
+WEST = ((-100.0, 0.0), (-8.0, 0.0))
+
+
+def test_pixels_show_green_and_red_signals_emergency_vehicles_and_blocked_lanes() -> None:
+    green_only = draw_junction([LaneDrawing(NORTH, True, "G")], [], "t")
+    assert colour_pixels(green_only, GREEN) > 0 and colour_pixels(green_only, RED) == 0
+    both = draw_junction([LaneDrawing(NORTH, True, "G"), LaneDrawing(WEST, True, "r")], [], "t")
+    assert colour_pixels(both, RED) > 0 and colour_pixels(both, GREEN) > 0
+    quiet = draw_junction([LaneDrawing(NORTH, True, "r")], [], "t")
+    assert colour_pixels(quiet, BLUE) == 0 and colour_pixels(quiet, BLACK, 10) < 30
+    busy = draw_junction(
+        [LaneDrawing(NORTH, True, "r", blocked=True)], [EmergencyMark("emv1", NORTH, 30.0)], "t"
+    )
+    assert colour_pixels(busy, BLUE) > 20  # the star and its label
+    assert colour_pixels(busy, BLACK, 10) > colour_pixels(quiet, BLACK, 10) + 10  # the x
