@@ -61,6 +61,7 @@ class AgentConfig:
     concurrency: int = 4
     use_snapshot: bool = True
     memory_tokens: int = 1200
+    images: bool = False  # show the LLM render_junction's picture with each task (vision models)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -248,7 +249,7 @@ class LaLightAgent:
 
     async def _la_light(self, jid: str, record: DecisionRecord) -> dict[str, str] | None:
         system = await self._system_prompt(jid)
-        messages = [Message("user", self._task(jid, record.time))]
+        messages = [Message("user", self._task(jid, record.time), images=await self._picture(jid))]
         text = await self._tool_dialogue(system, messages, record, self.tools)
         problems: list[str] = []
         for revision in range(self.config.max_revisions + 1):
@@ -299,6 +300,13 @@ class LaLightAgent:
                     )
                 messages.append(Message("tool", content, tool_call_id=call.id))
         return ""
+
+    async def _picture(self, jid: str) -> list[str]:
+        """render_junction's PNG (base64) when images are on; none otherwise or on error."""
+        if not self.config.images:
+            return []
+        result = await self.client.call_tool("render_junction", {"junction_id": jid})
+        return [c.data for c in result.content if c.type == "image"] if not result.is_error else []
 
     async def _vanilla(self, jid: str, record: DecisionRecord) -> dict[str, str] | None:
         _, observation, _ = await self._call(

@@ -38,6 +38,7 @@ class Message:
     content: str = ""
     tool_calls: list[ToolCall] = field(default_factory=list)
     tool_call_id: str = ""
+    images: list[str] = field(default_factory=list)  # base64 PNGs shown with a user turn
 
 
 @dataclass(frozen=True)
@@ -125,6 +126,13 @@ class OpenAIBackend:
                         ],
                     }
                 )
+            elif m.images:  # OpenAI-compatible image input: data URLs beside the text
+                parts: list[dict[str, Any]] = [{"type": "text", "text": m.content}]
+                parts += [
+                    {"type": "image_url", "image_url": {"url": f"data:image/png;base64,{b64}"}}
+                    for b64 in m.images
+                ]
+                out.append({"role": m.role, "content": parts})
             else:
                 out.append({"role": m.role, "content": m.content})
         return out
@@ -213,6 +221,16 @@ class AnthropicBackend:
                     for c in m.tool_calls
                 ]
                 out.append({"role": "assistant", "content": content})
+            elif m.images:  # Anthropic image blocks beside the text
+                blocks: list[dict[str, Any]] = [{"type": "text", "text": m.content}]
+                blocks += [
+                    {
+                        "type": "image",
+                        "source": {"type": "base64", "media_type": "image/png", "data": b64},
+                    }
+                    for b64 in m.images
+                ]
+                out.append({"role": m.role, "content": blocks})
             else:
                 out.append({"role": m.role, "content": m.content})
         return out

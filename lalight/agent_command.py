@@ -50,6 +50,7 @@ class AgentOptions:
     use_snapshot: bool = True
     base_url: str | None = None
     autopilot: str = "max_pressure"
+    images: bool = False  # attach render_junction's picture to the LLM's task
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -196,6 +197,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         deadline=options.deadline,
         concurrency=options.concurrency,
         use_snapshot=options.use_snapshot,
+        images=options.images,
     )
     inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
     clear_outputs(out, inputs)

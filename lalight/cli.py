@@ -72,6 +72,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--autopilot", default="max_pressure", help="advisor for junctions the agent leaves alone"
     )
     agent.add_argument(
+        "--images",
+        action="store_true",
+        help="show the LLM a picture of the junction with each task (multimodal models; "
+        "the rule reasoner ignores it)",
+    )
+    agent.add_argument(
         "--view",
         action="store_true",
         help="serve the run over HTTP on a free loopback port and print its live-view URL",
@@ -141,6 +147,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         base_url=args.base_url,
         autopilot=args.autopilot,
         transport="http" if args.view else "stdio",
+        images=args.images,
     )
     out = output_folder(args.out)
     summary = run_agent(spec, options, out)

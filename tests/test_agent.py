@@ -34,6 +34,7 @@ def run_with(
     mode: str = "la-light",
     deadline: float = 20.0,
     use_snapshot: bool = True,
+    images: bool = False,
 ):
     server = build_server(
         RunSpec(scenario=scenario, horizon=horizon), ServerSettings(out_dir=tmp / "sim")
@@ -42,7 +43,7 @@ def run_with(
         "fake-model", base_url=fake.base_url, api_key="k", timeout=10, retries=0
     )
     trace = TraceWriter(tmp / "trace.jsonl")
-    config = AgentConfig(mode=mode, deadline=deadline, use_snapshot=use_snapshot)
+    config = AgentConfig(mode=mode, deadline=deadline, use_snapshot=use_snapshot, images=images)
     metrics, agent = anyio.run(run_agent, server, config, backend, trace)
     return metrics, agent, read_trace(tmp / "trace.jsonl")
 
@@ -178,3 +179,32 @@ def test_llm_failures_and_long_answers_never_stop_the_run(tmp_path: Path) -> Non
     assert failed and all("InternalServerError" in r["fallback_reason"] for r in failed)
     kept = [r for r in records if not r["fallback"]]
     assert all(r["phase_id"] == "P2" and len(r["explanation"]) == 1000 for r in kept)
+
+
+@pytest.mark.slow
+def test_the_junction_picture_reaches_the_llm_in_both_backend_formats(tmp_path: Path) -> None:
+    import base64
+
+    from client_examples.llm_backends import AnthropicBackend, Message
+
+    def answer(body: dict) -> tuple[dict, float]:
+        return reply_text(json.dumps({"phase_id": "P1", "explanation": "seen"})), 0.0
+
+    with FakeLLM(answer) as fake:
+        metrics, _, records = run_with(fake, tmp_path, scenario="emv", horizon=10, images=True)
+    assert metrics["final"] and records
+    task = fake.requests[0]["messages"][1]
+    text, image = task["content"]
+    assert text["type"] == "text" and "Decide the next green phase for junction J" in text["text"]
+    assert image["type"] == "image_url"
+    url = image["image_url"]["url"]
+    assert url.startswith("data:image/png;base64,")
+    png = base64.b64decode(url.removeprefix("data:image/png;base64,"))
+    assert png.startswith(b"\x89PNG") and len(png) <= 100 * 1024
+    # the same turn for Anthropic: an image block beside the text
+    b64 = url.removeprefix("data:image/png;base64,")
+    (turn,) = AnthropicBackend.convert([Message("user", "decide", images=[b64])])
+    assert turn["content"] == [
+        {"type": "text", "text": "decide"},
+        {"type": "image", "source": {"type": "base64", "media_type": "image/png", "data": b64}},
+    ]
