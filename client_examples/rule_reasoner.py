@@ -98,30 +98,34 @@ def emergency_choice(
             continue
         urgency = distance / CAR_SPACE if stopped else e["eta_s"]
         serve.append((0 if phase == current else 1, urgency, e))
-    if not serve:
-        return None, "; ".join(skipped)
-    _, _, e = min(serve, key=lambda x: (x[0], x[1]))
-    vid, phase = e["vehicle"], e["phase_id"]
-    if phase == current and not in_yellow:
-        # a crawl is no better than a standstill: each window of green must move it
-        start, at = mem.served.setdefault(vid, (now, e["distance_m"]))
-        if now - start >= FUTILE_AFTER:
-            if at - e["distance_m"] < PROGRESS:
+    for _, _, e in sorted(serve, key=lambda x: (x[0], x[1])):
+        vid, phase = e["vehicle"], e["phase_id"]
+        held = phase == current and not in_yellow
+        # the window of green runs only while its green lasts: served otherwise, it restarts
+        for other in [v for v in mem.served if v != vid or not held]:
+            del mem.served[other]
+        if held:
+            # a crawl is no better than a standstill: each window of green must move it
+            start, at = mem.served.setdefault(vid, (now, e["distance_m"]))
+            if now - start >= FUTILE_AFTER:
                 del mem.served[vid]
-                mem.futile[vid] = now + RETRY_AFTER
-                note = (
-                    f"{vid} moved {at - e['distance_m']:.0f} m in {now - start:.0f} s of green: "
-                    "what holds it is not this signal; not held for"
-                )
-                return None, "; ".join([note, *skipped])
-            mem.served[vid] = (now, e["distance_m"])
-    how = "keeps its green" if phase == current else "serves it first"
-    state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
-    reason = (
-        f"emergency vehicle {vid} approaches on {e['movement']} ({e['distance_m']:.0f} m, "
-        f"{state}): {phase} {how}"
-    )
-    return phase, "; ".join([reason, *skipped])
+                if at - e["distance_m"] < PROGRESS:
+                    mem.futile[vid] = now + RETRY_AFTER
+                    skipped.append(
+                        f"{vid} moved {at - e['distance_m']:.0f} m in {now - start:.0f} s of "
+                        "green: what holds it is not this signal; not held for"
+                    )
+                    continue  # the next vehicle, if any, may still be served
+                mem.served[vid] = (now, e["distance_m"])
+        how = "keeps its green" if phase == current else "serves it first"
+        state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
+        reason = (
+            f"emergency vehicle {vid} approaches on {e['movement']} ({e['distance_m']:.0f} m, "
+            f"{state}): {phase} {how}"
+        )
+        return phase, "; ".join([reason, *skipped])
+    mem.served.clear()
+    return None, "; ".join(skipped)
 
 
 @dataclass

@@ -262,3 +262,33 @@ def test_backend_formats() -> None:
     assert openai[0] == {"role": "system", "content": "sys"}
     assert openai[2]["tool_calls"][0]["function"]["arguments"] == '{"junction_id": "J"}'
     assert openai[3] == {"role": "tool", "tool_call_id": "c1", "content": "E1-s: 30%"}
+
+
+def test_only_green_time_counts_towards_the_progress_window() -> None:
+    reasoner = RuleReasoner()
+    # held at t=100, then P1 is shown (its green ended), then P3 again from t=140
+    timeline = [(100.0, "P3", 120.0), (110.0, "P1", 118.0), (140.0, "P3", 110.0)]
+    for t, shown, distance in timeline:
+        vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
+        decision, _ = decide(
+            snapshot({"E1-s": 5}, emergency=vehicles, phase=shown, time=t),
+            aux_phase="P1",
+            reasoner=reasoner,
+        )
+        assert decision.phase_id == "P3", (t, decision.explanation)
+
+
+def test_when_one_vehicle_is_given_up_the_next_is_still_served() -> None:
+    reasoner = RuleReasoner()
+    for t, distance in ((100.0, 120.0), (130.0, 118.0)):
+        vehicles = [
+            emv("emv1", "E2-s", "P3", distance, 0.3),  # crawls under P3's green
+            emv("emv2", "E2-l", "P4", 20.0, 10.0),  # arrives in 2 s
+        ]
+        decision, _ = decide(
+            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
+            aux_phase="P1",
+            reasoner=reasoner,
+        )
+    assert decision.phase_id == "P4" and "emv2" in decision.explanation
+    assert "emv1 moved 2 m in 30 s of green" in decision.explanation
