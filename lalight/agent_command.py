@@ -33,6 +33,7 @@ from sumo_runtime.sources import resolve_network
 
 LLM_ENV = "LALIGHT_LLM"  # e.g. openai:gpt-4o-mini; unset means the rule-based reasoner
 SERVER_LOG = "server.log"
+START_SECONDS = 60.0  # for our HTTP server to listen (--view)
 
 
 @dataclass(frozen=True)
@@ -132,8 +133,15 @@ def _http_server(
         stderr=errlog,
     )
     try:
-        if not wait_listening(port):
-            raise RuntimeError(f"the MCP server did not start; see {errlog.name}")
+        deadline = time.monotonic() + START_SECONDS
+        while not wait_listening(port, 0.5):  # a server that stopped is reported at once
+            if proc.poll() is not None or time.monotonic() > deadline:
+                errlog.flush()
+                text = Path(errlog.name).read_text()
+                said = [line for line in text.splitlines() if SERVE_ERROR in line]
+                if said:
+                    raise ValueError(said[-1].split(SERVE_ERROR, 1)[1])
+                raise RuntimeError(f"the MCP server did not start; its output is in {errlog.name}")
         print(f"live view: http://127.0.0.1:{port}/view", file=sys.stderr, flush=True)
         yield f"http://127.0.0.1:{port}/mcp"
     finally:

@@ -181,13 +181,19 @@ def _cmd_train(args: argparse.Namespace) -> int:
             from benchmarks.ray_executor import ray_module
 
             ray_module()  # one clear error naming the extra when Ray is not installed
+    if args.ray_address is not None and args.executor != "ray":
+        raise ValueError("--ray-address needs --executor ray")
     out = output_folder(args.out) if args.out is not None else None
     from rl_training.train import WEIGHTS, train  # torch loads only when training
 
     if candidates:
+        from rl_training.train import own_command
+
         from .train_command import train_candidates
 
-        job = TrainJob(args.advisor, args.steps, args.jobs, spec, args.imitate, args.eval_every)
+        job = TrainJob(
+            args.advisor, args.steps, args.jobs, spec, args.imitate, args.eval_every, own_command()
+        )
         record = train_candidates(job, seeds, out or WEIGHTS, args.executor, args.ray_address)
         print(json.dumps(record, indent=1))
         return 0

@@ -12,11 +12,14 @@ from __future__ import annotations
 import json
 import shutil
 import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 from sumo_runtime.run_spec import RunSpec
+
+Result = tuple[dict, dict[str, bytes]]  # a candidate's record and its files
 
 
 @dataclass(frozen=True)
@@ -27,9 +30,10 @@ class TrainJob:
     spec: RunSpec  # its seed is the candidate's
     imitate: str | None
     eval_every: int
+    command: str | None = None  # the driver's command line, for every candidate's record
 
 
-def train_in_scratch(job: TrainJob) -> tuple[dict, dict[str, bytes]]:
+def train_in_scratch(job: TrainJob) -> Result:
     """Train one candidate in a temporary folder: its record and files (name -> bytes)."""
     from rl_training.train import train  # torch loads only when training
 
@@ -44,6 +48,7 @@ def train_in_scratch(job: TrainJob) -> tuple[dict, dict[str, bytes]]:
             None,
             job.imitate,
             job.eval_every,
+            job.command,
         )
         files = {p.name: p.read_bytes() for p in scratch.iterdir() if p.is_file()}
     finally:
@@ -51,7 +56,8 @@ def train_in_scratch(job: TrainJob) -> tuple[dict, dict[str, bytes]]:
     return record, files
 
 
-def _on_ray(jobs: list[TrainJob], address: str | None) -> list[tuple[dict, dict[str, bytes]]]:
+def _on_ray(jobs: list[TrainJob], address: str | None) -> Iterator[tuple[TrainJob, Result]]:
+    """Each job's result as it finishes, trained as Ray tasks."""
     from benchmarks.ray_executor import ray_module
 
     ray = ray_module()
@@ -61,10 +67,17 @@ def _on_ray(jobs: list[TrainJob], address: str | None) -> list[tuple[dict, dict[
         if address is None:
             options["num_cpus"] = max(j.jobs for j in jobs)
         ray.init(address=address, configure_logging=False, **options)
+    pending: dict[Any, TrainJob] = {}
     try:
         task = ray.remote(num_cpus=max(j.jobs for j in jobs), max_retries=2)(train_in_scratch)
-        return ray.get([task.remote(j) for j in jobs])
+        pending = {task.remote(j): j for j in jobs}
+        while pending:
+            done, _ = ray.wait(list(pending), num_returns=1)
+            job = pending.pop(done[0])
+            yield job, ray.get(done[0])
     finally:
+        for ref in pending:  # an interrupt or a failed candidate
+            ray.cancel(ref, force=True)
         if started_here:
             ray.shutdown()
 
@@ -82,19 +95,21 @@ def train_candidates(
         raise ValueError("no seed given; e.g. --seeds 1,2,3")
     jobs = [replace(job, spec=replace(job.spec, seed=k)) for k in seeds]
     if executor == "ray":
-        results = _on_ray(jobs, ray_address)
+        finished = _on_ray(jobs, ray_address)
     elif executor == "local":
-        results = [train_in_scratch(j) for j in jobs]
+        finished = ((j, train_in_scratch(j)) for j in jobs)
     else:
         raise ValueError(f"unknown executor {executor!r}; valid: local, ray")
-    for seed, (_, files) in zip(seeds, results, strict=True):
+    results: dict[int, Result] = {}
+    for done, result in finished:  # each candidate kept as soon as it is trained
+        seed = done.spec.seed
         folder = out_dir / "candidates" / f"seed{seed}"
         folder.mkdir(parents=True, exist_ok=True)
-        for name, data in files.items():
+        for name, data in result[1].items():
             (folder / name).write_bytes(data)
-    best_seed, (best, _) = min(
-        zip(seeds, results, strict=True), key=lambda c: c[1][0]["validation"]["shipped_att"]
-    )
+        results[seed] = result
+    results = {seed: results[seed] for seed in seeds}
+    best_seed, (best, _) = min(results.items(), key=lambda c: c[1][0]["validation"]["shipped_att"])
     for suffix in (".pt", ".json"):
         name = f"{job.advisor}{suffix}"
         shutil.copyfile(out_dir / "candidates" / f"seed{best_seed}" / name, out_dir / name)
@@ -107,7 +122,7 @@ def train_candidates(
                 "wall_seconds": record["wall_seconds"],
                 "files": f"candidates/seed{seed}/",
             }
-            for seed, (record, _) in zip(seeds, results, strict=True)
+            for seed, (record, _) in results.items()
         ],
         "chosen_seed": best_seed,
         "executor": executor,

@@ -206,6 +206,10 @@ class BestCheckpoint(BaseCallback):
         shutil.rmtree(self.scratch.parent, ignore_errors=True)
 
 
+def own_command() -> str:
+    return " ".join(["lalight", "train", *sys.argv[2:]]) if len(sys.argv) > 1 else ""
+
+
 def train(
     advisor: str,
     steps: int,
@@ -215,10 +219,12 @@ def train(
     tensorboard: str | None = None,
     imitate: str | None = None,
     eval_every: int = 10_000,
+    command: str | None = None,
 ) -> dict:
     """``spec``: the network, scenario, horizon and timings of the training hours, and the
     training seed. ``imitate``: the teacher of the warm start; None means the advisor's
-    default (its recipe's teacher), "none" none at all."""
+    default (its recipe's teacher), "none" none at all. ``command``: the command line the
+    record keeps (default: this process's own)."""
     seed = spec.seed
     if advisor not in RECIPES:
         raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
@@ -255,7 +261,7 @@ def train(
     assert checkpoints.best is not None
     record = {
         "advisor": advisor,
-        "command": " ".join(["lalight", "train", *sys.argv[2:]]) if len(sys.argv) > 1 else "",
+        "command": command if command is not None else own_command(),
         "network": spec.network,
         "seed": seed,
         "steps": steps,

@@ -9,6 +9,8 @@ from sumo_runtime.run_setup import PreparedRun
 
 from .junction_names import JunctionNames
 
+SWITCHES_SHOWN = 6  # autopilot switches named in a step's text
+
 
 class JunctionSummary(BaseModel):
     junction_id: str = Field(description="its name in every reply; either name is accepted")
@@ -137,7 +139,10 @@ class StepResult(BaseModel):
         else:
             drove = self.autopilot_drove
             shown = ", ".join(drove) if len(drove) <= 4 else f"{len(drove)} junctions"
-            switched = ", ".join(self.autopilot_switches) or "no switch"
+            switches = self.autopilot_switches
+            switched = ", ".join(switches[:SWITCHES_SHOWN]) or "no switch"
+            if len(switches) > SWITCHES_SHOWN:  # a long step: the rest with detail=true
+                switched += f" and {len(switches) - SWITCHES_SHOWN} more"
             auto = f"autopilot {self.autopilot} drove {shown}: {switched}"
         return (
             f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running"

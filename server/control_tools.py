@@ -73,8 +73,8 @@ async def load_scenario(
     ctx: Context,
     network: Annotated[str, Field(min_length=1, max_length=500)] = "four_way",
     scenario: Annotated[str, Field(min_length=1, max_length=40)] = "normal",
-    seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = 1,
-    horizon: Annotated[float, Field(ge=1, le=86400)] = 3600.0,
+    seed: Annotated[int, Field(strict=True, ge=0, le=2**31 - 1)] = 1,
+    horizon: Annotated[float, Field(strict=True, ge=1, le=86400)] = 3600.0,
     detail: Detail = False,
 ) -> CallToolResult:
     session = session_of(ctx)
@@ -111,7 +111,7 @@ async def set_phase(
     WRITE,
     cm.StepResult,
     doc(
-        "Advance the simulation (default one 5 s interval). Junctions not set since the"
+        "Advance the simulation (default: one decision interval). Junctions not set since the"
         " last step follow the autopilot; the reply says what it did, and lists "
         "roadblocks and emergency vehicles reaching or leaving junctions.",
         "seconds (optional).",
@@ -121,7 +121,7 @@ async def set_phase(
 )
 async def step(
     ctx: Context,
-    seconds: Annotated[int | None, Field(ge=1, le=MAX_STEP)] = None,
+    seconds: Annotated[int | None, Field(strict=True, ge=1, le=MAX_STEP)] = None,
     detail: Detail = False,
 ) -> CallToolResult:
     # a few seconds of simulation take milliseconds: only long steps leave the loop thread

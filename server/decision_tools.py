@@ -86,7 +86,10 @@ async def evaluate_action_feasibility(
     ctx: Context,
     junction_id: JunctionId,
     # a list arrives when a client sends JSON text that parses to one: reported, not refused
-    decision: Annotated[str, Field(max_length=8000)] | dict[str, Any] | list[Any],
+    decision: Annotated[str, Field(max_length=8000)]
+    | Annotated[int, Field(strict=True)]
+    | dict[str, Any]
+    | list[Any],
     detail: Detail = False,
 ) -> CallToolResult:
     return await call_run(

@@ -205,7 +205,10 @@ def _check_option(option: PhaseOption, immediate: float, verdict: Verdict) -> No
 def _consequences(
     option: PhaseOption, junction: Junction, context: DecisionContext, verdict: Verdict
 ) -> None:
-    verdict.green_at = context.now if option.current else option.earliest_green
+    # the current phase may still be in its yellow and all-red: its green starts later
+    verdict.green_at = (
+        max(context.now, option.earliest_green) if option.current else (option.earliest_green)
+    )
     served = set(option.movements) | set(junction.permissive)
     verdict.strands = sum(max(q, 0.0) for mv, q in context.queues.items() if mv not in served)
     verdict.emergency_waits = [

@@ -78,31 +78,29 @@ def draw_junction(
     lanes: Sequence[LaneDrawing], emergency: Sequence[EmergencyMark], title: str
 ) -> bytes:
     """The PNG of the junction (about SIZE_PX square)."""
-    import matplotlib
+    # a figure of its own, not pyplot's: the host process's backend and figures stay as they are
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(SIZE_PX / 90, SIZE_PX / 90), dpi=90)
-    try:
-        for lane in lanes:
-            _draw_lane(ax, lane)
-        for e in emergency:
-            if len(e.lane_shape) >= 2:
-                # one further away than the drawn approach waits at its edge, with its distance
-                back = min(e.distance_m, APPROACH_M, length(e.lane_shape))
-                x, y = point_back(e.lane_shape, back)
-                ax.plot(x, y, marker="*", markersize=14, color="#1f5fd6", zorder=6)
-                ax.annotate(f"{e.label} {e.distance_m:.0f} m", (x, y), xytext=(4, 4),
-                            textcoords="offset points", fontsize=7, color="#1f5fd6",
-                            zorder=7)  # fmt: skip
-        _square_window(ax, lanes)
-        ax.axis("off")
-        ax.set_title(title, fontsize=8)
-        buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=90)
-    finally:
-        plt.close(fig)
+    fig = Figure(figsize=(SIZE_PX / 90, SIZE_PX / 90), dpi=90)
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    for lane in lanes:
+        _draw_lane(ax, lane)
+    for e in emergency:
+        if len(e.lane_shape) >= 2:
+            # one further away than the drawn approach waits at its edge, with its distance
+            back = min(e.distance_m, APPROACH_M, length(e.lane_shape))
+            x, y = point_back(e.lane_shape, back)
+            ax.plot(x, y, marker="*", markersize=14, color="#1f5fd6", zorder=6)
+            ax.annotate(f"{e.label} {e.distance_m:.0f} m", (x, y), xytext=(4, 4),
+                        textcoords="offset points", fontsize=7, color="#1f5fd6",
+                        zorder=7)  # fmt: skip
+    _square_window(ax, lanes)
+    ax.axis("off")
+    ax.set_title(title, fontsize=8)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=90)
     return buffer.getvalue()
 
 

@@ -213,11 +213,12 @@ class LiveRun:
         return dm.AvailableActions(junction_id=self.name(j), time=self.sim.time, actions=actions)
 
     def evaluate_action_feasibility(
-        self, junction_id: str, decision: str | dict | list
+        self, junction_id: str, decision: str | int | dict | list
     ) -> dm.Feasibility:
         j = self._live(junction_id)
         facts = junction_situation(self.sim, j.id)
-        text = decision if isinstance(decision, str) else json.dumps(decision)
+        # a bare number is a phase number, as set_phase takes it
+        text = str(decision) if isinstance(decision, str | int) else json.dumps(decision)
         context = DecisionContext(
             name=self.name(j),
             now=self.sim.time,

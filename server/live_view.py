@@ -18,6 +18,12 @@ DECISIONS_SHOWN = 12  # newest decisions per junction in the state
 PAGE = files("server").joinpath("view/index.html")
 
 
+def run_id(run: LiveRun) -> str:
+    """Which loaded scenario this is: a page seeing it change fetches the new geometry."""
+    spec = run.spec
+    return f"{spec.network}|{spec.scenario}|{spec.seed}|{id(run)}"
+
+
 def page() -> str:
     return PAGE.read_text()
 
@@ -42,6 +48,7 @@ def network_geometry(run: LiveRun) -> dict[str, Any]:
             "incoming": list(j.incoming_lanes),
         }
     return {
+        "run": run_id(run),
         "network": run.prepared.source.label,
         "scenario": run.spec.scenario,
         "bounds": [min(xs), min(ys), max(xs), max(ys)],
@@ -54,8 +61,8 @@ def view_state(run: LiveRun) -> dict[str, Any]:
     """The state of every junction now, with the newest decisions and the running metrics."""
     sim = run.sim
     if run.final is not None:  # the simulation is closed: only its final metrics remain
-        return {"time": sim.time, "final": True, "metrics": run.final.as_dict(), "emergency": [],
-                "junctions": {}}  # fmt: skip
+        return {"run": run_id(run), "time": sim.time, "final": True,
+                "metrics": run.final.as_dict(), "emergency": [], "junctions": {}}  # fmt: skip
     readings = sim.lane_readings_all()
     closed = {lane for i in sim.schedule.active_incidents(sim.time) for lane in i.lanes}
     decisions: dict[str, list[dict[str, Any]]] = {}
@@ -88,6 +95,7 @@ def view_state(run: LiveRun) -> dict[str, Any]:
             "decisions": decisions.get(name, [])[-DECISIONS_SHOWN:],
         }
     return {
+        "run": run_id(run),
         "time": sim.time,
         "final": False,
         "metrics": sim.live_metrics().as_dict(),

@@ -25,7 +25,7 @@ class EmergencyInfo(BaseModel):
     stopped: bool
     queued_ahead: int = Field(description="vehicles ahead of it on its lane")
     held_by: str | None = Field(description="incident closing its lane: no phase frees it")
-    eta_s: float = Field(description="s to the stop line at the speed limit (not its speed)")
+    eta_s: float = Field(description="s to the stop line at the speed limit, or faster")
 
     def to_text(self) -> str:
         state = (

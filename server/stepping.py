@@ -87,13 +87,13 @@ class Stepper:
             departed += report.departed
             events += [f"roadblock {i} started" for i in report.started_incidents]
             events += [f"roadblock {i} cleared" for i in report.ended_incidents]
+            if not sim.done:  # every interval: one that comes and goes within a step counts
+                events += self.watch.changes(sim, self.names.name)
             if progress is not None:
                 progress(done, seconds)
             if abandoned() and done < seconds:
                 break
         self.autopilot.end_step()
-        if not sim.done:
-            events += self.watch.changes(sim, self.names.name)
         return cm.StepResult(
             time=sim.time,
             stepped=done,

@@ -43,11 +43,14 @@ def expected(prop: dict[str, Any]) -> str:
             return f"{noun} >= {low:g}"
         return noun
     if kind == "string":
-        high = prop.get("maxLength")
-        return "a string" + (f" of 1 to {high} characters" if high else "")
-    return {"boolean": "true or false", "null": "null", "object": "a JSON object"}.get(
-        str(kind), "a valid value"
-    )
+        low, high = prop.get("minLength", 0), prop.get("maxLength")
+        return "a string" + (f" of {low} to {high} characters" if high else "")
+    return {
+        "boolean": "true or false",
+        "null": "null",
+        "object": "a JSON object",
+        "array": "a JSON array",
+    }.get(str(kind), "a valid value")
 
 
 def compact_schema(schema: Any) -> Any:

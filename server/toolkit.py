@@ -97,7 +97,9 @@ class Toolset:
     def output_schemas(self) -> dict[str, dict[str, Any]]:
         """Tool name -> JSON schema of its structured result (the lalight://schemas resource:
         listed once there instead of in every tools/list)."""
-        return {e.fn.__name__: e.output.model_json_schema() for e in self._entries}
+        return {
+            e.fn.__name__: e.output.model_json_schema(mode="serialization") for e in self._entries
+        }
 
 
 def session_of(ctx: Context) -> Session:

@@ -102,7 +102,7 @@ def test_without_ray_the_executor_names_the_extra(monkeypatch, capsys, tmp_path)
 def test_training_candidates_on_ray_ship_the_best_as_the_local_path_does(tmp_path: Path) -> None:
     from lalight.train_command import TrainJob, train_candidates
 
-    job = TrainJob("intellilight", 400, 1, RunSpec(horizon=300), None, 200)
+    job = TrainJob("intellilight", 400, 1, RunSpec(horizon=300), None, 200, "lalight train x")
     local = train_candidates(job, [1, 2], tmp_path / "local")
     ray = train_candidates(job, [1, 2], tmp_path / "ray", executor="ray")
     for out, shipped in ((tmp_path / "local", local), (tmp_path / "ray", ray)):
@@ -114,6 +114,7 @@ def test_training_candidates_on_ray_ship_the_best_as_the_local_path_does(tmp_pat
                 (out / "candidates" / f"seed{seed}" / "intellilight.json").read_text()
             )
             assert kept["seed"] == seed and kept["validation"]["shipped_att"] == scores[seed]
+            assert kept["command"] == "lalight train x"  # the driver's, not a Ray worker's
         assert json.loads((out / "intellilight.json").read_text()) == json.loads(
             json.dumps(shipped)
         )
