@@ -350,3 +350,10 @@ def test_with_no_queue_anywhere_justification_says_any_phase_is_equivalent() -> 
         "no vehicle is queued where a green could move it: any phase is equivalent"
     ]
     assert r.contradicting == []
+
+
+def test_the_current_phase_in_its_yellow_says_when_its_green_really_starts() -> None:
+    # P1 is being switched to: its green comes after the yellow, at t=103
+    switching = phase_options(PHASES, facts(), [NOW + CLEARANCE, NOW, NOW, NOW], current=0)
+    v = check('{"phase_id": "P1", "explanation": "x"}', switching)
+    assert v.feasible and v.green_at == NOW + CLEARANCE

@@ -161,6 +161,8 @@ def test_a_boolean_is_not_a_phase_id(connect) -> None:
         await data(c, "set_phase", junction_id="J", phase_id="P3")
         await data(c, "step", seconds=20)
         answers = [await text(c, "set_phase", junction_id="J", phase_id=b) for b in (True, False)]
+        numbers = [await text(c, "step", seconds=True), await text(c, "load_scenario", seed=True)]
+        assert all(error and "=true is not valid" in reply for reply, error in numbers), numbers
         return answers, await data(c, "get_phase_id", junction_id="J")
 
     answers, phase = run(connect, script)
