@@ -13,6 +13,7 @@ dies.
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
 from collections.abc import Callable, Iterable
@@ -34,10 +35,33 @@ def ray_module() -> Any:
     return ray
 
 
+SCRATCH = "lalight-ray-"  # + the worker's pid: a folder of a dead worker is removed later
+
+
+def clear_dead_scratch(base: Path) -> None:
+    """Remove the scratch folders of workers that died mid-run (killed, or their node lost),
+    which could not remove their own."""
+    for folder in base.glob(f"{SCRATCH}*"):
+        pid = folder.name.removeprefix(SCRATCH).split("-", 1)[0]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(folder, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process: alive
+        return True
+    return True
+
+
 def run_in_scratch(runner: Runner, run: BenchRun) -> tuple[dict, dict[str, bytes]]:
     """One run in a temporary folder of this process: its outcome and its files (relative
     path -> bytes). The folder is removed before returning."""
-    scratch = Path(tempfile.mkdtemp(prefix="lalight-ray-"))
+    clear_dead_scratch(Path(tempfile.gettempdir()))
+    scratch = Path(tempfile.mkdtemp(prefix=f"{SCRATCH}{os.getpid()}-"))
     try:
         outcome = run_in_child(runner, run, str(scratch))
         files = {

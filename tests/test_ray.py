@@ -4,6 +4,7 @@ worker retried, and runs that reach the driver only through what the task return
 from __future__ import annotations
 
 import json
+import os
 import pickle
 import sys
 from pathlib import Path
@@ -125,3 +126,14 @@ def test_training_candidates_on_ray_ship_the_best_as_the_local_path_does(tmp_pat
     assert (tmp_path / "ray" / "intellilight.pt").read_bytes() == (
         tmp_path / "local" / "intellilight.pt"
     ).read_bytes()
+
+
+def test_a_dead_workers_scratch_folder_is_removed_by_the_next_task(tmp_path: Path) -> None:
+    from benchmarks.ray_executor import SCRATCH, clear_dead_scratch
+
+    dead = tmp_path / f"{SCRATCH}999999999-abc"  # no such process
+    alive = tmp_path / f"{SCRATCH}{os.getpid()}-abc"
+    for folder in (dead, alive):
+        (folder / "runs").mkdir(parents=True)
+    clear_dead_scratch(tmp_path)
+    assert not dead.exists() and alive.exists()
