@@ -175,3 +175,13 @@ def _add_view(server: ToolServer, session: Session) -> None:
     @server.custom_route("/view/state", methods=["GET"])
     async def view_state(_: Request) -> Response:
         return await run_json(live_view.view_state)
+
+    @server.custom_route("/view/junction", methods=["GET"])
+    async def view_junction(request: Request) -> Response:
+        # the junction's detail: render_junction's picture, drawn by the same renderer
+        name = request.query_params.get("name", "")
+        try:
+            picture = await session.call(lambda: session.current().render_junction(name))
+        except UserError as exc:
+            return JSONResponse({"error": str(exc)}, status_code=404)
+        return Response(picture.png, media_type="image/png", headers={"Cache-Control": "no-store"})

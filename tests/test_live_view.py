@@ -88,3 +88,12 @@ def test_the_agent_can_serve_its_run_with_a_view_and_gets_the_same_run(tmp_path,
     plain = RunSummary.read(tmp_path / "stdio" / "summary.json")
     assert viewed.metrics == plain.metrics and viewed.metrics.vehicles > 0
     assert (tmp_path / "view" / "tripinfo.xml").is_file()
+
+
+def test_a_junctions_detail_is_its_rendered_picture(served: str) -> None:
+    picture = httpx2.get(served + "/view/junction", params={"name": "J"})
+    assert picture.status_code == 200 and picture.headers["content-type"] == "image/png"
+    assert picture.content.startswith(b"\x89PNG") and len(picture.content) <= 100 * 1024
+    missing = httpx2.get(served + "/view/junction", params={"name": "nope"})
+    assert missing.status_code == 404 and "unknown junction 'nope'" in missing.json()["error"]
+    assert "/view/junction?" in httpx2.get(served + "/view").text  # the page shows it on click
