@@ -28,6 +28,7 @@ from typing import Any
 import anyio
 from mcp import Client
 
+from .decision_pictures import PictureKeeper, interest
 from .decision_trace import DecisionRecord, ToolCallRecord, TraceWriter, digest
 from .llm_backends import LLMBackend, Message, ToolSpec
 from .memory import CycleNote, DialogueMemory
@@ -62,6 +63,7 @@ class AgentConfig:
     use_snapshot: bool = True
     memory_tokens: int = 1200
     images: bool = False  # show the LLM render_junction's picture with each task (vision models)
+    pictures: int = 0  # keep render_junction's picture of this many most interesting decisions
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -98,6 +100,7 @@ class LaLightAgent:
         self.prompts: dict[str, str] = {}
         self.llm_calls = 0
         self.time = 0.0  # simulation time, from the server's answers
+        self.pictures = PictureKeeper(config.pictures)
 
     # MCP ------------------------------------------------------------------------------
     async def _call(
@@ -187,6 +190,14 @@ class LaLightAgent:
         decision["explanation"] = decision["explanation"][:EXPLANATION_CHARS]
         await self._execute(jid, decision, record)
         record.latency_s = round(time.perf_counter() - started, 4)
+        score = interest(record)
+        if self.pictures.wants(
+            record, score
+        ):  # taken now: the moment is gone once the run steps on
+            shot = await self.client.call_tool("render_junction", {"junction_id": jid})
+            images = [c.data for c in shot.content if c.type == "image"]
+            if images and not shot.is_error:
+                self.pictures.add(record, score, shot.content[-1].text, images[0])
         self.memory.remember(
             jid, CycleNote(record.time, record.phase_id, record.explanation, record.fallback)
         )

@@ -9,6 +9,7 @@ from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
+from .decision_pictures import INDEX as PICTURE_INDEX
 from .decision_trace import DecisionRecord
 
 FIELDS = tuple(f.name for f in fields(DecisionRecord))
@@ -130,11 +131,37 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     return paths
 
 
-def report(trace: Path, out_dir: Path | None = None) -> str:
+def report(trace: Path, out_dir: Path | None = None, pictures: int = 0) -> str:
     records = read_records(trace)
     summary = summarise(records)
     lines = [f"{k}: {v}" for k, v in summary.items()]
     if records:
         paths = plot(records, out_dir or trace.parent)
         lines.append("plots: " + ", ".join(str(p) for p in paths))
+    if pictures:
+        lines += picture_lines(trace.parent, out_dir, pictures)
     return "\n".join(lines)
+
+
+def picture_lines(run_dir: Path, out_dir: Path | None, count: int) -> list[str]:
+    """The ``count`` most interesting decisions' pictures of the run (copied to ``out_dir``
+    when given), one line each; ValueError when the run took none."""
+    index_path = run_dir / PICTURE_INDEX
+    if not index_path.is_file():
+        raise ValueError(
+            f"no decision pictures beside the trace ({index_path} is missing): run "
+            "lalight agent with --pictures N"
+        )
+    index = json.loads(index_path.read_text())[:count]
+    lines = [f"pictures: the {len(index)} most interesting decisions"]
+    for p in index:
+        source = run_dir / p["file"]
+        shown = source
+        if out_dir is not None:
+            shown = out_dir / source.name
+            shown.write_bytes(source.read_bytes())
+        lines.append(
+            f"  {shown} (interest {p['interest']:g}): {p['caption']} | {p['phase_id']}: "
+            f"{p['explanation'][:160]}"
+        )
+    return lines

@@ -52,6 +52,7 @@ class AgentOptions:
     base_url: str | None = None
     autopilot: str = "max_pressure"
     images: bool = False  # attach render_junction's picture to the LLM's task
+    pictures: int = 0  # pictures of the most interesting decisions kept in OUT/pictures
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -74,6 +75,8 @@ class AgentOptions:
             raise ValueError(f"deadline must be a positive number of seconds, got {deadline:g}")
         if self.concurrency < 1:
             raise ValueError(f"concurrency must be at least 1, got {self.concurrency}")
+        if self.pictures < 0:
+            raise ValueError(f"pictures must be 0 or more, got {self.pictures}")
 
 
 def default_llm() -> str:
@@ -206,6 +209,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         concurrency=options.concurrency,
         use_snapshot=options.use_snapshot,
         images=options.images,
+        pictures=options.pictures,
     )
     inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
     clear_outputs(out, inputs)
@@ -247,5 +251,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
     if (sim_out / "tripinfo.xml").exists():
         (out / "tripinfo.xml").write_bytes((sim_out / "tripinfo.xml").read_bytes())
         (out / "events.json").write_bytes((sim_out / "events.json").read_bytes())
+    if options.pictures:
+        agent.pictures.write(out)
     summary.write(out)  # last: a folder without summary.json holds no finished run
     return summary

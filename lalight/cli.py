@@ -78,6 +78,13 @@ def build_parser() -> argparse.ArgumentParser:
         "the rule reasoner ignores it)",
     )
     agent.add_argument(
+        "--pictures",
+        type=int,
+        default=0,
+        help="keep render_junction's picture of the N most interesting decisions in "
+        "OUT/pictures (lalight report --pictures lists them)",
+    )
+    agent.add_argument(
         "--view",
         action="store_true",
         help="serve the run over HTTP on a free loopback port and print its live-view URL",
@@ -86,6 +93,13 @@ def build_parser() -> argparse.ArgumentParser:
     report = sub.add_parser("report", help="summarise a decision trace and plot it")
     report.add_argument("trace", help="trace.jsonl written by lalight agent")
     report.add_argument("--out", default=None, help="folder for the PNG plots")
+    report.add_argument(
+        "--pictures",
+        type=int,
+        default=0,
+        help="list (and copy to --out) the N most interesting decisions' pictures, taken by "
+        "lalight agent --pictures",
+    )
     train = sub.add_parser("train", help="train an RL advisor and ship its weights")
     train.add_argument("--advisor", default="unitsa")
     train.add_argument("--steps", type=int, default=150_000)
@@ -148,6 +162,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         autopilot=args.autopilot,
         transport="http" if args.view else "stdio",
         images=args.images,
+        pictures=args.pictures,
     )
     out = output_folder(args.out)
     summary = run_agent(spec, options, out)
@@ -160,7 +175,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
     from client_examples.trace_report import report
 
     out = output_folder(args.out) if args.out is not None else None
-    print(report(Path(args.trace), out))
+    print(report(Path(args.trace), out, args.pictures))
     return 0
 
 

@@ -292,3 +292,36 @@ def test_when_one_vehicle_is_given_up_the_next_is_still_served() -> None:
         )
     assert decision.phase_id == "P4" and "emv2" in decision.explanation
     assert "emv1 moved 2 m in 30 s of green" in decision.explanation
+
+
+def test_the_most_interesting_decisions_are_kept_one_per_junction_and_moment(tmp_path) -> None:
+    import base64
+    import json
+
+    from client_examples.decision_pictures import PictureKeeper, interest
+    from client_examples.decision_trace import DecisionRecord
+
+    def record(t: float, jid: str, **extra) -> DecisionRecord:
+        return DecisionRecord(time=t, junction_id=jid, mode="la-light", llm="rule", **extra)
+
+    routine = record(5.0, "J", status="applied", explanation="normal traffic")
+    emergency = record(10.0, "J", status="applied", emergency=["emv1"])
+    assert interest(routine) == 0 and interest(emergency) == 3.5
+    assert interest(record(0.0, "J", fallback=True)) == 2.0
+    assert interest(record(0.0, "J", explanation="blocked: E1-l (1/2 lanes)")) == 1.5
+    keeper = PictureKeeper(keep=2)
+    png = base64.b64encode(b"\x89PNG-fake").decode()
+    candidates = [
+        emergency,
+        record(20.0, "J", emergency=["emv1"]),  # the same moment at J: not taken again
+        record(20.0, "K", fallback=True),
+        record(60.0, "J", emergency=["emv1", "emv2"]),  # pushes K's fallback out
+        routine,
+    ]
+    for r in candidates:
+        if keeper.wants(r, interest(r)):
+            keeper.add(r, interest(r), f"{r.junction_id} t={r.time:g}", png)
+    index = keeper.write(tmp_path)
+    assert [(p["junction_id"], p["time"]) for p in index] == [("J", 60.0), ("J", 10.0)]
+    assert json.loads((tmp_path / "pictures.json").read_text()) == index
+    assert (tmp_path / index[0]["file"]).read_bytes() == b"\x89PNG-fake"

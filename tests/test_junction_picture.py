@@ -128,3 +128,27 @@ def test_pixels_show_green_and_red_signals_emergency_vehicles_and_blocked_lanes(
     )
     assert colour_pixels(busy, BLUE) > 20  # the star and its label
     assert colour_pixels(busy, BLACK, 10) > colour_pixels(quiet, BLACK, 10) + 10  # the x
+
+
+@pytest.mark.slow
+def test_the_agent_keeps_pictures_that_the_report_lists(tmp_path: Path, capsys) -> None:
+    from lalight.cli import main
+
+    run = tmp_path / "run"
+    argv = ["agent", "--network", "four_way", "--scenario", "emv+rbi", "--horizon", "600"]
+    assert main([*argv, "--pictures", "3", "--out", str(run)]) == 0
+    kept = sorted((run / "pictures").iterdir())
+    assert 1 <= len(kept) <= 3 and all(p.read_bytes().startswith(PNG) for p in kept)
+    capsys.readouterr()
+    report = tmp_path / "report"
+    assert main(["report", str(run / "trace.jsonl"), "--pictures", "2", "--out", str(report)]) == 0
+    said = capsys.readouterr().out
+    assert "pictures: the" in said and "most interesting decisions" in said
+    shown = [line for line in said.splitlines() if line.startswith(f"  {report}")]
+    assert 1 <= len(shown) <= 2 and all("(interest" in line for line in shown)
+    assert all((report / Path(line.split()[0]).name).is_file() for line in shown)
+    # a run without pictures says how to take them
+    bare = tmp_path / "bare"
+    assert main([*argv[:-2], "--horizon", "30", "--out", str(bare)]) == 0
+    assert main(["report", str(bare / "trace.jsonl"), "--pictures", "2"]) == 2
+    assert "run lalight agent with --pictures N" in capsys.readouterr().err
