@@ -48,7 +48,7 @@ CONTROL = Toolset()
     cm.JunctionList,
     doc(
         "The signalised junctions: name (used in replies; the SUMO id is accepted too),"
-        " approaches, phases; and the autopilot advisor.",
+        " approaches, phases; the autopilot advisor.",
         "none.",
         "network, scenario, time, autopilot, junctions.",
         "J: 4 approaches, phases P1, P2, P3, P4",
@@ -164,11 +164,11 @@ async def step(
     READ,
     cm.MetricsReport,
     doc(
-        "ATT, AWT, AETT, AEWT (emergency vehicles) so far; final from SUMO's trip records"
-        " at the horizon.",
+        "ATT, AWT, AETT, AEWT (emergency vehicles) so far; final from SUMO's trip "
+        "records at the horizon.",
         "none.",
         "the metrics, trip counts, stuck vehicles, final.",
-        "t=600: ATT 85.2 s, AWT 14.1 s, AETT 80.0 s, AEWT 9.0 s over 498 vehicles",
+        "t=600: ATT 85.2 s, AWT 14.1 s, AETT 80.0 s, AEWT 9.0 s",
     ),
 )
 async def get_metrics(ctx: Context, detail: Detail = False) -> CallToolResult:

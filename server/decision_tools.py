@@ -59,7 +59,7 @@ async def get_auxiliary_decision(
         "(minimum green and yellow included).",
         "junction_id.",
         "per phase: movements, blocked ones, earliest_green, current.",
-        "P1 (E1-s + E3-s) from t=120 CURRENT; P2 (E1-l + E3-l) from t=123 ALL BLOCKED",
+        "P1 (E1-s + E3-s) from t=120 CURRENT",
     ),
 )
 async def get_available_actions(

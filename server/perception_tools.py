@@ -19,11 +19,11 @@ TOOLS = Toolset()
     READ,
     pm.IntersectionLayout,
     doc(
-        "Static layout: each movement (incoming edge + direction s/l/r/t), its lanes, the"
-        " edges it feeds, whether it is permissive and which movements share its lanes.",
+        "Static layout: each movement (incoming edge + direction s/l/r/t), its lanes, "
+        "the edges it feeds, whether it is permissive, which movements share its lanes.",
         "junction_id.",
         "movement -> direction, lanes, feeds, permissive, sharing.",
-        "E1-s: s, 2 lane(s); E1-r: r, 1 lane(s) (permissive), lane shared with E1-s",
+        "E1-r: r, 1 lane(s) (permissive), lane shared with E1-s",
     ),
 )
 async def get_intersection_layout(
@@ -75,11 +75,11 @@ async def get_occupancy(
     READ,
     pm.QueueLength,
     doc(
-        "Halting vehicles and queue metres per movement in the detection zone (-1: sensor"
-        " failed). Movements sharing a lane report the same vehicles and say so.",
+        "Halting vehicles and queue metres per movement in the detection zone (-1: "
+        "sensor failed). Movements sharing a lane count the same vehicles and say so.",
         "junction_id.",
         "movement -> vehicles, metres, shared_with.",
-        "E1-s: 7 veh (52 m), E1-r: 7 veh (52 m; lane shared with E1-s)",
+        "E1-r: 7 veh (52 m; lane shared with E1-s)",
     ),
 )
 async def get_queue_length(
@@ -94,8 +94,8 @@ async def get_queue_length(
     READ,
     pm.PhaseState,
     doc(
-        "Current phase, its green age, whether yellow/all-red runs, a queued request, and"
-        " the earliest switch time.",
+        "Current phase, its green age, whether yellow/all-red runs, a queued request, "
+        "the earliest switch time.",
         "junction_id.",
         "phase_id, phase_age, in_yellow, pending_phase, earliest_switch.",
         "P2 green for 12 s; earliest switch t=305",
@@ -118,7 +118,7 @@ async def get_phase_id(
         " sensors, spillback, vehicles standing >= 300 s.",
         "junction_id.",
         "emergency vehicles, blocks, sensors, spillback, stuck, anomaly.",
-        "EMERGENCY emv3 on E4-s 120 m, 12 m/s, 2 veh ahead, ETA 10 s; freed by P3",
+        "EMERGENCY emv3 on E4-s 120 m, 12 m/s, ETA 10 s; freed by P3",
     ),
 )
 async def get_junction_situation(
@@ -133,11 +133,11 @@ async def get_junction_situation(
     READ,
     cm.NetworkSituation,
     doc(
-        "Every junction that needs attention (emergency vehicle, blocked movement, failed"
-        " sensor, spillback, stuck vehicles), one line each; the rest are normal.",
+        "Every junction that needs attention (emergency vehicle, blocked movement, "
+        "failed sensor, spillback, stuck vehicles), one line each.",
         "none.",
         "junction -> line.",
-        "1 of 21 junctions need attention; L4: EMERGENCY emv2 on E7-s 80 m (P2)",
+        "L4: EMERGENCY emv2 on E7-s 80 m (P2)",
     ),
 )
 async def get_network_situation(ctx: Context, detail: Detail = False) -> CallToolResult:
@@ -151,7 +151,7 @@ async def get_network_situation(ctx: Context, detail: Detail = False) -> CallToo
         "Phase state, occupancy, queues, situation and actions in one call.",
         "junction_id.",
         "phase, occupancy, queues, situation, actions.",
-        "P1 green for 10 s; occupancy: E1-s: 30%, ...; situation: normal",
+        "P1 green for 10 s; occupancy: E1-s: 30%, ...",
     ),
 )
 async def get_junction_snapshot(
@@ -166,11 +166,11 @@ async def get_junction_snapshot(
     READ,
     pm.JunctionPicture,
     doc(
-        "A picture of the junction now, for vision models: lanes to scale, signal colour at"
-        " each stop line, queue bars, emergency vehicles (blue stars), blocked lanes (x),"
-        " failed sensors (grey, ?).",
+        "A picture of the junction now, for vision models: lanes to scale, signal "
+        "colour per stop line, queues, emergency vehicles (stars), blocked lanes (x), "
+        "failed sensors (grey).",
         "junction_id.",
-        "a PNG and a one-line caption.",
+        "a PNG and a caption.",
         "J t=310: P3 green for 5 s; normal",
     ),
 )
