@@ -318,3 +318,21 @@ def test_long_sumo_ids_get_short_names_accepted_beside_the_ids(tmp_path: Path) -
     assert len(listed) == 21 and all(len(j["junction_id"]) <= 12 for j in listed)
     assert long["junction_id"].startswith("L")
     assert by_name == by_id and by_name["junction_id"] == long["junction_id"]
+
+
+@pytest.mark.parametrize("connect", TRANSPORTS, indirect=True)
+def test_a_snapshot_comes_once_and_small_and_marks_shared_lanes(connect) -> None:
+    async def script(c: Client):
+        await data(c, "step", seconds=60)
+        plain = await c.call_tool("get_junction_snapshot", {"junction_id": "J"})
+        queues, _ = await text(c, "get_queue_length", junction_id="J")
+        detailed = await c.call_tool("get_junction_snapshot", {"junction_id": "J", "detail": True})
+        return plain, queues, detailed
+
+    plain, queues, detailed = run(connect, script)
+    # before: every result came twice, text and structure, 2.4 KB for one snapshot
+    assert plain.structured_content is None and len(plain.content) == 1
+    assert len(plain.model_dump_json(by_alias=True, exclude_none=True)) <= 1024
+    assert detailed.structured_content["queues"]["E1-r"]["shared_with"] == ["E1-s"]
+    # the right turn shares the through lane: the reading says the vehicles are the same
+    assert "E1-r:" in queues and "lane shared with E1-s" in queues
