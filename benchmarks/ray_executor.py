@@ -13,16 +13,18 @@ dies.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import tempfile
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from .harness import BenchRun, Runner, RunProcessDied, run_in_child
 
 EXTRA = "pip install -e '.[cluster]'"
+Key = TypeVar("Key")
 RETRIES = 2  # a task whose worker dies (crash, kill, lost node) is run again this often
 
 
@@ -79,6 +81,38 @@ def write_files(folder: Path, files: dict[str, bytes]) -> None:
         path.write_bytes(data)
 
 
+@contextlib.contextmanager
+def ray_session(address: str | None, local_cpus: int) -> Iterator[Any]:
+    """The ray module, connected: to the Ray this process already uses, else to ``address``
+    ("auto", "ray://HOST:PORT"), else to a local Ray with ``local_cpus`` CPUs started here
+    (and stopped on leaving)."""
+    ray = ray_module()
+    started_here = not ray.is_initialized()
+    if started_here:
+        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
+        if address is None:
+            options["num_cpus"] = local_cpus
+        ray.init(address=address, configure_logging=False, **options)
+    try:
+        yield ray
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
+def as_completed(ray: Any, task: Any, calls: dict[Key, tuple]) -> Iterator[tuple[Key, Any]]:
+    """Submit ``task`` once per call (key -> arguments); each key with its object ref as it
+    finishes. Leaving early (Ctrl-C, an error) cancels the tasks still outstanding."""
+    pending = {task.remote(*args): key for key, args in calls.items()}
+    try:
+        while pending:
+            done, _ = ray.wait(list(pending), num_returns=1)
+            yield pending.pop(done[0]), done[0]
+    finally:
+        for ref in pending:
+            ray.cancel(ref, force=True)
+
+
 def execute_all_ray(
     runs: Iterable[BenchRun],
     out_dir: Path,
@@ -87,36 +121,18 @@ def execute_all_ray(
     on_done: Callable[[BenchRun, dict], None],
     address: str | None = None,
 ) -> None:
-    """Run ``runs`` as Ray tasks and write each run's files into its folder under
-    ``out_dir``. Uses the Ray this process is connected to, else connects to ``address``
-    ("auto", "ray://HOST:PORT"), else starts a local Ray with ``jobs`` CPUs for the sweep.
-    Ctrl-C cancels the tasks still outstanding."""
-    ray = ray_module()
-    started_here = not ray.is_initialized()
-    if started_here:
-        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
-        if address is None:
-            options["num_cpus"] = jobs
-        ray.init(address=address, configure_logging=False, **options)
-    task = ray.remote(num_cpus=1, max_retries=RETRIES, retry_exceptions=[RunProcessDied])(
-        run_in_scratch
-    )
-    pending = {task.remote(runner, run): run for run in runs}
-    try:
-        while pending:
-            done, _ = ray.wait(list(pending), num_returns=1)
-            for ref in done:
-                run = pending.pop(ref)
-                try:
-                    outcome, files = ray.get(ref)
-                except ray.exceptions.RayError as exc:
-                    outcome, files = {"error": f"ray task failed: {type(exc).__name__}"}, {}
-                folder = run.folder(out_dir)
-                folder.mkdir(parents=True, exist_ok=True)
-                write_files(folder, files)
-                on_done(run, outcome)
-    finally:
-        for ref in pending:  # only left over on an interrupt
-            ray.cancel(ref, force=True)
-        if started_here:
-            ray.shutdown()
+    """Run ``runs`` as Ray tasks (see ``ray_session`` for which Ray) and write each run's
+    files into its folder under ``out_dir``."""
+    with ray_session(address, jobs) as ray:
+        task = ray.remote(num_cpus=1, max_retries=RETRIES, retry_exceptions=[RunProcessDied])(
+            run_in_scratch
+        )
+        for run, ref in as_completed(ray, task, {run: (runner, run) for run in runs}):
+            try:
+                outcome, files = ray.get(ref)
+            except ray.exceptions.RayError as exc:
+                outcome, files = {"error": f"ray task failed: {type(exc).__name__}"}, {}
+            folder = run.folder(out_dir)
+            folder.mkdir(parents=True, exist_ok=True)
+            write_files(folder, files)
+            on_done(run, outcome)

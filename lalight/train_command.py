@@ -15,7 +15,6 @@ import tempfile
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
 
 from sumo_runtime.run_spec import RunSpec
 
@@ -58,28 +57,13 @@ def train_in_scratch(job: TrainJob) -> Result:
 
 def _on_ray(jobs: list[TrainJob], address: str | None) -> Iterator[tuple[TrainJob, Result]]:
     """Each job's result as it finishes, trained as Ray tasks."""
-    from benchmarks.ray_executor import ray_module
+    from benchmarks.ray_executor import as_completed, ray_session
 
-    ray = ray_module()
-    started_here = not ray.is_initialized()
-    if started_here:
-        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
-        if address is None:
-            options["num_cpus"] = max(j.jobs for j in jobs)
-        ray.init(address=address, configure_logging=False, **options)
-    pending: dict[Any, TrainJob] = {}
-    try:
-        task = ray.remote(num_cpus=max(j.jobs for j in jobs), max_retries=2)(train_in_scratch)
-        pending = {task.remote(j): j for j in jobs}
-        while pending:
-            done, _ = ray.wait(list(pending), num_returns=1)
-            job = pending.pop(done[0])
-            yield job, ray.get(done[0])
-    finally:
-        for ref in pending:  # an interrupt or a failed candidate
-            ray.cancel(ref, force=True)
-        if started_here:
-            ray.shutdown()
+    cpus = max(j.jobs for j in jobs)
+    with ray_session(address, cpus) as ray:
+        task = ray.remote(num_cpus=cpus, max_retries=2)(train_in_scratch)
+        for job, ref in as_completed(ray, task, {j: (j,) for j in jobs}):
+            yield job, ray.get(ref)
 
 
 def train_candidates(

@@ -30,6 +30,7 @@ class LaneDrawing:
     queue_m: float = 0.0  # metres of queue back from the stop line
     failed: bool = False  # its sensor reads -1: drawn grey, queue unknown
     blocked: bool = False  # closed by an incident
+    lane: str = ""  # its SUMO id
 
 
 @dataclass(frozen=True)
@@ -173,9 +174,12 @@ def junction_drawing(
                 queue_m=max(queue, 0.0),
                 failed=occupancy < 0,
                 blocked=lane in closed,
+                lane=lane,
             )
         )
-    drawn += [LaneDrawing(lanes_info[lane].shape, incoming=False) for lane in sorted(exits)]
+    drawn += [
+        LaneDrawing(lanes_info[lane].shape, incoming=False, lane=lane) for lane in sorted(exits)
+    ]
     marks = []
     for e in emergency:
         lane = e.lane if e.lane in signals else None

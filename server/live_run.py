@@ -171,9 +171,7 @@ class LiveRun:
         j = self._live(junction_id)
         il = self.sim.interlocks[j.id]
         facts = junction_situation(self.sim, j.id)
-        closed = {
-            lane for i in self.sim.schedule.active_incidents(self.sim.time) for lane in i.lanes
-        }
+        closed = self.sim.schedule.closed_lanes(self.sim.time)
         lanes, marks = junction_drawing(
             j, self.network.lanes, il.state, self.sim.lane_readings(j.id), closed, facts.emergency
         )

@@ -10,7 +10,7 @@ from typing import Any
 
 from sumo_runtime.situation import junction_situation
 
-from .junction_picture import lane_signal
+from .junction_picture import junction_drawing
 from .live_run import LiveRun
 from .situation_models import JunctionSituation
 
@@ -64,28 +64,25 @@ def view_state(run: LiveRun) -> dict[str, Any]:
         return {"run": run_id(run), "time": sim.time, "final": True,
                 "metrics": run.final.as_dict(), "emergency": [], "junctions": {}}  # fmt: skip
     readings = sim.lane_readings_all()
-    closed = {lane for i in sim.schedule.active_incidents(sim.time) for lane in i.lanes}
+    closed = sim.schedule.closed_lanes(sim.time)
     decisions: dict[str, list[dict[str, Any]]] = {}
     for entry in run.log.entries:
         decisions.setdefault(entry.junction_id, []).append(asdict(entry))
     junctions = {}
     for jid, j in run.network.junctions.items():
         name, il = run.names.name[jid], sim.interlocks[jid]
-        states: dict[str, list[str]] = {}
-        for mv in j.movements:
-            for lane in mv.lanes:
-                states.setdefault(lane, []).extend(
-                    il.state[i] for i in mv.links if i < len(il.state)
-                )
-        lanes = {}
-        for lane, signals in states.items():
-            occupancy, _, queue = readings.get(lane, (0.0, 0.0, 0.0))
-            lanes[lane] = {
-                "signal": lane_signal(signals),
-                "queue_m": max(queue, 0.0),
-                "failed": occupancy < 0,
-                "blocked": lane in closed,
+        # the lanes as the junction picture draws them
+        drawn, _ = junction_drawing(j, run.network.lanes, il.state, readings, closed, ())
+        lanes = {
+            d.lane: {
+                "signal": d.signal,
+                "queue_m": d.queue_m,
+                "failed": d.failed,
+                "blocked": d.blocked,
             }
+            for d in drawn
+            if d.incoming
+        }
         facts = junction_situation(sim, jid)
         junctions[name] = {
             "phase": f"P{il.phase + 1}",

@@ -119,14 +119,17 @@ class JunctionSituation(BaseModel):
             anomaly=s.anomalous,
         )
 
+    @property
+    def failed_sensors(self) -> list[str]:
+        return [m for m, status in self.sensor_status.items() if status != "ok"]
+
     def to_text(self) -> str:
         parts = [e.to_text() for e in self.emergency_vehicles]
         for b in self.blocked_movements:
             kind = "BLOCKED" if b.fully_blocked else "partly blocked"
             parts.append(f"{b.movement} {kind} by {b.incident} since t={b.since:g}")
-        failed = [m for m, s in self.sensor_status.items() if s != "ok"]
-        if failed:
-            parts.append(f"sensors failed (read -100%): {', '.join(failed)}")
+        if self.failed_sensors:
+            parts.append(f"sensors failed (read -100%): {', '.join(self.failed_sensors)}")
         if self.spillback:
             parts.append(f"spillback at exits of: {', '.join(self.spillback)}")
         if self.stuck_vehicles:
@@ -148,9 +151,8 @@ class JunctionSituation(BaseModel):
             )
         for b in self.blocked_movements:
             parts.append(f"{b.movement} {'BLOCKED' if b.fully_blocked else 'partly blocked'}")
-        failed = [m for m, status in self.sensor_status.items() if status != "ok"]
-        if failed:
-            parts.append(f"sensor failed: {', '.join(failed)}")
+        if self.failed_sensors:
+            parts.append(f"sensor failed: {', '.join(self.failed_sensors)}")
         if self.spillback:
             parts.append(f"spillback: {', '.join(self.spillback)}")
         if self.stuck_vehicles:

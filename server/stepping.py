@@ -42,6 +42,8 @@ class EmergencyWatch:
 
     def changes(self, sim: Simulation, names: Mapping[str, str]) -> list[str]:
         """Events since the last call: "emv3 approaching J", "emv3 left J"."""
+        if not self.seen and not sim.emergency_active:  # the usual case: nothing to look at
+            return []
         now = {(jid, p.vehicle) for jid in names for p in sim.emergency_approaching(jid)}
         events = [f"{v} approaching {names[j]}" for j, v in sorted(now - self.seen)]
         events += [f"{v} left {names[j]}" for j, v in sorted(self.seen - now)]

@@ -79,6 +79,10 @@ class EventSchedule:
     def active_incidents(self, time: float) -> list[Incident]:
         return [i for i in self.incidents if i.start <= time < i.end]
 
+    def closed_lanes(self, time: float) -> set[str]:
+        """The lanes the incidents active at ``time`` close."""
+        return {lane for i in self.active_incidents(time) for lane in i.lanes}
+
     def outage_share(self, approaches: int) -> float:
         """Fraction of approach-time with failed detectors."""
         total = sum(min(o.end, self.horizon) - o.start for o in self.outages)
