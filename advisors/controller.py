@@ -28,10 +28,12 @@ class AdvisorController:
         self.advisors: dict[str, Advisor] = {
             jid: make_advisor(name, **(params or {})) for jid in network.junctions
         }
+        self.rationale: dict[str, str] = {}  # each junction's latest reason (the live view)
 
     def act(self, sim: Simulation) -> None:
         for jid, advisor in self.advisors.items():
             decision = advisor.decide(sim.observe(jid))
+            self.rationale[jid] = decision.rationale
             sim.request_phase(jid, decision.phase)
 
 

@@ -53,6 +53,7 @@ class AgentOptions:
     autopilot: str = "max_pressure"
     images: bool = False  # attach render_junction's picture to the LLM's task
     pictures: int = 0  # pictures of the most interesting decisions kept in OUT/pictures
+    gui: bool = False  # our server's simulation in sumo-gui
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -66,6 +67,8 @@ class AgentOptions:
             raise ValueError(f"--url must be an http:// or https:// URL, got {self.url!r}")
         if self.url is not None and self.transport == "http":
             raise ValueError("--view serves a run of its own: it cannot be combined with --url")
+        if self.url is not None and self.gui:
+            raise ValueError("--gui runs a simulation of its own: it cannot be combined with --url")
         if self.autopilot not in ADVISORS:
             raise ValueError(
                 f"unknown autopilot {self.autopilot!r}; valid: {', '.join(sorted(ADVISORS))}"
@@ -99,7 +102,7 @@ def _target(spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO)
 
         return build_server(
             spec,
-            ServerSettings(autopilot=options.autopilot, out_dir=sim_out),
+            ServerSettings(autopilot=options.autopilot, out_dir=sim_out, gui=options.gui),
             log_level="WARNING",  # a batch run reports through its summary, not log lines
         )
     server = StdioServerParameters(
@@ -111,7 +114,8 @@ def _target(spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO)
 
 
 def _serve_argv(spec: RunSpec, options: AgentOptions, sim_out: Path) -> list[str]:
-    return [*spec.to_argv(), "--autopilot", options.autopilot, "--out", str(sim_out)]
+    gui = ["--gui"] if options.gui else []
+    return [*spec.to_argv(), "--autopilot", options.autopilot, "--out", str(sim_out), *gui]
 
 
 def _server_env() -> dict[str, str]:

@@ -15,7 +15,7 @@ from pathlib import Path
 from client_examples.llm_backends import LLM_HELP
 from client_examples.modes import MODES
 from server.cli_serve import add_arguments as add_serve_arguments
-from server.cli_serve import innermost, serve
+from server.cli_serve import add_gui_argument, innermost, serve
 from server.host_config import HOSTS, host_config
 from server.live_run import UserError
 from sumo_runtime.network_model import NetworkError
@@ -44,6 +44,19 @@ def build_parser() -> argparse.ArgumentParser:
     add_run_arguments(run)
     run.add_argument("--controller", default="static", help=", ".join(controller_names()))
     run.add_argument("--out", default="runs/latest", help="output folder")
+    add_gui_argument(run)
+    run.add_argument(
+        "--view",
+        action="store_true",
+        help="serve the live web view of the run on a free loopback port and print its URL",
+    )
+    run.add_argument(
+        "--pace",
+        type=float,
+        default=None,
+        help="at most this many simulated seconds per wall second, to watch the run "
+        "(default: as fast as it goes)",
+    )
     add_bench_parser(sub)
     agent = sub.add_parser("agent", help="run the bundled LA-Light agent over MCP")
     add_run_arguments(agent)
@@ -89,6 +102,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="serve the run over HTTP on a free loopback port and print its live-view URL",
     )
+    add_gui_argument(agent)
     agent.add_argument("--out", default="runs/agent", help="output folder")
     report = sub.add_parser("report", help="summarise a decision trace and plot it")
     report.add_argument("trace", help="trace.jsonl written by lalight agent")
@@ -163,6 +177,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         transport="http" if args.view else "stdio",
         images=args.images,
         pictures=args.pictures,
+        gui=args.gui,
     )
     out = output_folder(args.out)
     summary = run_agent(spec, options, out)
@@ -232,12 +247,13 @@ def _cmd_mcp_config(args: argparse.Namespace) -> int:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .run_command import run_controller
+    from .run_command import Watching, run_controller
 
     spec = from_args(args)
     check_controller(args.controller)
+    watching = Watching(gui=args.gui, view=args.view, pace=args.pace)
     out = output_folder(args.out)
-    summary = run_controller(spec, args.controller, out)
+    summary = run_controller(spec, args.controller, out, watching)
     print(summary.text())
     print(
         f"  wrote {out}/summary.json, tripinfo.xml, events.json ({summary.wall_seconds:.2f} s wall)"

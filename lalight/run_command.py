@@ -3,40 +3,66 @@
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from advisors.controller import make_controller
 from client_examples.modes import MODES
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import clear_outputs, prepare_run
-from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.run_spec import RunSpec, finite
 from sumo_runtime.run_summary import RunSummary
 from sumo_runtime.sources import resolve_network
 
 from .controllers import check_controller
 
 
-def run_controller(spec: RunSpec, controller: str, out: Path) -> RunSummary:
+@dataclass(frozen=True)
+class Watching:
+    """How a run can be watched; none of it changes the run's numbers."""
+
+    gui: bool = False  # in sumo-gui over TraCI instead of libsumo
+    view: bool = False  # the live web view on a free loopback port
+    pace: float | None = None  # at most this many simulated seconds per wall second
+
+    def __post_init__(self) -> None:
+        if self.pace is not None and not finite("pace", self.pace) > 0:
+            raise ValueError(f"--pace must be a positive number, got {self.pace:g}")
+
+
+def run_controller(
+    spec: RunSpec, controller: str, out: Path, watching: Watching = Watching()
+) -> RunSummary:
     """Run ``controller`` on ``spec`` and write summary.json, tripinfo.xml and events.json
     into ``out``, after clearing what an earlier run wrote there."""
     check_controller(controller)
     if controller in MODES:
-        return _run_agent(spec, controller, out)
+        return _run_agent(spec, controller, out, watching)
     clear_outputs(out, resolve_network(spec.network, list(spec.routes)).files())
     prepared = prepare_run(spec, out)
-    started = time.perf_counter()
-    metrics = run_episode(
-        prepared.simulation(), make_controller(controller, prepared.network, spec.interval)
-    )
+    signals = make_controller(controller, prepared.network, spec.interval)
+    if watching.view:
+        from benchmarks.local_port import free_port
+        from server.watched_run import watch_run  # loads the web server
+
+        started = time.perf_counter()
+        metrics = watch_run(prepared, signals, free_port(), watching.gui, watching.pace)
+    else:
+        started = time.perf_counter()
+        metrics = run_episode(prepared.simulation(gui=watching.gui), signals, watching.pace)
     wall = round(time.perf_counter() - started, 2)
     summary = RunSummary.of_run(prepared, controller, metrics, wall_seconds=wall)
     summary.write(out)
     return summary
 
 
-def _run_agent(spec: RunSpec, mode: str, out: Path) -> RunSummary:
-    """The agent controllers: the bundled LA-Light agent over an in-process MCP server."""
+def _run_agent(spec: RunSpec, mode: str, out: Path, watching: Watching) -> RunSummary:
+    """The agent controllers: the bundled LA-Light agent over an in-process MCP server, or
+    over one of its own on HTTP for the live view."""
     from .agent_command import AgentOptions, default_llm, run_agent  # loads the MCP SDK
 
-    options = AgentOptions(mode=mode, llm=default_llm(), transport="memory")
+    if watching.pace is not None:
+        raise ValueError(f"--pace is for the signal controllers; {mode} runs at its LLM's pace")
+    transport = "http" if watching.view else "memory"
+    options = AgentOptions(mode=mode, llm=default_llm(), transport=transport, gui=watching.gui)
     return run_agent(spec, options, out)

@@ -7,18 +7,16 @@ Wiring only: the tools live by category in ``perception_tools``, ``decision_tool
 from __future__ import annotations
 
 import json
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from importlib.metadata import version
 
 from mcp.shared.exceptions import MCPError
 from mcp.types import INVALID_PARAMS
-from starlette.requests import Request
-from starlette.responses import HTMLResponse, JSONResponse, Response
 
 from sumo_runtime.run_spec import RunSpec
 
-from . import control_tools, decision_tools, live_view, perception_tools
+from . import control_tools, decision_tools, perception_tools
 from .errors import UserError
 from .live_run import LiveRun
 from .prompt import system_prompt
@@ -26,6 +24,7 @@ from .session import Session
 from .settings import ServerSettings
 from .tool_server import ToolServer
 from .toolkit import MAX_ID
+from .view_routes import view_handlers
 
 # in the order clients list them
 TOOLSETS = (
@@ -157,31 +156,5 @@ def _add_prompt(server: ToolServer, session: Session) -> None:
 
 def _add_view(server: ToolServer, session: Session) -> None:
     """The live web view, served beside /mcp over HTTP (stdio has no pages)."""
-
-    async def run_json(read: Callable[[LiveRun], object]) -> Response:
-        try:
-            return JSONResponse(await session.call_inline(lambda: read(session.current())))
-        except UserError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=503)
-
-    @server.custom_route("/view", methods=["GET"])
-    async def view_page(_: Request) -> Response:
-        return HTMLResponse(live_view.page())
-
-    @server.custom_route("/view/network", methods=["GET"])
-    async def view_network(_: Request) -> Response:
-        return await run_json(live_view.network_geometry)
-
-    @server.custom_route("/view/state", methods=["GET"])
-    async def view_state(_: Request) -> Response:
-        return await run_json(live_view.view_state)
-
-    @server.custom_route("/view/junction", methods=["GET"])
-    async def view_junction(request: Request) -> Response:
-        # the junction's detail: render_junction's picture, drawn by the same renderer
-        name = request.query_params.get("name", "")
-        try:
-            picture = await session.call(lambda: session.current().render_junction(name))
-        except UserError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=404)
-        return Response(picture.png, media_type="image/png", headers={"Cache-Control": "no-store"})
+    for path, handler in view_handlers(session).items():
+        server.custom_route(path, methods=["GET"])(handler)

@@ -47,6 +47,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "separated); other Host headers are refused (DNS-rebinding protection)",
     )
     p.add_argument("--out", default=None, help="folder for SUMO outputs (default: a temp dir)")
+    add_gui_argument(p)
     p.add_argument(
         "--session-idle-timeout",
         type=float,
@@ -58,6 +59,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         type=float,
         default=30.0,
         help="seconds an HTTP client has to send a request's body",
+    )
+
+
+def add_gui_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--gui",
+        action="store_true",
+        help="run SUMO in sumo-gui (over TraCI) instead of libsumo: the same run, interlock "
+        "and tools, slower; needs a display (xvfb-run -a gives a virtual one)",
     )
 
 
@@ -84,7 +94,9 @@ def settings_from(args: argparse.Namespace, spec: RunSpec) -> ServerSettings:
     if args.out is not None:
         out = output_folder(args.out)
         clear_outputs(out, resolve_network(spec.network, list(spec.routes)).files())
-    return ServerSettings(autopilot=args.autopilot, default_advisor=args.advisor, out_dir=out)
+    return ServerSettings(
+        autopilot=args.autopilot, default_advisor=args.advisor, out_dir=out, gui=args.gui
+    )
 
 
 def serve(args: argparse.Namespace) -> int:

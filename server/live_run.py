@@ -48,7 +48,7 @@ class LiveRun:
         self.settings = settings
         self.prepared = prepared
         self.network = prepared.network
-        self.sim: Simulation = prepared.simulation()
+        self.sim: Simulation = prepared.simulation(gui=settings.gui)
         try:
             self.sim.start()
         except SimulationError as exc:

@@ -13,6 +13,7 @@ class ServerSettings:
     autopilot: str = "max_pressure"  # drives every junction no client sets a phase on
     default_advisor: str = "unitsa"  # of get_auxiliary_decision
     out_dir: Path | None = None  # SUMO's outputs; a temporary folder when None
+    gui: bool = False  # the run in sumo-gui over TraCI instead of libsumo
 
     def __post_init__(self) -> None:
         for kind, name in (("autopilot", self.autopilot), ("advisor", self.default_advisor)):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from typing import Protocol
 
 from .metrics import Metrics
@@ -15,16 +16,35 @@ class Controller(Protocol):
     def act(self, sim: Simulation) -> None: ...
 
 
-def run_episode(sim: Simulation, controller: Controller) -> Metrics:
-    """Call the controller every ``interval`` seconds until the horizon, then close."""
-    step = int(controller.interval)
-    if step != controller.interval or step < 1:
+def check_interval(interval: float) -> int:
+    """``interval`` as the whole number of seconds it must be."""
+    step = int(interval)
+    if step != interval or step < 1:
         # SUMO steps 1 s: any other interval would silently become a different one
-        raise ValueError(
-            f"the decision interval must be a whole number of seconds, got {controller.interval}"
-        )
+        raise ValueError(f"the decision interval must be a whole number of seconds, got {interval}")
+    return step
+
+
+class Pace:
+    """Holds a run to at most ``rate`` simulated seconds per wall second (None: no limit),
+    for a person watching it."""
+
+    def __init__(self, rate: float | None):
+        self.rate = rate
+        self.started = time.perf_counter()
+
+    def wait(self, sim_seconds: float) -> None:
+        if self.rate:
+            time.sleep(max(0.0, self.started + sim_seconds / self.rate - time.perf_counter()))
+
+
+def run_episode(sim: Simulation, controller: Controller, pace: float | None = None) -> Metrics:
+    """Call the controller every ``interval`` seconds until the horizon, then close."""
+    step = check_interval(controller.interval)
+    pacer = Pace(pace)
     with sim:
         while not sim.done:
             controller.act(sim)
             sim.step(step)
+            pacer.wait(sim.time)
         return sim.close()

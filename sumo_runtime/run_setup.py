@@ -43,7 +43,8 @@ class PreparedRun:
     out_dir: Path
     spec: RunSpec
 
-    def simulation(self) -> Simulation:
+    def simulation(self, gui: bool = False) -> Simulation:
+        """The run's simulation, in libsumo or (``gui``) in sumo-gui over TraCI."""
         return Simulation(
             self.network,
             self.schedule,
@@ -52,6 +53,7 @@ class PreparedRun:
             self.out_dir,
             self.source.additional_files,
             self.source.begin,
+            gui,
         )
 
 

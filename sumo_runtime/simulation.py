@@ -1,8 +1,9 @@
-"""The one owner of libsumo in a process.
+"""The one owner of SUMO in a process: libsumo, or sumo-gui over TraCI (``gui=True``).
 
 libsumo is a process-global singleton and not thread-safe: every call into it goes
 through ``SUMO_LOCK`` and only one ``Simulation`` may be open at a time. Signal states
-are written only by the interlocks held here.
+are written only by the interlocks held here. TraCI has the same API as libsumo, so a
+sumo-gui run goes through the same code, interlocks and tools, only slower per call.
 
 SUMO's results can depend on where its objects land in memory (the order of pointers in
 its internal-junction code): cologne1, static program, seed 2 gives ATT 54.978 s in most
@@ -23,6 +24,9 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import libsumo
+import sumo
+import traci
+from sumolib.miscutils import getFreeSocketPort
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
@@ -66,8 +70,26 @@ def _sumo_errors(path: Path) -> str:
         lines = path.read_text(errors="replace").splitlines()
     except OSError:
         return ""
-    errors = [x.removeprefix("Error:").strip() for x in lines if x.startswith("Error:")]
+    errors = [
+        x.removeprefix("Error:").strip()
+        for x in lines
+        if x.startswith("Error:") or "unable to open display" in x  # sumo-gui without X
+    ]
     return "; ".join(dict.fromkeys(errors))[:1000]
+
+
+def _gui_command() -> list[str]:
+    """sumo-gui from the installed SUMO, started running and closed at the end; a clear
+    error where there is no display for it."""
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise SimulationError(
+            "--gui needs a display and none is set (DISPLAY is empty): run on a desktop, "
+            "under a virtual one (xvfb-run -a lalight ...), or without --gui"
+        )
+    binary = Path(sumo.SUMO_HOME) / "bin" / "sumo-gui"
+    if not binary.is_file():
+        raise SimulationError(f"--gui needs sumo-gui, which is not in {binary.parent}")
+    return [str(binary), "--start", "--quit-on-end"]
 
 
 def _det_id(kind: str, lane: str) -> str:
@@ -126,9 +148,12 @@ class Simulation:
         out_dir: Path,
         additional_files: Iterable[Path] = (),
         begin: float = 0.0,
+        gui: bool = False,
     ):
         self.network = network
-        self.sumo = libsumo  # the SUMO API (callers that read SUMO directly use this handle)
+        self.gui = gui
+        # the SUMO API (callers that read SUMO directly use this handle)
+        self.sumo = traci if gui else libsumo
         self.schedule = schedule
         self.config = config
         self.out_dir = Path(out_dir)
@@ -191,7 +216,7 @@ class Simulation:
             write_detectors(self.network, self.detection, detectors)
             additional = [*self.additional_files, detectors]
             cmd = [
-                "sumo",
+                *(_gui_command() if self.gui else ["sumo"]),
                 "-n",
                 str(self.network.path),
                 "-r",
@@ -227,8 +252,13 @@ class Simulation:
             errors = self.out_dir / "sumo.err"
             try:
                 with _stderr_into(errors):
-                    libsumo.start(cmd)
-            except Exception as exc:  # libsumo raises its own exception types
+                    if self.gui:  # TraCI prints its connection retries: keep stdout clean
+                        with contextlib.redirect_stdout(sys.stderr), errors.open("ab") as log:
+                            # a port of its own: a sumo-gui that exits is reported at once
+                            traci.start(cmd, port=getFreeSocketPort(), stdout=log)
+                    else:
+                        libsumo.start(cmd)
+            except Exception as exc:  # libsumo and TraCI raise their own exception types
                 why = _sumo_errors(errors) or f"{exc}; see {self.out_dir / 'sumo.log'}"
                 raise SimulationError(f"SUMO could not load the scenario: {why}") from None
             _open.append(self)
