@@ -8,6 +8,7 @@ asks, so with no page open the run pays nothing but an idle thread.
 from __future__ import annotations
 
 import functools
+import gc
 import sys
 import threading
 import time
@@ -82,7 +83,12 @@ def _view_server(holder: WatchedRun, port: int) -> Iterator[str]:
     app = ViewGuard(Starlette(routes=routes), hosts, port)
     sock = listening_socket(HOST, port)
     server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off"))
-    thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+
+    def serve() -> None:
+        with sock:
+            server.run(sockets=[sock])
+
+    thread = threading.Thread(target=serve, daemon=True)
     thread.start()
     deadline = time.monotonic() + START_SECONDS
     while not server.started and thread.is_alive() and time.monotonic() < deadline:
@@ -92,9 +98,8 @@ def _view_server(holder: WatchedRun, port: int) -> Iterator[str]:
         print(f"live view: {url}", file=sys.stderr, flush=True)
         yield url
     finally:
+        # uvicorn notices within 0.1 s and closes the socket: the run need not wait for it
         server.should_exit = True
-        thread.join(timeout=10)
-        sock.close()
 
 
 def watch_run(
@@ -109,6 +114,9 @@ def watch_run(
     step = check_interval(controller.interval)
     run = LiveRun(prepared, ServerSettings(out_dir=prepared.out_dir, gui=gui))
     holder = WatchedRun(run)
+    # the web stack's modules live as long as the process: spare the collector walking them
+    # in every full collection of the run (measured: a shanghai hour 3.5% slower without it)
+    gc.freeze()
     try:
         with _view_server(holder, port):
             pacer = Pace(pace)

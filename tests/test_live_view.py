@@ -97,3 +97,53 @@ def test_a_junctions_detail_is_its_rendered_picture(served: str) -> None:
     missing = httpx2.get(served + "/view/junction", params={"name": "nope"})
     assert missing.status_code == 404 and "unknown junction 'nope'" in missing.json()["error"]
     assert "/view/junction?" in httpx2.get(served + "/view").text  # the page shows it on click
+
+
+def test_lalight_run_view_serves_any_controller_and_changes_no_number(tmp_path) -> None:
+    import json
+    import subprocess
+    import sys
+
+    from lalight.cli import main
+
+    from .conftest import ROOT
+
+    args = ["run", "--network", "four_way", "--scenario", "emv", "--horizon", "120"]
+    args += ["--controller", "max_pressure"]
+    viewed = tmp_path / "view"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "lalight.cli",
+            *args,
+            "--view",
+            "--pace",
+            "40",
+            "--out",
+            str(viewed),
+        ],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    url = proc.stderr.readline().strip().removeprefix("live view: ")
+    assert url.startswith("http://127.0.0.1:") and url.endswith("/view")
+    assert "<canvas" in httpx2.get(url).text
+    assert httpx2.get(url + "/network").json()["junctions"]["J"]["sumo_id"] == "J"
+    seen = []
+    while proc.poll() is None:  # paced: about 3 s of run to look at
+        try:
+            state = httpx2.get(url + "/state").json()
+        except httpx2.HTTPError:
+            break  # the run ended between two looks
+        seen.append(state["time"])
+        decisions = state["junctions"]["J"]["decisions"]
+    assert proc.wait(timeout=60) == 0, proc.stderr.read()
+    assert len(set(seen)) >= 3 and seen == sorted(seen)  # it moved while the page looked
+    assert decisions and {d["source"] for d in decisions} == {"max_pressure"}
+    assert all(d["phase_id"].startswith("P") and d["explanation"] for d in decisions)
+    assert main([*args, "--out", str(tmp_path / "plain")]) == 0
+    same = json.loads((tmp_path / "plain" / "summary.json").read_text())
+    assert json.loads((viewed / "summary.json").read_text()) == same and same["vehicles"] > 0

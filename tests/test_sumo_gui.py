@@ -1,0 +1,65 @@
+"""``--gui``: the same run in sumo-gui over TraCI, on a virtual display (Xvfb from the
+distribution, started by ``xvfb-run``), gives the summary of the libsumo run of its seed."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from lalight.cli import main
+
+from .conftest import ROOT
+
+pytestmark = pytest.mark.slow
+RUN = ["--network", "four_way", "--scenario", "emv+rbi+so", "--seed", "2", "--horizon", "60"]
+NOT_COMPARED = {"wall_seconds"}  # how long it took is all a window may change
+
+
+def xvfb_run() -> str:
+    found = shutil.which("xvfb-run")
+    if found is None:
+        pytest.fail("no xvfb-run: run `bash tests/system_packages.sh` (apt-get install xvfb)")
+    return found
+
+
+def summary(folder: Path) -> dict:
+    s = json.loads((folder / "summary.json").read_text())
+    return {k: v for k, v in s.items() if k not in NOT_COMPARED}
+
+
+def in_sumo_gui(*args: str) -> None:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    env.pop("DISPLAY", None)  # xvfb-run's display, not the developer's desktop
+    done = subprocess.run(
+        [xvfb_run(), "-a", sys.executable, "-m", "lalight.cli", *args, "--gui"],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+
+
+@pytest.mark.parametrize("command", [["run", "--controller", "max_pressure"], ["agent"]])
+def test_a_sumo_gui_run_gives_the_summary_of_the_libsumo_run(command, tmp_path: Path) -> None:
+    in_sumo_gui(*command, *RUN, "--out", str(tmp_path / "gui"))
+    assert main([*command, *RUN, "--out", str(tmp_path / "libsumo")]) == 0
+    gui, plain = summary(tmp_path / "gui"), summary(tmp_path / "libsumo")
+    assert plain["vehicles"] > 20 and plain["incidents"] > 0
+    assert gui == plain
+
+
+def test_without_a_display_gui_says_so_in_one_line(tmp_path: Path, monkeypatch, capsys) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["run", *RUN, "--gui", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert "--gui needs a display" in err and "xvfb-run" in err
