@@ -22,11 +22,13 @@ from __future__ import annotations
 import time
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
+from importlib.metadata import version
 from pathlib import Path
 from typing import Any
 
 import anyio
 from mcp import Client
+from mcp.types import Implementation
 
 from .decision_pictures import PictureKeeper, interest
 from .decision_trace import DecisionRecord, ToolCallRecord, TraceWriter, digest
@@ -379,7 +381,12 @@ async def run_agent(
     on_connected: Callable[[Client], Awaitable[None]] | None = None,
 ) -> tuple[dict[str, Any], LaLightAgent]:
     """Connect to ``target`` (anything ``mcp.Client`` accepts) and run to the horizon."""
-    async with Client(target) as client:
+    # the server's decision log and live view name the client: the agent and its LLM
+    label = backend.label if backend else RULE_LABEL
+    info = Implementation(
+        name=f"lalight agent, {config.mode}, {label}", version=version("lalight-mcp")
+    )
+    async with Client(target, client_info=info) as client:
         if on_connected is not None:
             await on_connected(client)
         agent = LaLightAgent(client, config, backend, trace)

@@ -31,6 +31,7 @@ from .toolkit import (
     Toolset,
     answer,
     call_run,
+    client_name,
     doc,
     session_of,
 )
@@ -102,8 +103,9 @@ async def set_phase(
     explanation: Explanation = "",
     detail: Detail = False,
 ) -> CallToolResult:
+    client = client_name(ctx)
     return await call_run(
-        ctx, LiveRun.set_phase, junction_id, str(phase_id), explanation, detail=detail
+        ctx, LiveRun.set_phase, junction_id, str(phase_id), explanation, client, detail=detail
     )
 
 

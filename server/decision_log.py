@@ -13,10 +13,11 @@ DECISION_LOG_CAP = 2000  # entries kept (the newest)
 class LogEntry:
     time: float
     junction_id: str
-    source: str  # set_phase | justify | autopilot
+    source: str  # set_phase | justify | autopilot | the controller of lalight run --view
     phase_id: str
     status: str
     explanation: str = ""
+    client: str = ""  # for set_phase and justify: the MCP client's name (its clientInfo)
 
 
 class DecisionLog:

@@ -22,6 +22,7 @@ from .toolkit import (
     PhaseId,
     Toolset,
     call_run,
+    client_name,
     doc,
 )
 
@@ -115,6 +116,8 @@ async def justify_decision_logic(
     explanation: Explanation,
     detail: Detail = False,
 ) -> CallToolResult:
+    client = client_name(ctx)
     return await call_run(
-        ctx, LiveRun.justify_decision_logic, junction_id, str(phase_id), explanation, detail=detail
-    )
+        ctx, LiveRun.justify_decision_logic, junction_id, str(phase_id), explanation, client,
+        detail=detail,
+    )  # fmt: skip

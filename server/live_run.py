@@ -228,7 +228,7 @@ class LiveRun:
         return dm.Feasibility(junction_id=self.name(j), feasible=v.feasible, **asdict(v))
 
     def justify_decision_logic(
-        self, junction_id: str, phase_id: str, explanation: str
+        self, junction_id: str, phase_id: str, explanation: str, client: str = ""
     ) -> dm.Justification:
         j = self._live(junction_id)
         phase = j.phases[self._phase(j, phase_id)]
@@ -236,7 +236,9 @@ class LiveRun:
         queues = {mv.movement_id: mv.queue for mv in self.sim.observe(j.id).movements}
         reasons = justification(phase, j.phases, situation, queues)
         self.log.record(
-            LogEntry(self.sim.time, self.name(j), "justify", phase.label, "recorded", explanation)
+            LogEntry(
+                self.sim.time, self.name(j), "justify", phase.label, "recorded", explanation, client
+            )
         )
         return dm.Justification(
             junction_id=self.name(j),
@@ -252,7 +254,7 @@ class LiveRun:
 
     # control ---------------------------------------------------------------------------
     def set_phase(
-        self, junction_id: str, phase_id: str, explanation: str = ""
+        self, junction_id: str, phase_id: str, explanation: str = "", client: str = ""
     ) -> cm.SetPhaseResult:
         j = self._live(junction_id)
         index = self._phase(j, phase_id)
@@ -261,7 +263,7 @@ class LiveRun:
         self.autopilot.client_set(j.id, result.status)
         name = self.name(j)
         self.log.record(
-            LogEntry(self.sim.time, name, "set_phase", label, result.status, explanation)
+            LogEntry(self.sim.time, name, "set_phase", label, result.status, explanation, client)
         )
         return cm.SetPhaseResult(
             junction_id=name,

@@ -107,6 +107,12 @@ def session_of(ctx: Context) -> Session:
     return ctx.request_context.lifespan_context
 
 
+def client_name(ctx: Context) -> str:
+    """The name the MCP client gave in its ``initialize`` (for the decision log), cut to 80."""
+    params = ctx.session.client_params
+    return params.client_info.name[:80] if params is not None else ""
+
+
 async def call_run(
     ctx: Context,
     method: Callable[..., Output],

@@ -208,3 +208,18 @@ def test_the_junction_picture_reaches_the_llm_in_both_backend_formats(tmp_path: 
         {"type": "text", "text": "decide"},
         {"type": "image", "source": {"type": "base64", "media_type": "image/png", "data": b64}},
     ]
+
+
+def test_the_decision_log_names_the_agent_and_its_reasoner(tmp_path: Path) -> None:
+    from server.session import Session
+
+    session = Session(RunSpec(scenario="emv", horizon=30), ServerSettings(out_dir=tmp_path))
+    runs = []
+    session.on_load.append(runs.append)
+    server = build_server(session.spec, session=session)
+    trace = TraceWriter(tmp_path / "trace.jsonl")
+    anyio.run(run_agent, server, AgentConfig(), None, trace)
+    by_client = [e for e in runs[0].log.entries if e.source in ("set_phase", "justify")]
+    assert by_client, "the agent set no phase"
+    assert {e.client for e in by_client} == {"lalight agent, la-light, rule (no LLM)"}
+    assert all(e.client == "" for e in runs[0].log.entries if e.source == "autopilot")
