@@ -54,6 +54,8 @@ def network_geometry(run: LiveRun) -> dict[str, Any]:
         "bounds": [min(xs), min(ys), max(xs), max(ys)],
         "lanes": lanes,
         "junctions": junctions,
+        # the network's order: a page's object keeps number-like names in numeric order
+        "order": list(junctions),
     }
 
 

@@ -19,7 +19,7 @@ import pytest
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
-from .conftest import ROOT
+from .conftest import ROOT, needs_shared, shared_config
 from .server_helpers import start_http_server
 
 pytestmark = pytest.mark.slow
@@ -39,16 +39,28 @@ ARTIFACTS = Path(os.environ.get("LALIGHT_TEST_ARTIFACTS", ROOT / "runs" / "test-
 WAIT_MS = 30_000
 
 
-@pytest.fixture(scope="module")
-def served() -> Iterator[str]:
-    proc, url = start_http_server("--network", "shanghai", "--scenario", "emv", "--horizon", "900")
-    yield url
+# a bundled network, and a real one of 21 lights with 166-character SUMO ids
+NETWORKS = [
+    pytest.param(("shanghai", 18), id="shanghai"),
+    pytest.param(
+        (str(shared_config("ingolstadt21")), 21),
+        id="ingolstadt21",
+        marks=needs_shared("ingolstadt21"),
+    ),
+]
+
+
+@pytest.fixture(params=NETWORKS)
+def served(request) -> Iterator[tuple[str, int]]:
+    network, lights = request.param
+    proc, url = start_http_server("--network", network, "--scenario", "emv", "--horizon", "900")
+    yield url, lights
     proc.terminate()
     proc.wait(timeout=20)
 
 
 @pytest.fixture(scope="module")
-def page(served: str):
+def browser():
     if not Path(CHROMIUM).is_file():
         pytest.fail(
             f"no Chromium at {CHROMIUM}: run `bash tests/system_packages.sh` "
@@ -57,13 +69,20 @@ def page(served: str):
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        tab = browser.new_page(viewport={"width": 1400, "height": 900})
-        tab.errors = []  # console errors and uncaught exceptions, as the page met them
-        tab.on("console", lambda m: m.type == "error" and tab.errors.append(m.text))
-        tab.on("pageerror", lambda e: tab.errors.append(str(e)))
-        yield tab
-        browser.close()
+        chromium = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture
+def page(browser):
+    """A tab of its own per test (closed before its server stops)."""
+    tab = browser.new_page(viewport={"width": 1400, "height": 900})
+    tab.errors = []  # console errors and uncaught exceptions, as the page met them
+    tab.on("console", lambda m: m.type == "error" and tab.errors.append(m.text))
+    tab.on("pageerror", lambda e: tab.errors.append(str(e)))
+    yield tab
+    tab.close()
 
 
 def mcp(url: str, work: Callable[[Client], Any]) -> Any:
@@ -93,13 +112,15 @@ def phase_shown(tab, junction: str) -> str:
     return row.query_selector_all("td")[1].inner_text().split()[0]
 
 
-def test_the_page_follows_the_simulation_in_a_real_browser(served: str, page) -> None:
+def test_the_page_follows_the_simulation_in_a_real_browser(served, page) -> None:
+    served, lights = served
+
     async def junctions(c: Client) -> list[str]:
         listing = await c.call_tool("list_junctions", {"detail": True})
         return [j["junction_id"] for j in listing.structured_content["junctions"]]
 
     names = mcp(served, junctions)
-    assert len(names) == 18
+    assert len(names) == lights
     chosen = names[0]
     base = served.removesuffix("/mcp")
     page.goto(f"{base}/view?select={chosen}")
@@ -137,7 +158,7 @@ def test_the_page_follows_the_simulation_in_a_real_browser(served: str, page) ->
         timeout=WAIT_MS,
     )
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    shot = ARTIFACTS / "live_view.png"
+    shot = ARTIFACTS / f"live_view_{lights}_lights.png"
     page.screenshot(path=str(shot))
     assert shot.stat().st_size > 10_000
     assert page.errors == []
