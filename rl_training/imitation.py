@@ -39,8 +39,8 @@ class Dataset:
 
 def teacher_action(env: JunctionEnv, teacher: Advisor) -> int | None:
     """The teacher's choice in the env's action space; None while a transition runs."""
-    assert env.sim is not None
-    obs = env.sim.observe(env.junction)
+    obs = env.obs
+    assert obs is not None, "reset the environment first"
     wanted = teacher.decide(obs).phase
     if obs.in_transition:
         return None

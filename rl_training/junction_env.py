@@ -45,6 +45,7 @@ class JunctionEnv(gym.Env):
         self.observation_space = self.encoding.observation_space
         self.action_space = self.encoding.action_space
         self.sim: Simulation | None = None
+        self.obs: JunctionObservation | None = None  # the observation the last step ended on
         self.junction = ""
         self.episode = Episode(self.rng)
         self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))
@@ -72,11 +73,12 @@ class JunctionEnv(gym.Env):
         episode.order = list(self.rng.permutation(count)) if aug.shuffle else None
         episode.masked[:count] = self.rng.random(count) < aug.mask_probability
         self.episode = episode
-        return self._frame(self.sim.observe(self.junction)), {"junction": self.junction}
+        self.obs = self.sim.observe(self.junction)
+        return self._frame(self.obs), {"junction": self.junction}
 
     def step(self, action: int):
         assert self.sim is not None
-        obs = self.sim.observe(self.junction)
+        obs = self.obs  # what the last step ended on: nothing has moved since
         # exactly as an advisor acts when deployed: the chosen phase (the current one for
         # "keep") is requested every decision, which also withdraws a deferred switch;
         # during a transition the action changes nothing
@@ -85,7 +87,7 @@ class JunctionEnv(gym.Env):
             chosen = obs.current_phase if target is None else target
             self.sim.request_phase(self.junction, chosen)
         self.sim.step(self.interval)
-        obs = self.sim.observe(self.junction)
+        self.obs = obs = self.sim.observe(self.junction)
         reward = self.encoding.reward(obs, target is not None)
         return self._frame(obs), reward, self.sim.done, False, {}
 

@@ -72,3 +72,37 @@ def test_unitsa_switches_phases_and_explains_why(tmp_path: Path) -> None:
 def test_unitsa_runs_unmodified_on_cologne1(tmp_path: Path) -> None:
     _, metrics = _short_run(str(COLOGNE1 / "cologne1.sumocfg"), "unitsa", tmp_path)
     assert metrics.finished > 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", RL_ADVISORS)
+def test_one_forward_pass_decides_as_one_pass_per_junction(name: str, tmp_path: Path) -> None:
+    """Every shanghai junction for ten minutes: the batched decisions (one forward pass per
+    interval) are the decisions of each junction's own pass, reason and all."""
+    prepared = prepare_run(RunSpec(network="shanghai", horizon=600), tmp_path)
+    junctions = sorted(prepared.network.junctions)
+    batched = [make_advisor(name) for _ in junctions]
+    alone = [make_advisor(name) for _ in junctions]
+    decide_all = type(batched[0]).decide_all
+    compared = 0
+    with prepared.simulation() as sim:
+        while not sim.done:
+            observations = [sim.observe(j) for j in junctions]
+            together = decide_all(batched, observations)
+            assert together == [a.decide(o) for a, o in zip(alone, observations, strict=True)]
+            for jid, decision in zip(junctions, together, strict=True):
+                sim.request_phase(jid, decision.phase)
+            compared += len(together)
+            sim.step(5)
+    assert compared == 18 * 120
+
+
+def test_loading_a_policy_sets_inference_to_one_thread() -> None:
+    import torch
+
+    from advisors.rl.unitsa import _load
+
+    torch.set_num_threads(2)
+    _load.cache_clear()  # a fresh load, as in a new process
+    make_advisor("unitsa")
+    assert torch.get_num_threads() == 1

@@ -24,6 +24,8 @@ both gridlocked four_way, ATT over 400 s, within their training budget).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +35,7 @@ from torch import nn
 from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
 
+from .inference import one_thread
 from .junction_matrix import MAX_MOVEMENTS, rows_of
 
 MAX_PHASES = 8
@@ -134,20 +137,45 @@ class ShippedPolicy:
             raise FileNotFoundError(
                 f"no trained weights at {path}; train them with lalight train --advisor {name}"
             )
-        self.net = build_network(name)
-        self.net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
-        self.net.eval()
+        # one copy for every junction (the network is stateless), so they share a batch
+        self.net = _load(name, str(path.resolve()), path.stat().st_mtime_ns)
 
     def decide(self, obs: JunctionObservation) -> Decision:
+        return ShippedPolicy.decide_all([self], [obs])[0]
+
+    @staticmethod
+    def decide_all(
+        advisors: Sequence[ShippedPolicy], observations: Sequence[JunctionObservation]
+    ) -> list[Decision]:
+        """Each advisor's decision on its observation, with one forward pass for all the
+        junctions that share a network (a decision interval of a whole map)."""
+        decisions: list[Decision | None] = []
+        batches: dict[int, tuple[nn.Module, list[int], list[np.ndarray]]] = {}
+        for k, (advisor, obs) in enumerate(zip(advisors, observations, strict=True)):
+            decisions.append(advisor._without_network(obs))
+            if decisions[-1] is None:
+                _, rows, states = batches.setdefault(id(advisor.net), (advisor.net, [], []))
+                rows.append(k)
+                states.append(STATES[advisor.name](obs))
+        with torch.inference_mode():
+            for net, rows, states in batches.values():
+                scores = net(torch.from_numpy(np.stack(states)))
+                for k, row in zip(rows, scores, strict=True):
+                    decisions[k] = advisors[k]._choice(observations[k], row)
+        return decisions  # type: ignore[return-value]
+
+    def _without_network(self, obs: JunctionObservation) -> Decision | None:
+        """The decision when the network has nothing to say (a transition, the slot)."""
         if obs.in_transition:
             return hold_during_transition(obs)
+        current = obs.current_phase
+        if ACTIONS[self.name] != "keep_next" and obs.phase_age < PHASE_SLOT:
+            return Decision(current, f"{self.name} holds {phase_label(current)} for its slot")
+        return None
+
+    def _choice(self, obs: JunctionObservation, scores: torch.Tensor) -> Decision:
         current, n = obs.current_phase, len(obs.phases)
         choosing = ACTIONS[self.name] != "keep_next"
-        if choosing and obs.phase_age < PHASE_SLOT:  # nothing to ask the network yet
-            return Decision(current, f"{self.name} holds {phase_label(current)} for its slot")
-        state = torch.from_numpy(STATES[self.name](obs)).unsqueeze(0)
-        with torch.inference_mode():
-            scores = self.net(state)[0]
         if not choosing:
             move = bool(scores[1] > scores[0])
             target = next_in_program(obs) if move else current
@@ -160,6 +188,15 @@ class ShippedPolicy:
 
     def reset(self) -> None:
         """Stateless between decisions."""
+
+
+@lru_cache(maxsize=8)
+def _load(name: str, path: str, mtime_ns: int) -> nn.Module:
+    one_thread()
+    net = build_network(name)
+    net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    net.eval()
+    return net
 
 
 STATES = {

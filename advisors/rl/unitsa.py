@@ -6,15 +6,18 @@ order), which is what makes one model fit every junction layout.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
+import numpy as np
 import torch
 
 from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
 
 from .attention_model import PolicyHead
+from .inference import one_thread
 from .junction_matrix import MatrixHistory, junction_matrix, next_phase
 
 WEIGHTS = Path(__file__).resolve().parent / "weights"
@@ -32,6 +35,7 @@ def load_policy(path: Path) -> PolicyHead:
 
 @lru_cache(maxsize=8)
 def _load(path: str, mtime_ns: int) -> PolicyHead:
+    one_thread()
     head = PolicyHead()
     head.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
     head.eval()
@@ -47,17 +51,44 @@ class UniTSA:
         self.last_time: float | None = None
 
     def decide(self, obs: JunctionObservation) -> Decision:
+        return UniTSA.decide_all([self], [obs])[0]
+
+    @staticmethod
+    def decide_all(
+        advisors: Sequence[UniTSA], observations: Sequence[JunctionObservation]
+    ) -> list[Decision]:
+        """Each advisor's decision on its observation, with one forward pass for all the
+        junctions that share a network (a decision interval of a whole map)."""
+        decisions: list[Decision | None] = []
+        batches: dict[int, tuple[PolicyHead, list[int], list[np.ndarray]]] = {}
+        for k, (advisor, obs) in enumerate(zip(advisors, observations, strict=True)):
+            frames = advisor._remember(obs)
+            if obs.in_transition:
+                decisions.append(hold_during_transition(obs))
+                continue
+            decisions.append(None)
+            _, rows, stacked = batches.setdefault(id(advisor.head), (advisor.head, [], []))
+            rows.append(k)
+            stacked.append(frames)
+        with torch.inference_mode():
+            for head, rows, stacked in batches.values():
+                logits = head(torch.from_numpy(np.stack(stacked)))
+                p_next = torch.softmax(logits, dim=1)[:, 1].tolist()
+                for k, p in zip(rows, p_next, strict=True):
+                    decisions[k] = advisors[k]._choice(observations[k], p)
+        return decisions  # type: ignore[return-value]
+
+    def _remember(self, obs: JunctionObservation) -> np.ndarray:
+        """The junction's frames with ``obs`` as the newest."""
         # the history means the last few decision intervals: a caller that consults the
         # advisor only now and then gets a fresh one, not frames from minutes ago
         if self.last_time is not None and obs.time - self.last_time > STALE_AFTER:
             self.history.reset()
         self.last_time = obs.time
-        frames = self.history.push(junction_matrix(obs))
-        if obs.in_transition:
-            return hold_during_transition(obs)
-        with torch.inference_mode():
-            logits = self.head(torch.from_numpy(frames).unsqueeze(0))[0]
-            p_next = float(torch.softmax(logits, dim=0)[1])
+        return self.history.push(junction_matrix(obs))
+
+    @staticmethod
+    def _choice(obs: JunctionObservation, p_next: float) -> Decision:
         current = obs.current_phase
         if p_next > 0.5:
             nxt = next_phase(obs)
