@@ -148,6 +148,12 @@ def build_parser() -> argparse.ArgumentParser:
         default=10_000,
         help="steps between validation hours; the best policy seen is the one saved",
     )
+    train.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the interrupted training of the same command from its last "
+        "validation (the resume point kept beside the weights in --out)",
+    )
     serve = sub.add_parser("serve", help="run the MCP server (stdio or Streamable HTTP)")
     add_serve_arguments(serve)
     config = sub.add_parser("mcp-config", help="print an MCP host configuration for this install")
@@ -213,6 +219,10 @@ def _cmd_train(args: argparse.Namespace) -> int:
             ray_module()  # one clear error naming the extra when Ray is not installed
     if args.ray_address is not None and args.executor != "ray":
         raise ValueError("--ray-address needs --executor ray")
+    if args.resume and candidates:
+        raise ValueError(
+            "--resume continues one training; candidates (--seeds, --executor ray) start afresh"
+        )
     out = output_folder(args.out) if args.out is not None else None
     from rl_training.train import WEIGHTS, train  # torch loads only when training
 
@@ -236,6 +246,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         args.tensorboard,
         args.imitate,
         args.eval_every,
+        resume=args.resume,
     )
     print(json.dumps(record, indent=1))
     return 0

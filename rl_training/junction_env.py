@@ -89,7 +89,11 @@ class JunctionEnv(gym.Env):
         self.sim.step(self.interval)
         self.obs = obs = self.sim.observe(self.junction)
         reward = self.encoding.reward(obs, target is not None)
-        return self._frame(obs), reward, self.sim.done, False, {}
+        done, info = self.sim.done, {}
+        if done:  # the hour's ATT, for the trainer's progress line
+            info["episode_att"] = self.sim.close().att
+            self.sim = None
+        return self._frame(obs), reward, done, False, info
 
     def close(self) -> None:
         if self.sim is not None:

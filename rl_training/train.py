@@ -21,7 +21,7 @@ from pathlib import Path
 import torch
 from gymnasium import spaces
 from stable_baselines3 import DQN, PPO
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 from torch import nn
@@ -183,6 +183,7 @@ class BestCheckpoint(BaseCallback):
         self.best: tuple[float, int, dict] | None = None
         self.scores: list[tuple[int, float]] = []
         self.next_at = every
+        self.after_score: Callable[[], None] | None = None  # e.g. save a resume point
 
     def score(self, model, steps: int) -> None:
         net = inference_network(self.advisor, model)
@@ -192,6 +193,8 @@ class BestCheckpoint(BaseCallback):
         print(f"{self.advisor}: {steps} steps, validation ATT {att:.1f} s", file=sys.stderr)
         if self.best is None or att < self.best[0]:
             self.best = (att, steps, {k: v.clone() for k, v in net.state_dict().items()})
+        if self.after_score is not None:
+            self.after_score()
 
     def _on_step(self) -> bool:
         if self.num_timesteps >= self.next_at:
@@ -204,6 +207,92 @@ class BestCheckpoint(BaseCallback):
         self.path.parent.mkdir(parents=True, exist_ok=True)
         torch.save(self.best[2], self.path)
         shutil.rmtree(self.scratch.parent, ignore_errors=True)
+
+
+class Progress(BaseCallback):
+    """A line on stderr about every 5% of the steps: steps done, the latest episodes' ATT and
+    the best validation so far."""
+
+    def __init__(self, advisor: str, total: int, best: BestCheckpoint, started: float):
+        super().__init__()
+        self.advisor, self.total, self.best, self.started = advisor, total, best, started
+        self.every = max(total // 20, 1)
+        self.next_at = self.every
+        self.episodes: list[float] = []  # ATT of each finished training hour
+
+    def _on_training_start(self) -> None:
+        self.next_at = (self.num_timesteps // self.every + 1) * self.every  # after a resume
+
+    def _on_step(self) -> bool:
+        self.episodes += [i["episode_att"] for i in self.locals["infos"] if "episode_att" in i]
+        if self.num_timesteps >= self.next_at:
+            self.next_at += self.every
+            print(self.line(), file=sys.stderr, flush=True)
+        return True
+
+    def line(self) -> str:
+        parts = [f"{self.advisor}: {self.num_timesteps:,}/{self.total:,} steps"]
+        if self.episodes:
+            recent = self.episodes[-5:]
+            parts.append(f"episode ATT {sum(recent) / len(recent):.1f} s (last {len(recent)})")
+        if self.best.best is not None:
+            att, steps, _ = self.best.best
+            parts.append(f"best validation {att:.1f} s at {steps:,}")
+        parts.append(f"{time.perf_counter() - self.started:.0f} s")
+        return ", ".join(parts)
+
+
+@dataclass
+class ResumePoint:
+    """What ``--resume`` continues from, saved beside the weights at every validation: the
+    SB3 model (with its optimiser, and a DQN's replay buffer), the validation scores, the best
+    policy so far and the wall time spent."""
+
+    folder: Path
+    advisor: str
+
+    def _file(self, suffix: str) -> Path:
+        return self.folder / f"{self.advisor}.resume{suffix}"
+
+    @property
+    def files(self) -> list[Path]:
+        return [self._file(s) for s in (".zip", ".json", ".best.pt", ".buffer.pkl")]
+
+    def exists(self) -> bool:
+        return self._file(".json").is_file() and self._file(".zip").is_file()
+
+    def save(self, model, checkpoints: BestCheckpoint, state: dict) -> None:
+        model.save(self._file(".zip"))
+        if isinstance(model, DQN):
+            model.save_replay_buffer(self._file(".buffer.pkl"))
+        assert checkpoints.best is not None
+        torch.save(checkpoints.best[2], self._file(".best.pt"))
+        best = {"att": checkpoints.best[0], "steps": checkpoints.best[1]}
+        record = {**state, "scores": checkpoints.scores, "best": best}
+        self._file(".json").write_text(json.dumps(record, indent=1))
+
+    def load(self, vec, checkpoints: BestCheckpoint, expected: dict) -> tuple[object, dict]:
+        """The saved model on ``vec`` and the saved state, after checking it is the same
+        training (advisor, run specification, seed, steps)."""
+        state = json.loads(self._file(".json").read_text())
+        differs = [k for k, v in expected.items() if state.get(k) != v]
+        if differs:
+            raise ValueError(
+                f"the training to resume in {self.folder} differs in {', '.join(differs)}; "
+                "give the command it was started with, or drop --resume to start afresh"
+            )
+        model = RECIPES[self.advisor].algorithm.load(self._file(".zip"), env=vec, device="cpu")
+        if isinstance(model, DQN) and self._file(".buffer.pkl").is_file():
+            model.load_replay_buffer(self._file(".buffer.pkl"))
+        checkpoints.scores = [tuple(s) for s in state["scores"]]
+        best = torch.load(self._file(".best.pt"), weights_only=True)
+        checkpoints.best = (state["best"]["att"], state["best"]["steps"], best)
+        checkpoints.next_at = (model.num_timesteps // checkpoints.every + 1) * checkpoints.every
+        return model, state
+
+    def remove(self) -> None:
+        for path in self.files:
+            path.unlink(missing_ok=True)
 
 
 def own_command() -> str:
@@ -220,11 +309,13 @@ def train(
     imitate: str | None = None,
     eval_every: int = 10_000,
     command: str | None = None,
+    resume: bool = False,
 ) -> dict:
     """``spec``: the network, scenario, horizon and timings of the training hours, and the
     training seed. ``imitate``: the teacher of the warm start; None means the advisor's
     default (its recipe's teacher), "none" none at all. ``command``: the command line the
-    record keeps (default: this process's own)."""
+    record keeps (default: this process's own). ``resume``: continue the interrupted
+    training of the same command from its last validation (``ResumePoint``)."""
     seed = spec.seed
     if advisor not in RECIPES:
         raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
@@ -235,29 +326,58 @@ def train(
     if imitate and imitate not in TEACHERS and imitate not in ADVISORS:
         valid = ", ".join([*TEACHERS, *sorted(ADVISORS), "none"])
         raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
+    if imitate and RECIPES[advisor].algorithm is not PPO:
+        raise ValueError("imitation warm start is for the policy-gradient advisors")
+    point = ResumePoint(out_dir, advisor)
+    same = {"advisor": advisor, "run": spec.to_argv(), "steps": steps, "jobs": jobs}
+    same |= {"imitate": imitate, "eval_every": eval_every}
+    if resume and not point.exists():
+        raise ValueError(
+            f"nothing to resume in {out_dir}: no {advisor}.resume.json there; "
+            "start without --resume"
+        )
     torch.manual_seed(seed)
     # the environments already keep the cores busy: more torch threads only contend
     torch.set_num_threads(1)
     started = time.perf_counter()
-    envs = [_make_env(k, spec, advisor) for k in range(jobs)]
-    vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
-    model = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
-    imitation = None
-    if imitate:
-        if not isinstance(model, PPO):
-            raise ValueError("imitation warm start is for the policy-gradient advisors")
-        teacher_env = _make_env(99, spec, advisor)()
-        imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
     weights = out_dir / f"{advisor}.pt"
     checkpoints = BestCheckpoint(advisor, spec, weights, eval_every)
-    if imitation:
-        checkpoints.score(model, 0)
-    model.learn(total_timesteps=steps, progress_bar=False, callback=checkpoints)
-    if not checkpoints.scores or checkpoints.scores[-1][0] != model.num_timesteps:
-        checkpoints.score(model, model.num_timesteps)
-    wall = time.perf_counter() - started
-    vec.close()
+    envs = [_make_env(k, spec, advisor) for k in range(jobs)]
+    vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
+    try:
+        if resume:
+            model, state = point.load(vec, checkpoints, same)
+            imitation, spent = state["warm_start"], state["wall_seconds"]
+            resumed = [*state["resumed_at_steps"], model.num_timesteps]
+        else:
+            model = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
+            imitation, spent, resumed = None, 0.0, []
+            if imitate:
+                teacher_env = _make_env(99, spec, advisor)()
+                imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
+
+        def save_point() -> None:
+            wall = spent + time.perf_counter() - started
+            state = {**same, "warm_start": imitation, "wall_seconds": wall}
+            point.save(model, checkpoints, {**state, "resumed_at_steps": resumed})
+
+        checkpoints.after_score = save_point
+        if imitation and not resume:
+            checkpoints.score(model, 0)
+        progress = Progress(advisor, steps, checkpoints, started - spent)
+        model.learn(
+            total_timesteps=steps - model.num_timesteps,
+            progress_bar=False,
+            callback=CallbackList([checkpoints, progress]),
+            reset_num_timesteps=not resume,
+        )
+        if not checkpoints.scores or checkpoints.scores[-1][0] != model.num_timesteps:
+            checkpoints.score(model, model.num_timesteps)
+    finally:
+        vec.close()
+    wall = spent + time.perf_counter() - started
     checkpoints.save_best()
+    point.remove()
     assert checkpoints.best is not None
     record = {
         "advisor": advisor,
@@ -267,6 +387,7 @@ def train(
         "steps": steps,
         "jobs": jobs,
         "wall_seconds": round(wall, 1),
+        "resumed_at_steps": resumed,
         "weights_bytes": weights.stat().st_size,
         "algorithm": type(model).__name__ + " (stable-baselines3), 5 s decisions",
         "warm_start": imitation,

@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -142,3 +143,36 @@ def test_every_rl_advisor_has_one_training_recipe() -> None:
     from rl_training.train import RECIPES
 
     assert tuple(RECIPES) == RL_ADVISORS
+
+
+@pytest.mark.slow
+def test_an_interrupted_training_resumes_from_its_last_validation(
+    tmp_path: Path, monkeypatch, capsys
+) -> None:
+    from rl_training import train as training
+
+    spec = RunSpec(seed=7, horizon=600)
+    saved = training.ResumePoint.save
+
+    def save_then_stop(self, *args) -> None:
+        saved(self, *args)
+        raise KeyboardInterrupt  # as a user's Ctrl-C right after the first validation
+
+    monkeypatch.setattr(training.ResumePoint, "save", save_then_stop)
+    with pytest.raises(KeyboardInterrupt):
+        train("intellilight", 1_300, 1, spec, out_dir=tmp_path, eval_every=600)
+    assert (tmp_path / "intellilight.resume.zip").is_file()
+    assert not (tmp_path / "intellilight.pt").exists()  # nothing shipped from half a training
+    monkeypatch.setattr(training.ResumePoint, "save", saved)
+    with pytest.raises(ValueError, match="differs in steps"):
+        train("intellilight", 2_000, 1, spec, out_dir=tmp_path, eval_every=600, resume=True)
+    record = train("intellilight", 1_300, 1, spec, out_dir=tmp_path, eval_every=600, resume=True)
+    assert record["resumed_at_steps"] == [600]
+    steps = [s for s, _ in record["validation"]["att_by_steps"]]
+    assert steps == [600, 1_200, 1_300]  # the first from before the interruption
+    assert not list(tmp_path.glob("*.resume*"))  # the resume point goes with the shipped weights
+    said = capsys.readouterr().err
+    line = r"intellilight: [\d,]+/1,300 steps, episode ATT [\d.]+ s \(last \d\), "
+    assert re.search(line + r"best validation [\d.]+ s at 600, \d+ s", said), said
+    with pytest.raises(ValueError, match="nothing to resume"):
+        train("intellilight", 1_300, 1, spec, out_dir=tmp_path, resume=True)
