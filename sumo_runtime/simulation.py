@@ -366,15 +366,21 @@ class Simulation:
             return self._emv_wait.pop(v, 0.0) + self._emv_delay.pop(v, 0.0)
         return self._emv_wait.get(v, 0.0) + self._emv_delay.get(v, 0.0)
 
-    def _scan_standstills(self, vehicles: Iterable[str] | None = None) -> None:
+    def _scan_standstills(
+        self, vehicles: Iterable[str] | None = None, into: dict[str, float] | None = None
+    ) -> None:
+        """Long standstills into ``into`` (the run's record unless given)."""
+        stops = self._longest_stop if into is None else into
         # a vehicle's waiting time is its current standstill; only long ones are kept
         for v in self.sumo.vehicle.getIDList() if vehicles is None else vehicles:
             waited = self.sumo.vehicle.getWaitingTime(v)
             if waited >= STUCK_AFTER and self.sumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
-                self._longest_stop[v] = max(self._longest_stop.get(v, 0.0), waited)
+                stops[v] = max(stops.get(v, 0.0), waited)
 
-    def _stuck_fields(self, total_waiting: float) -> dict[str, float | int]:
-        stops = self._longest_stop
+    def _stuck_fields(
+        self, total_waiting: float, stops: dict[str, float] | None = None
+    ) -> dict[str, float | int]:
+        stops = self._longest_stop if stops is None else stops
         return {
             "stuck_vehicles": len(stops),
             "stuck_emergency": sum(v in self._emv_ids for v in stops),
@@ -475,7 +481,10 @@ class Simulation:
             emv = list(self._emv_done)
             emv += [(now - self._emv_start[v], self._emv_waited(v)) for v in self.emergency_active]
             total = count + len(running)
-            self._scan_standstills(running)
+            # on a copy: a reader asking often (get_metrics, the live view) must not add scans
+            # to the run's own record, whose 10 s rhythm the final figures come from
+            stops = dict(self._longest_stop)
+            self._scan_standstills(running, stops)
             return Metrics(
                 att=average(travel, total),
                 awt=average(waiting, total),
@@ -485,7 +494,7 @@ class Simulation:
                 emergency_vehicles=len(emv),
                 finished=count,
                 unfinished=len(running),
-                **self._stuck_fields(waiting),
+                **self._stuck_fields(waiting, stops),
             )
 
     def _apply_incidents(self, report: StepReport) -> None:

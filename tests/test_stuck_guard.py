@@ -32,3 +32,29 @@ def test_a_cycling_signal_leaves_none(tmp_path: Path) -> None:
     prepared = prepare_run(RunSpec(horizon=500), tmp_path)
     metrics = run_episode(prepared.simulation(), StaticProgram(prepared.network))
     assert metrics.stuck_vehicles == 0 and metrics.longest_stop == 0 and not metrics.deadlocked
+
+
+def test_reading_live_metrics_often_leaves_the_final_figures_alone(
+    tmp_path: Path, monkeypatch
+) -> None:
+    """The final stuck figures come from the run's own 10 s scans, however often get_metrics
+    or the live view asked in between. With a 40 s threshold, the red phases of a cycling
+    signal leave many vehicles that stood past it and then moved between two scans."""
+    import sumo_runtime.simulation as simulation
+
+    monkeypatch.setattr(simulation, "STUCK_AFTER", 40.0)
+
+    def run(folder: str, read_every_second: bool):
+        prepared = prepare_run(RunSpec(horizon=600), tmp_path / folder)
+        program = StaticProgram(prepared.network)
+        with prepared.simulation() as sim:
+            while not sim.done:
+                program.act(sim)
+                sim.step(1)
+                if read_every_second:
+                    sim.live_metrics()
+            return sim.close()
+
+    quiet, watched = run("quiet", False), run("watched", True)
+    assert quiet.stuck_vehicles > 10
+    assert watched == quiet
