@@ -19,6 +19,7 @@ from sumo_runtime.network_model import NetworkError, load_network
 from sumo_runtime.run_setup import PreparedRun, prepare_run
 from sumo_runtime.run_spec import RunSpec, RunSpecError
 from sumo_runtime.scenarios import bundled_names
+from sumo_runtime.simulation import SimulationError
 from sumo_runtime.sources import resolve_network
 
 from .control_models import ScenarioLoaded
@@ -125,7 +126,10 @@ class Session:
     def close(self) -> None:
         """End the current run; its outputs go too when they are in a temporary folder."""
         if self.run is not None:
-            self.run.close()
+            try:
+                self.run.close()
+            except SimulationError as exc:  # e.g. sumo-gui was closed: the run is over anyway
+                log.warning("the run ended without its final metrics: %s", exc)
             if self.settings.out_dir is None:
                 shutil.rmtree(self.run.prepared.out_dir, ignore_errors=True)
             self.run = None

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import subprocess
 import sys
 import threading
 import xml.etree.ElementTree as ET
@@ -92,6 +93,32 @@ def _gui_command() -> list[str]:
     return [str(binary), "--start", "--quit-on-end"]
 
 
+class _GuiCalls:
+    """TraCI for sumo-gui, with a connection that sumo-gui closed (its window was closed, or
+    it crashed) raised as SimulationError, like any other failure of the run."""
+
+    def __init__(self, target: object):
+        self._target = target
+
+    def __getattr__(self, name: str) -> object:
+        value = getattr(self._target, name)
+        if isinstance(value, type):  # exception classes, for callers' except clauses
+            return value
+        if callable(value):
+
+            def call(*args: object, **kwargs: object) -> object:
+                try:
+                    return value(*args, **kwargs)
+                except traci.FatalTraCIError:
+                    raise SimulationError(
+                        "sumo-gui closed its connection (was its window closed?); "
+                        "the run cannot go on"
+                    ) from None
+
+            return call
+        return _GuiCalls(value)  # a TraCI domain: vehicle, lane, ...
+
+
 def _det_id(kind: str, lane: str) -> str:
     return f"{kind}_{lane}"
 
@@ -153,7 +180,7 @@ class Simulation:
         self.network = network
         self.gui = gui
         # the SUMO API (callers that read SUMO directly use this handle)
-        self.sumo = traci if gui else libsumo
+        self.sumo = _GuiCalls(traci) if gui else libsumo
         self.schedule = schedule
         self.config = config
         self.out_dir = Path(out_dir)
@@ -253,13 +280,19 @@ class Simulation:
             try:
                 with _stderr_into(errors):
                     if self.gui:  # TraCI prints its connection retries: keep stdout clean
-                        with contextlib.redirect_stdout(sys.stderr), errors.open("ab") as log:
+                        with contextlib.redirect_stdout(sys.stderr):
                             # a port of its own: a sumo-gui that exits is reported at once
-                            traci.start(cmd, port=getFreeSocketPort(), stdout=log)
+                            port = getFreeSocketPort()
+                            # a label of its own: the connection of a sumo-gui that died
+                            # stays registered under its old label, and must not block this one
+                            label = f"lalight-{port}"
+                            traci.start(cmd, port=port, label=label, stdout=subprocess.DEVNULL)
                     else:
                         libsumo.start(cmd)
             except Exception as exc:  # libsumo and TraCI raise their own exception types
-                why = _sumo_errors(errors) or f"{exc}; see {self.out_dir / 'sumo.log'}"
+                # sumo-gui writes its load errors to its log, libsumo to file descriptor 2
+                log = self.out_dir / "sumo.log"
+                why = _sumo_errors(errors) or _sumo_errors(log) or f"{exc}; see {log}"
                 raise SimulationError(f"SUMO could not load the scenario: {why}") from None
             _open.append(self)
             self._started = True
@@ -267,14 +300,31 @@ class Simulation:
                 self.sumo.trafficlight.setRedYellowGreenState(jid, il.state)
             self._snapshot_flows()
 
-    def close(self) -> Metrics:
+    def _shutdown(self) -> None:
+        """Stop SUMO, which writes its outputs; the simulation is closed even if that fails."""
         with SUMO_LOCK:
-            if self._started and not self._closed:
+            if not self._started or self._closed:
+                return
+            try:
                 self._scan_standstills()
                 self.sumo.close()
+            except SimulationError:
+                if not self.gui:
+                    raise  # a sumo-gui already gone has nothing left to stop
+            finally:
                 self._closed = True
                 _open.remove(self)
-            metrics = compute_metrics(read_tripinfo(self.tripinfo), self._emv_ids)
+
+    def close(self) -> Metrics:
+        self._shutdown()
+        with SUMO_LOCK:
+            try:
+                trips = read_tripinfo(self.tripinfo)
+            except (OSError, ET.ParseError):
+                raise SimulationError(
+                    f"SUMO stopped before finishing {self.tripinfo}: the run has no final metrics"
+                ) from None
+            metrics = compute_metrics(trips, self._emv_ids)
             return replace(metrics, **self._stuck_fields(metrics.awt * metrics.vehicles))
 
     def __enter__(self) -> Simulation:
@@ -282,8 +332,7 @@ class Simulation:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        if self._started and not self._closed:
-            self.close()
+        self._shutdown()  # after a failure: stop SUMO, compute nothing
 
     @property
     def done(self) -> bool:

@@ -18,7 +18,6 @@ from .conftest import ROOT
 
 pytestmark = pytest.mark.slow
 RUN = ["--network", "four_way", "--scenario", "emv+rbi+so", "--seed", "2", "--horizon", "60"]
-NOT_COMPARED = {"wall_seconds"}  # how long it took is all a window may change
 
 
 def xvfb_run() -> str:
@@ -29,8 +28,7 @@ def xvfb_run() -> str:
 
 
 def summary(folder: Path) -> dict:
-    s = json.loads((folder / "summary.json").read_text())
-    return {k: v for k, v in s.items() if k not in NOT_COMPARED}
+    return json.loads((folder / "summary.json").read_text())
 
 
 def in_sumo_gui(*args: str) -> None:
@@ -63,3 +61,23 @@ def test_without_a_display_gui_says_so_in_one_line(tmp_path: Path, monkeypatch, 
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1
     assert "--gui needs a display" in err and "xvfb-run" in err
+
+
+def test_a_closed_window_a_next_run_and_a_load_error(tmp_path: Path) -> None:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    env.pop("DISPLAY", None)
+    done = subprocess.run(
+        [xvfb_run(), "-a", sys.executable, "-m", "tests.gui_session", str(tmp_path)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    said = dict(line.split(": ", 1) for line in done.stdout.splitlines())
+    assert said["step"].startswith("sumo-gui closed its connection")
+    assert "has no final metrics" in said["close"]
+    assert int(said["next run vehicles"]) > 0  # the process can start sumo-gui again
+    assert said["load"].startswith("SUMO could not load the scenario: ")
+    assert "unterminated start tag 'nonsense'" in said["load"]  # SUMO's own words
