@@ -89,6 +89,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--env-steps", type=int, default=1500)
     args = parser.parse_args(argv)
+    if args.advisor == "max_pressure":
+        parser.error("--advisor is compared with max_pressure: name another one")
     lone: dict[str, list[float]] = {"max_pressure": [], args.advisor: []}
     pair: list[float] = []
     rates: dict[int, list[float]] = {1: [], 2: []}

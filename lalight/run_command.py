@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import gc
+import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -10,7 +12,7 @@ from advisors.controller import make_controller
 from client_examples.modes import MODES
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import clear_outputs, prepare_run
-from sumo_runtime.run_spec import RunSpec, finite
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import RunSummary
 from sumo_runtime.sources import resolve_network
 
@@ -26,7 +28,7 @@ class Watching:
     pace: float | None = None  # at most this many simulated seconds per wall second
 
     def __post_init__(self) -> None:
-        if self.pace is not None and not finite("pace", self.pace) > 0:
+        if self.pace is not None and not (math.isfinite(self.pace) and self.pace > 0):
             raise ValueError(f"--pace must be a positive number, got {self.pace:g}")
 
 
@@ -42,13 +44,14 @@ def run_controller(
     prepared = prepare_run(spec, out)
     signals = make_controller(controller, prepared.network, spec.interval)
     if watching.view:
-        from benchmarks.local_port import free_port
         from server.watched_run import watch_run  # loads the web server
-
-        started = time.perf_counter()
-        metrics = watch_run(prepared, signals, free_port(), watching.gui, watching.pace)
+    # what is loaded now lives as long as the process: spare the collector walking it in every
+    # full collection of the run (the web server's modules made a --view hour 3.5% slower)
+    gc.freeze()
+    started = time.perf_counter()
+    if watching.view:
+        metrics = watch_run(prepared, signals, watching.gui, watching.pace)
     else:
-        started = time.perf_counter()
         metrics = run_episode(prepared.simulation(gui=watching.gui), signals, watching.pace)
     wall = round(time.perf_counter() - started, 2)
     summary = RunSummary.of_run(prepared, controller, metrics, wall_seconds=wall)

@@ -79,6 +79,7 @@ class JunctionEnv(gym.Env):
     def step(self, action: int):
         assert self.sim is not None
         obs = self.obs  # what the last step ended on: nothing has moved since
+        assert obs is not None
         # exactly as an advisor acts when deployed: the chosen phase (the current one for
         # "keep") is requested every decision, which also withdraws a deferred switch;
         # during a transition the action changes nothing

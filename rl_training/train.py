@@ -256,22 +256,32 @@ class ResumePoint:
 
     @property
     def files(self) -> list[Path]:
-        return [self._file(s) for s in (".zip", ".json", ".best.pt", ".buffer.pkl")]
+        """The point's files, its record last."""
+        return [self._file(s) for s in (".zip", ".best.pt", ".buffer.pkl", ".json")]
 
     def exists(self) -> bool:
         return self._file(".json").is_file() and self._file(".zip").is_file()
 
     def save(self, model, checkpoints: BestCheckpoint, state: dict) -> None:
-        model.save(self._file(".zip"))
-        if isinstance(model, DQN):
-            model.save_replay_buffer(self._file(".buffer.pkl"))
+        """Every file is written aside, then all are moved in place, the record last: an
+        interruption while saving leaves the previous point whole or the new one."""
         assert checkpoints.best is not None
-        torch.save(checkpoints.best[2], self._file(".best.pt"))
+        aside = {path: path.with_name(path.name + ".new") for path in self.files}
+        model.save(aside[self._file(".zip")])
+        if isinstance(model, DQN):
+            model.save_replay_buffer(aside[self._file(".buffer.pkl")])
+        torch.save(checkpoints.best[2], aside[self._file(".best.pt")])
         best = {"att": checkpoints.best[0], "steps": checkpoints.best[1]}
-        record = {**state, "scores": checkpoints.scores, "best": best}
-        self._file(".json").write_text(json.dumps(record, indent=1))
+        record = {**state, "at_steps": model.num_timesteps}
+        record |= {"scores": checkpoints.scores, "best": best}
+        aside[self._file(".json")].write_text(json.dumps(record, indent=1))
+        for final, new in aside.items():
+            if new.exists():
+                new.replace(final)
 
-    def load(self, vec, checkpoints: BestCheckpoint, expected: dict) -> tuple[object, dict]:
+    def load(
+        self, vec, checkpoints: BestCheckpoint, expected: dict, tensorboard: str | None
+    ) -> tuple[object, dict]:
         """The saved model on ``vec`` and the saved state, after checking it is the same
         training (advisor, run specification, seed, steps)."""
         state = json.loads(self._file(".json").read_text())
@@ -281,7 +291,12 @@ class ResumePoint:
                 f"the training to resume in {self.folder} differs in {', '.join(differs)}; "
                 "give the command it was started with, or drop --resume to start afresh"
             )
-        model = RECIPES[self.advisor].algorithm.load(self._file(".zip"), env=vec, device="cpu")
+        algorithm = RECIPES[self.advisor].algorithm
+        model = algorithm.load(
+            self._file(".zip"), env=vec, device="cpu", tensorboard_log=tensorboard
+        )
+        if model.num_timesteps != state["at_steps"]:
+            raise ValueError(f"the resume point in {self.folder} is incomplete; start afresh")
         if isinstance(model, DQN) and self._file(".buffer.pkl").is_file():
             model.load_replay_buffer(self._file(".buffer.pkl"))
         checkpoints.scores = [tuple(s) for s in state["scores"]]
@@ -293,6 +308,7 @@ class ResumePoint:
     def remove(self) -> None:
         for path in self.files:
             path.unlink(missing_ok=True)
+            path.with_name(path.name + ".new").unlink(missing_ok=True)
 
 
 def own_command() -> str:
@@ -346,7 +362,7 @@ def train(
     vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
     try:
         if resume:
-            model, state = point.load(vec, checkpoints, same)
+            model, state = point.load(vec, checkpoints, same, tensorboard)
             imitation, spent = state["warm_start"], state["wall_seconds"]
             resumed = [*state["resumed_at_steps"], model.num_timesteps]
         else:

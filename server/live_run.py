@@ -17,7 +17,7 @@ from advisors.base import phase_label
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.network_model import Junction
 from sumo_runtime.run_setup import PreparedRun
-from sumo_runtime.simulation import Simulation, SimulationError
+from sumo_runtime.simulation import Simulation
 from sumo_runtime.situation import SituationFacts, junction_situation
 
 from . import control_models as cm
@@ -49,10 +49,7 @@ class LiveRun:
         self.prepared = prepared
         self.network = prepared.network
         self.sim: Simulation = prepared.simulation(gui=settings.gui)
-        try:
-            self.sim.start()
-        except SimulationError as exc:
-            raise UserError(f"{exc}; no scenario is loaded now") from None
+        self.sim.start()  # SimulationError when SUMO cannot load it
         self.autopilot = Autopilot(settings.autopilot, self.network.junctions)
         self.log = DecisionLog()
         self.names = JunctionNames(list(self.network.junctions))

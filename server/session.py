@@ -113,10 +113,10 @@ class Session:
         self.close()
         try:
             self.run = LiveRun(prepared, self.settings)
-        except UserError:
+        except SimulationError as exc:
             if self.settings.out_dir is None:
                 shutil.rmtree(prepared.out_dir, ignore_errors=True)
-            raise
+            raise UserError(f"{exc}; no scenario is loaded now") from None
         self.spec = spec
         for hook in self.on_load:
             hook(self.run)

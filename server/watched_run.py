@@ -8,7 +8,6 @@ asks, so with no page open the run pays nothing but an idle thread.
 from __future__ import annotations
 
 import functools
-import gc
 import sys
 import threading
 import time
@@ -35,6 +34,7 @@ from .view_routes import view_handlers
 T = TypeVar("T")
 HOST = "127.0.0.1"
 START_SECONDS = 10.0
+LINGER = 2.0  # s the view stays up after the run when a page is open (it polls each second)
 
 
 class WatchedRun:
@@ -42,11 +42,13 @@ class WatchedRun:
 
     def __init__(self, run: LiveRun):
         self.run = run
+        self.asked = False  # whether a page has asked for anything
 
     def current(self) -> LiveRun:
         return self.run
 
     async def call(self, fn: Callable[..., T], *args: object) -> T:
+        self.asked = True
         return await anyio.to_thread.run_sync(self._locked, functools.partial(fn, *args))
 
     call_inline = call  # the run steps in another thread: even a quick read waits for it
@@ -65,10 +67,15 @@ def record_changes(run: LiveRun, controller: Controller, act: Callable[[], None]
     act()
     reasons: dict[str, str] = getattr(controller, "rationale", {})
     for jid, il in sim.interlocks.items():
-        if (il.phase, il.pending) == before[jid]:
+        phase, pending = before[jid]
+        if (il.phase, il.pending) == (phase, pending):
             continue
-        target = il.phase if il.pending is None else il.pending
-        status = "applied" if il.pending is None else "deferred"
+        if il.pending is not None:
+            target, status = il.pending, "deferred"
+        elif il.phase != phase:
+            target, status = il.phase, "applied"
+        else:  # the controller asked for the current phase: the queued switch is withdrawn
+            target, status = il.phase, "kept"
         entry = LogEntry(
             sim.time, run.names.name[jid], controller.name, f"P{target + 1}", status,
             reasons.get(jid, ""),
@@ -77,11 +84,12 @@ def record_changes(run: LiveRun, controller: Controller, act: Callable[[], None]
 
 
 @contextmanager
-def _view_server(holder: WatchedRun, port: int) -> Iterator[str]:
+def _view_server(holder: WatchedRun) -> Iterator[str]:
+    """The view on a free loopback port, for as long as the block runs; its address."""
+    sock = listening_socket(HOST, 0)
+    port = sock.getsockname()[1]
     routes = [Route(path, h, methods=["GET"]) for path, h in view_handlers(holder).items()]
-    hosts = {HOST, "localhost"}
-    app = ViewGuard(Starlette(routes=routes), hosts, port)
-    sock = listening_socket(HOST, port)
+    app = ViewGuard(Starlette(routes=routes), {HOST, "localhost"}, port)
     server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off"))
 
     def serve() -> None:
@@ -93,10 +101,15 @@ def _view_server(holder: WatchedRun, port: int) -> Iterator[str]:
     deadline = time.monotonic() + START_SECONDS
     while not server.started and thread.is_alive() and time.monotonic() < deadline:
         time.sleep(0.02)
+    if not server.started:
+        server.should_exit = True
+        raise RuntimeError("the live view's web server did not start")
     try:
         url = f"http://{HOST}:{port}/view"
         print(f"live view: {url}", file=sys.stderr, flush=True)
         yield url
+        if holder.asked:  # a page is open: let it fetch the final state before we go
+            time.sleep(LINGER)
     finally:
         # uvicorn notices within 0.1 s and closes the socket: the run need not wait for it
         server.should_exit = True
@@ -105,20 +118,16 @@ def _view_server(holder: WatchedRun, port: int) -> Iterator[str]:
 def watch_run(
     prepared: PreparedRun,
     controller: Controller,
-    port: int,
     gui: bool = False,
     pace: float | None = None,
 ) -> Metrics:
-    """Run ``controller`` to the horizon as ``run_episode`` does, with the live view on
-    ``port``; the page keeps its last state until the command ends."""
+    """Run ``controller`` to the horizon as ``run_episode`` does, with the live view served
+    while it runs."""
     step = check_interval(controller.interval)
     run = LiveRun(prepared, ServerSettings(out_dir=prepared.out_dir, gui=gui))
     holder = WatchedRun(run)
-    # the web stack's modules live as long as the process: spare the collector walking them
-    # in every full collection of the run (measured: a shanghai hour 3.5% slower without it)
-    gc.freeze()
     try:
-        with _view_server(holder, port):
+        with _view_server(holder):
             pacer = Pace(pace)
             sim = run.sim
             while not sim.done:
@@ -127,6 +136,7 @@ def watch_run(
                     sim.step(step)
                 pacer.wait(sim.time)
             with SUMO_LOCK:
-                return run.close()
+                metrics = run.close()
+        return metrics
     finally:
-        run.close()
+        run.sim.stop()  # after a failure: SUMO stops, nothing is computed

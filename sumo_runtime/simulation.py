@@ -300,8 +300,9 @@ class Simulation:
                 self.sumo.trafficlight.setRedYellowGreenState(jid, il.state)
             self._snapshot_flows()
 
-    def _shutdown(self) -> None:
-        """Stop SUMO, which writes its outputs; the simulation is closed even if that fails."""
+    def stop(self) -> None:
+        """Stop SUMO, which writes its outputs, without computing metrics (after a failure);
+        the simulation is closed even if stopping fails."""
         with SUMO_LOCK:
             if not self._started or self._closed:
                 return
@@ -316,7 +317,7 @@ class Simulation:
                 _open.remove(self)
 
     def close(self) -> Metrics:
-        self._shutdown()
+        self.stop()
         with SUMO_LOCK:
             try:
                 trips = read_tripinfo(self.tripinfo)
@@ -332,7 +333,7 @@ class Simulation:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self._shutdown()  # after a failure: stop SUMO, compute nothing
+        self.stop()  # after a failure: stop SUMO, compute nothing
 
     @property
     def done(self) -> bool:

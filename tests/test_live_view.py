@@ -103,6 +103,7 @@ def test_lalight_run_view_serves_any_controller_and_changes_no_number(tmp_path) 
     import json
     import subprocess
     import sys
+    import time
 
     from lalight.cli import main
 
@@ -132,14 +133,15 @@ def test_lalight_run_view_serves_any_controller_and_changes_no_number(tmp_path) 
     assert url.startswith("http://127.0.0.1:") and url.endswith("/view")
     assert "<canvas" in httpx2.get(url).text
     assert httpx2.get(url + "/network").json()["junctions"]["J"]["sumo_id"] == "J"
-    seen = []
-    while proc.poll() is None:  # paced: about 3 s of run to look at
-        try:
-            state = httpx2.get(url + "/state").json()
-        except httpx2.HTTPError:
-            break  # the run ended between two looks
-        seen.append(state["time"])
-        decisions = state["junctions"]["J"]["decisions"]
+    seen, decisions, final = [], [], None
+    while final is None:  # paced: about 3 s of run to look at
+        state = httpx2.get(url + "/state").json()
+        if state["final"]:  # a page is open: the view stays up for it to see the end
+            final = state
+        else:
+            seen.append(state["time"])
+            decisions = state["junctions"]["J"]["decisions"]
+            time.sleep(0.2)
     assert proc.wait(timeout=60) == 0, proc.stderr.read()
     assert len(set(seen)) >= 3 and seen == sorted(seen)  # it moved while the page looked
     assert decisions and {d["source"] for d in decisions} == {"max_pressure"}
@@ -147,3 +149,4 @@ def test_lalight_run_view_serves_any_controller_and_changes_no_number(tmp_path) 
     assert main([*args, "--out", str(tmp_path / "plain")]) == 0
     same = json.loads((tmp_path / "plain" / "summary.json").read_text())
     assert json.loads((viewed / "summary.json").read_text()) == same and same["vehicles"] > 0
+    assert final["time"] == 120 and final["metrics"]["att"] == same["att"]

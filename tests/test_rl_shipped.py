@@ -15,7 +15,7 @@ from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 
-from .conftest import COLOGNE1, needs_cologne1
+from .conftest import COLOGNE1, needs_cologne1, needs_shared, shared_config
 
 
 def test_weights_ship_small_with_the_record_that_made_them() -> None:
@@ -74,12 +74,29 @@ def test_unitsa_runs_unmodified_on_cologne1(tmp_path: Path) -> None:
     assert metrics.finished > 0
 
 
+# a uniform grid, and a real map of clustered junctions with 2 to 8 phases
+BATCH_NETWORKS = [
+    pytest.param(("shanghai", 18), id="shanghai"),
+    pytest.param(
+        (str(shared_config("ingolstadt21")), 21),
+        id="ingolstadt21",
+        marks=needs_shared("ingolstadt21"),
+    ),
+]
+
+
 @pytest.mark.slow
+@pytest.mark.parametrize("network", BATCH_NETWORKS)
 @pytest.mark.parametrize("name", RL_ADVISORS)
-def test_one_forward_pass_decides_as_one_pass_per_junction(name: str, tmp_path: Path) -> None:
-    """Every shanghai junction for ten minutes: the batched decisions (one forward pass per
-    interval) are the decisions of each junction's own pass, reason and all."""
-    prepared = prepare_run(RunSpec(network="shanghai", horizon=600), tmp_path)
+def test_one_forward_pass_decides_as_one_pass_per_junction(
+    name: str, network: tuple[str, int], tmp_path: Path
+) -> None:
+    """Every junction for ten minutes: the batched decisions (one forward pass per interval)
+    are the decisions of each junction's own pass, reason and all. (Batched logits are not
+    bit-identical, about 1e-6 apart, so only a decision that close to its threshold could
+    differ.)"""
+    path, lights = network
+    prepared = prepare_run(RunSpec(network=path, horizon=600), tmp_path)
     junctions = sorted(prepared.network.junctions)
     batched = [make_advisor(name) for _ in junctions]
     alone = [make_advisor(name) for _ in junctions]
@@ -94,7 +111,7 @@ def test_one_forward_pass_decides_as_one_pass_per_junction(name: str, tmp_path: 
                 sim.request_phase(jid, decision.phase)
             compared += len(together)
             sim.step(5)
-    assert compared == 18 * 120
+    assert compared == lights * 120
 
 
 def test_loading_a_policy_sets_inference_to_one_thread() -> None:
