@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import math
 import time
@@ -44,18 +45,20 @@ def run_controller(
     prepared = prepare_run(spec, out)
     signals = make_controller(controller, prepared.network, spec.interval)
     if watching.view:
-        from server.watched_run import watch_run  # loads the web server
+        from server.watched_run import run_watched, watched  # loads the web server
     # what is loaded now lives as long as the process: spare the collector walking it in every
     # full collection of the run (the web server's modules made a --view hour 3.5% slower)
     gc.freeze()
-    started = time.perf_counter()
-    if watching.view:
-        metrics = watch_run(prepared, signals, watching.gui, watching.pace)
-    else:
-        metrics = run_episode(prepared.simulation(gui=watching.gui), signals, watching.pace)
-    wall = round(time.perf_counter() - started, 2)
-    summary = RunSummary.of_run(prepared, controller, metrics, wall_seconds=wall)
-    summary.write(out)
+    with contextlib.ExitStack() as stack:  # the live view, when asked for, until the end
+        started = time.perf_counter()  # SUMO's start included, and the view's
+        if watching.view:
+            view = stack.enter_context(watched(prepared, watching.gui))
+            metrics = run_watched(view, signals, watching.pace)
+        else:
+            metrics = run_episode(prepared.simulation(gui=watching.gui), signals, watching.pace)
+        wall = round(time.perf_counter() - started, 2)
+        summary = RunSummary.of_run(prepared, controller, metrics, wall_seconds=wall)
+        summary.write(out)
     return summary
 
 

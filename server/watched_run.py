@@ -115,28 +115,29 @@ def _view_server(holder: WatchedRun) -> Iterator[str]:
         server.should_exit = True
 
 
-def watch_run(
-    prepared: PreparedRun,
-    controller: Controller,
-    gui: bool = False,
-    pace: float | None = None,
-) -> Metrics:
-    """Run ``controller`` to the horizon as ``run_episode`` does, with the live view served
-    while it runs."""
-    step = check_interval(controller.interval)
+@contextmanager
+def watched(prepared: PreparedRun, gui: bool = False) -> Iterator[WatchedRun]:
+    """The run of ``prepared`` with its live view served until the block ends (and 2 s more
+    when a page is open, so that it sees the end)."""
     run = LiveRun(prepared, ServerSettings(out_dir=prepared.out_dir, gui=gui))
     holder = WatchedRun(run)
     try:
         with _view_server(holder):
-            pacer = Pace(pace)
-            sim = run.sim
-            while not sim.done:
-                with SUMO_LOCK:  # the page reads between intervals, never inside one
-                    record_changes(run, controller, lambda: controller.act(sim))
-                    sim.step(step)
-                pacer.wait(sim.time)
-            with SUMO_LOCK:
-                metrics = run.close()
-        return metrics
+            yield holder
     finally:
         run.sim.stop()  # after a failure: SUMO stops, nothing is computed
+
+
+def run_watched(holder: WatchedRun, controller: Controller, pace: float | None = None) -> Metrics:
+    """Run ``controller`` to the horizon as ``run_episode`` does, the page reading between
+    decision intervals."""
+    step = check_interval(controller.interval)
+    run, pacer = holder.run, Pace(pace)
+    sim = run.sim
+    while not sim.done:
+        with SUMO_LOCK:  # the page reads between intervals, never inside one
+            record_changes(run, controller, lambda: controller.act(sim))
+            sim.step(step)
+        pacer.wait(sim.time)
+    with SUMO_LOCK:
+        return run.close()
