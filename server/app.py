@@ -122,7 +122,7 @@ def _add_resources(server: ToolServer, session: Session) -> None:
         description="Every decision so far: time, junction, source, phase, reason",
     )
     async def decision_log() -> str:
-        return await session.call_inline(lambda: session.current().log.text())
+        return await session.call(lambda: session.current().log.text())
 
 
 def _add_prompt(server: ToolServer, session: Session) -> None:
@@ -149,7 +149,7 @@ def _add_prompt(server: ToolServer, session: Session) -> None:
             )
 
         try:
-            return await session.call_inline(work)
+            return await session.call(work)
         except UserError as exc:
             raise MCPError(INVALID_PARAMS, str(exc)) from None
 

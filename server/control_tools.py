@@ -10,6 +10,8 @@ from typing import Annotated
 
 import anyio
 import anyio.from_thread
+import anyio.lowlevel
+from anyio.lowlevel import EventLoopToken
 from anyio.streams.memory import MemoryObjectReceiveStream, MemoryObjectSendStream
 from mcp.server.mcpserver import Context
 from mcp.server.mcpserver.exceptions import ToolError
@@ -126,15 +128,16 @@ async def step(
     seconds: Annotated[int | None, Field(strict=True, ge=1, le=MAX_STEP)] = None,
     detail: Detail = False,
 ) -> CallToolResult:
-    # a few seconds of simulation take milliseconds: only long steps leave the loop thread
+    # a few seconds of simulation take milliseconds: only long steps report progress
     if (seconds or session_of(ctx).spec.interval) <= 60:
         return await call_run(ctx, LiveRun.step, seconds, None, detail=detail)
-    # The worker thread holds the session lock while it steps, so it must never wait on
+    # The run's thread holds the session lock while it steps, so it must never wait on
     # the client: it drops progress into a small buffer, and a task here relays it (each
     # report bounded in time, dropped if the client is slow or gone).
     # A request cancelled while it steps (its client gone) ends at the next interval, so the
     # lock is not held for a step nobody waits for.
     send, receive = anyio.create_memory_object_stream[tuple[float, float]](PROGRESS_BUFFER)
+    loop = anyio.lowlevel.current_token()  # the run's thread reports progress back to it
     gone = threading.Event()
     outcome: list[CallToolResult | ToolError] = []
     async with anyio.create_task_group() as tg:
@@ -146,10 +149,9 @@ async def step(
                     ctx,
                     LiveRun.step,
                     seconds,
-                    _progress(send),
+                    _progress(send, loop),
                     gone.is_set,
                     detail=detail,
-                    slow=True,
                 )
             )
         except ToolError as exc:  # raised below, outside the task group's exception group
@@ -177,8 +179,10 @@ async def get_metrics(ctx: Context, detail: Detail = False) -> CallToolResult:
     return await call_run(ctx, LiveRun.get_metrics, detail=detail)
 
 
-def _progress(send: MemoryObjectSendStream[tuple[float, float]]) -> Callable[[float, float], None]:
-    """A progress callback for the worker thread that queues a report at most every tenth of
+def _progress(
+    send: MemoryObjectSendStream[tuple[float, float]], loop: EventLoopToken
+) -> Callable[[float, float], None]:
+    """A progress callback for the run's thread that queues a report at most every tenth of
     the way and never blocks (a full buffer drops the report)."""
     last = [0.0]
 
@@ -186,7 +190,7 @@ def _progress(send: MemoryObjectSendStream[tuple[float, float]]) -> Callable[[fl
         if done - last[0] >= total / 10 or done == total:
             last[0] = done
             with contextlib.suppress(anyio.WouldBlock, anyio.BrokenResourceError, RuntimeError):
-                anyio.from_thread.run_sync(send.send_nowait, (done, total))
+                anyio.from_thread.run_sync(send.send_nowait, (done, total), token=loop)
 
     return progress
 

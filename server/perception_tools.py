@@ -177,4 +177,4 @@ async def get_junction_snapshot(
 async def render_junction(
     ctx: Context, junction_id: JunctionId, detail: Detail = False
 ) -> CallToolResult:
-    return await call_run(ctx, LiveRun.render_junction, junction_id, detail=detail, slow=True)
+    return await call_run(ctx, LiveRun.render_junction, junction_id, detail=detail)

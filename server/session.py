@@ -13,13 +13,13 @@ from pathlib import Path
 from typing import TypeVar
 
 import anyio
-import anyio.to_thread
 
 from sumo_runtime.network_model import NetworkError, load_network
 from sumo_runtime.run_setup import PreparedRun, prepare_run
 from sumo_runtime.run_spec import RunSpec, RunSpecError
 from sumo_runtime.scenarios import bundled_names
 from sumo_runtime.simulation import SimulationError
+from sumo_runtime.simulation_thread import SimulationThread, release_memory
 from sumo_runtime.sources import resolve_network
 
 from .control_models import ScenarioLoaded
@@ -57,8 +57,8 @@ class Session:
     """Owns the current ``LiveRun``. Calls into it run one at a time (an async lock) and are
     shielded from cancellation, so a cancelled request never leaves SUMO half-stepped.
 
-    Slow calls (stepping, loading) run in a worker thread so the event loop keeps serving
-    other requests; quick reads run inline, which saves a thread hop on every tool call.
+    Every call runs on the current run's own thread (``SimulationThread``: a reloaded
+    scenario repeats a fresh process's run), so the event loop keeps serving other requests.
     """
 
     def __init__(self, spec: RunSpec, settings: ServerSettings | None = None):
@@ -69,18 +69,13 @@ class Session:
         # called with each new run before any tool sees it (tests attach safety monitors)
         self.on_load: list[Callable[[LiveRun], None]] = []
         self._lock = anyio.Lock()
+        self._thread = SimulationThread()  # the current run's (the first load starts one)
 
     async def call(self, fn: Callable[..., T], *args: object) -> T:
-        """Run a slow call in a worker thread."""
+        """``fn(*args)`` on the current run's thread."""
         with anyio.CancelScope(shield=True):
             async with self._lock:
-                return await anyio.to_thread.run_sync(functools.partial(fn, *args))
-
-    async def call_inline(self, fn: Callable[..., T], *args: object) -> T:
-        """Run a quick call (microseconds of SUMO work) in the event loop thread."""
-        with anyio.CancelScope(shield=True):
-            async with self._lock:
-                return fn(*args)
+                return await self._thread.run_async(functools.partial(fn, *args))
 
     def current(self) -> LiveRun:
         if self.run is None:
@@ -91,7 +86,7 @@ class Session:
         self, network: str, scenario: str, seed: int, horizon: float
     ) -> ScenarioLoaded:
         """The load_scenario tool: a bundled network or the served one, with a new scenario,
-        seed and horizon (runs in the worker thread via ``call``)."""
+        seed and horizon (runs on the current run's thread via ``call``)."""
         allowed = {*bundled_names(), self.served.network}
         if network not in allowed:
             raise UserError(
@@ -104,15 +99,17 @@ class Session:
         return run.describe()
 
     def load(self, **changes: object) -> LiveRun:
-        """Replace the current run (runs in the worker thread via ``call``)."""
+        """Replace the current run (runs on the current run's thread via ``call``)."""
         try:
             spec = replace(self.spec, **changes) if changes else self.spec
         except RunSpecError as exc:
             raise UserError(str(exc)) from None
         prepared = prepare(spec, self.settings)  # a bad request leaves the current run as is
         self.close()
+        thread = SimulationThread()  # a thread, and so a memory arena, SUMO has not used
         try:
-            self.run = LiveRun(prepared, self.settings)
+            self.run = thread.run(lambda: LiveRun(prepared, self.settings))
+            self._thread = thread
         except SimulationError as exc:
             if self.settings.out_dir is None:
                 shutil.rmtree(prepared.out_dir, ignore_errors=True)
@@ -130,6 +127,7 @@ class Session:
                 self.run.close()
             except SimulationError as exc:  # e.g. sumo-gui was closed: the run is over anyway
                 log.warning("the run ended without its final metrics: %s", exc)
+            release_memory()
             if self.settings.out_dir is None:
                 shutil.rmtree(self.run.prepared.out_dir, ignore_errors=True)
             self.run = None

@@ -118,16 +118,15 @@ async def call_run(
     method: Callable[..., Output],
     *args: Any,
     detail: bool = False,
-    slow: bool = False,
 ) -> CallToolResult:
-    """``method`` of the current run with ``args``, serialized by the session; slow calls
-    leave the event loop for a worker thread."""
+    """``method`` of the current run with ``args``, serialized by the session on the run's
+    own thread."""
     session = session_of(ctx)
 
     def work() -> Output:
         return method(session.current(), *args)
 
-    return await answer(session.call(work) if slow else session.call_inline(work), detail)
+    return await answer(session.call(work), detail)
 
 
 async def answer(pending: Awaitable[Output], detail: bool = False) -> CallToolResult:

@@ -22,7 +22,6 @@ class RunHolder(Protocol):
     """Serialized access to the current run (``Session``, ``WatchedRun``)."""
 
     async def call(self, fn: Callable[..., T], *args: object) -> T: ...
-    async def call_inline(self, fn: Callable[..., T], *args: object) -> T: ...
     def current(self) -> LiveRun: ...
 
 
@@ -31,7 +30,7 @@ def view_handlers(holder: RunHolder) -> dict[str, Handler]:
 
     async def run_json(read: Callable[[LiveRun], object]) -> Response:
         try:
-            return JSONResponse(await holder.call_inline(lambda: read(holder.current())))
+            return JSONResponse(await holder.call(lambda: read(holder.current())))
         except UserError as exc:
             return JSONResponse({"error": str(exc)}, status_code=503)
 

@@ -51,8 +51,6 @@ class WatchedRun:
         self.asked = True
         return await anyio.to_thread.run_sync(self._locked, functools.partial(fn, *args))
 
-    call_inline = call  # the run steps in another thread: even a quick read waits for it
-
     @staticmethod
     def _locked(fn: Callable[[], T]) -> T:
         with SUMO_LOCK:

@@ -15,11 +15,19 @@ from server.app import build_server
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 
-from .conftest import ROOT
+from .conftest import COLOGNE1, ROOT, needs_cologne1
 
-# cologne1 is left out on purpose: SUMO's own results there depend on its memory layout
-# (see sumo_runtime/simulation.py), so no process arrangement makes them repeat every time
-CASES = [pytest.param("four_way", "emv", 1, 900.0, id="four_way")]
+# cologne1, seeds 1 and 3: SUMO's results there depend on its memory layout, and reloads in
+# one thread gave 42.639 s and 43.078 s (seed 1) before each run got a thread of its own
+# (sumo_runtime/simulation_thread.py)
+CASES = [
+    pytest.param("four_way", "emv", 1, 900.0, id="four_way"),
+    *(
+        pytest.param(str(COLOGNE1 / "cologne1.sumocfg"), "normal", seed, 3600.0,
+                     id=f"cologne1-seed{seed}", marks=needs_cologne1)
+        for seed in (1, 3)
+    ),
+]  # fmt: skip
 
 
 def fresh_run(network: str, scenario: str, seed: int, horizon: float, out: Path) -> dict:
@@ -53,12 +61,12 @@ def test_reloaded_scenario_repeats_a_fresh_run(
     async def go() -> list[dict]:
         async with Client(server) as c:
             runs = [await run_to_end(c)]
-            for _ in range(2):
+            for _ in range(3):
                 assert not (await c.call_tool("load_scenario", load)).is_error
                 runs.append(await run_to_end(c))
             return runs
 
-    first, second, third = anyio.run(go)
+    first, *reloads = anyio.run(go)
     fresh = fresh_run(network, scenario, seed, horizon, tmp_path / "fresh")
-    assert first == second == third
+    assert all(run == first for run in reloads)
     assert first == {k: fresh[k] for k in first}
