@@ -6,10 +6,8 @@ are written only by the interlocks held here. TraCI has the same API as libsumo,
 sumo-gui run goes through the same code, interlocks and tools, only slower per call.
 
 SUMO's results can depend on where its objects land in memory (the order of pointers in
-its internal-junction code): cologne1, static program, seed 2 gives ATT 54.978 s in most
-processes and 55.48 s in some, more often as a later simulation of a process. Running later
-simulations in sumo processes of their own (over TraCI) was tried and made the difference
-rarer, not absent, at 3-5x the stepping time, so it was left out; see docs/results.md.
+its internal-junction code); a later simulation of a process repeats a fresh process's only
+on a thread of its own (``simulation_thread``).
 """
 
 from __future__ import annotations
