@@ -18,15 +18,15 @@ The children run with the caller's environment less ``OMP_NUM_THREADS`` and
 
 from __future__ import annotations
 
-import argparse
 import os
-import re
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from benchmarks.timed_run import finish_run, start_run, timing_parser
 
 THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS")
 ENV_STEPS = """
@@ -51,24 +51,6 @@ def child_env() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if k not in THREAD_VARS}
 
 
-def start_run(network: str, controller: str, out: Path) -> subprocess.Popen:
-    argv = [
-        sys.executable, "-m", "lalight.cli", "run", "--network", network,
-        "--controller", controller, "--out", str(out),
-    ]  # fmt: skip
-    return subprocess.Popen(
-        argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=child_env()
-    )
-
-
-def run_wall(proc: subprocess.Popen) -> float:
-    """The run's own wall time, as the command prints it (no interpreter start)."""
-    printed, errors = proc.communicate()
-    if proc.returncode != 0:
-        raise RuntimeError(f"lalight run failed: {errors[-500:]}")
-    return float(re.search(r"\(([\d.]+) s wall\)", printed)[1])
-
-
 def env_rates(steps: int, jobs: int) -> list[float]:
     procs = [
         subprocess.Popen(
@@ -83,10 +65,8 @@ def env_rates(steps: int, jobs: int) -> list[float]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks.rl_inference")
-    parser.add_argument("--network", default="shanghai")
+    parser = timing_parser("python -m benchmarks.rl_inference", rounds=3)
     parser.add_argument("--advisor", default="unitsa")
-    parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--env-steps", type=int, default=1500)
     args = parser.parse_args(argv)
     if args.advisor == "max_pressure":
@@ -98,11 +78,13 @@ def main(argv: list[str] | None = None) -> int:
         for k in range(args.rounds):
             for controller in lone:
                 out = Path(tmp) / f"{controller}-{k}"
-                lone[controller].append(run_wall(start_run(args.network, controller, out)))
+                run = start_run(args.network, controller, out, env=child_env())
+                lone[controller].append(finish_run(run))
             both = [
-                start_run(args.network, args.advisor, Path(tmp) / f"pair{k}-{j}") for j in (0, 1)
+                start_run(args.network, args.advisor, Path(tmp) / f"pair{k}-{j}", env=child_env())
+                for j in (0, 1)
             ]
-            pair += [run_wall(p) for p in both]
+            pair += [finish_run(p) for p in both]
             for jobs in rates:
                 rates[jobs] += env_rates(args.env_steps, jobs)
     mp, rl = (statistics.median(lone[c]) for c in lone)

@@ -15,16 +15,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 import statistics
-import subprocess
-import sys
 import tempfile
 import threading
 import time
 from pathlib import Path
 
 import httpx2
+
+from benchmarks.timed_run import finish_run, start_run, timing_parser
 
 WAYS = ("plain", "view, no page", "view, page open")
 
@@ -46,13 +45,9 @@ def poll(url: str, stop: threading.Event) -> int:
 
 
 def one_run(args: argparse.Namespace, way: str, out: Path) -> dict:
-    argv = [
-        sys.executable, "-m", "lalight.cli", "run", "--network", args.network,
-        "--controller", args.controller, "--horizon", f"{args.horizon:g}", "--out", str(out),
-    ]  # fmt: skip
-    if way != "plain":
-        argv.append("--view")
-    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    horizon = ["--horizon", f"{args.horizon:g}"]
+    view = [] if way == "plain" else ["--view"]
+    proc = start_run(args.network, args.controller, out, *horizon, *view)
     stop, poller = threading.Event(), None
     if way == "view, page open":
         for line in proc.stderr:  # the command prints the view's address first
@@ -61,23 +56,18 @@ def one_run(args: argparse.Namespace, way: str, out: Path) -> dict:
                 poller = threading.Thread(target=poll, args=(url, stop), daemon=True)
                 poller.start()
                 break
-    printed, rest = proc.communicate()
-    stop.set()
-    if proc.returncode != 0:
-        raise RuntimeError(f"lalight run failed: {rest[-500:]}")
+    try:
+        wall = finish_run(proc)
+    finally:
+        stop.set()
     if poller is not None:
         poller.join()
-    summary = json.loads((out / "summary.json").read_text())
-    # the command's last line: "  wrote ... (3.48 s wall)", the run without the interpreter
-    summary["wall_seconds"] = float(re.search(r"\(([\d.]+) s wall\)", printed)[1])
-    return summary
+    return {**json.loads((out / "summary.json").read_text()), "wall_seconds": wall}
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks.view_cost")
-    parser.add_argument("--network", default="shanghai")
+    parser = timing_parser("python -m benchmarks.view_cost", rounds=5)
     parser.add_argument("--controller", default="max_pressure")
-    parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--horizon", type=float, default=3600.0)
     args = parser.parse_args(argv)
     walls: dict[str, list[float]] = {way: [] for way in WAYS}

@@ -46,7 +46,7 @@ SESSION = Toolset()
 CONTROL = Toolset()
 
 
-@SESSION.tool(
+SESSION.run_tool(
     READ,
     cm.JunctionList,
     doc(
@@ -56,9 +56,8 @@ CONTROL = Toolset()
         "network, scenario, time, autopilot, junctions.",
         "J: 4 approaches, phases P1, P2, P3, P4",
     ),
+    LiveRun.list_junctions,
 )
-async def list_junctions(ctx: Context, detail: Detail = False) -> CallToolResult:
-    return await call_run(ctx, LiveRun.list_junctions, detail=detail)
 
 
 @SESSION.tool(
@@ -164,7 +163,7 @@ async def step(
     return outcome[0]
 
 
-@CONTROL.tool(
+CONTROL.run_tool(
     READ,
     cm.MetricsReport,
     doc(
@@ -174,9 +173,8 @@ async def step(
         "the metrics, trip counts, stuck vehicles, final.",
         "t=600: ATT 85.2 s, AWT 14.1 s, AETT 80.0 s, AEWT 9.0 s",
     ),
+    LiveRun.get_metrics,
 )
-async def get_metrics(ctx: Context, detail: Detail = False) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_metrics, detail=detail)
 
 
 def _progress(

@@ -52,7 +52,7 @@ async def get_auxiliary_decision(
     return await call_run(ctx, LiveRun.get_auxiliary_decision, junction_id, advisor, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     dm.AvailableActions,
     doc(
@@ -62,13 +62,8 @@ async def get_auxiliary_decision(
         "per phase: movements, blocked ones, earliest_green, current.",
         "P1 (E1-s + E3-s) from t=120 CURRENT",
     ),
+    LiveRun.get_available_actions,
 )
-async def get_available_actions(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_available_actions, junction_id, detail=detail)
 
 
 @TOOLS.tool(

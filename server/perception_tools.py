@@ -15,7 +15,7 @@ from .toolkit import READ, Detail, JunctionId, Toolset, call_run, doc
 TOOLS = Toolset()
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.IntersectionLayout,
     doc(
@@ -25,16 +25,11 @@ TOOLS = Toolset()
         "movement -> direction, lanes, feeds, permissive, sharing.",
         "E1-r: r, 1 lane(s) (permissive), lane shared with E1-s",
     ),
+    LiveRun.get_intersection_layout,
 )
-async def get_intersection_layout(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_intersection_layout, junction_id, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.PhaseStructure,
     doc(
@@ -44,16 +39,11 @@ async def get_intersection_layout(
         "phase -> movements, timings.",
         "P1: E1-s + E3-s; P2: E1-l + E3-l",
     ),
+    LiveRun.get_signal_phase_structure,
 )
-async def get_signal_phase_structure(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_signal_phase_structure, junction_id, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.Occupancy,
     doc(
@@ -62,16 +52,11 @@ async def get_signal_phase_structure(
         "movement -> %.",
         "E1-s: 34%, E2-s: -100%",
     ),
+    LiveRun.get_occupancy,
 )
-async def get_occupancy(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_occupancy, junction_id, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.QueueLength,
     doc(
@@ -81,16 +66,11 @@ async def get_occupancy(
         "movement -> vehicles, metres, shared_with.",
         "E1-r: 7 veh (52 m; lane shared with E1-s)",
     ),
+    LiveRun.get_queue_length,
 )
-async def get_queue_length(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_queue_length, junction_id, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.PhaseState,
     doc(
@@ -100,16 +80,11 @@ async def get_queue_length(
         "phase_id, phase_age, in_yellow, pending_phase, earliest_switch.",
         "P2 green for 12 s; earliest switch t=305",
     ),
+    LiveRun.get_phase_id,
 )
-async def get_phase_id(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_phase_id, junction_id, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     sm.JunctionSituation,
     doc(
@@ -120,16 +95,11 @@ async def get_phase_id(
         "emergency vehicles, blocks, sensors, spillback, stuck, anomaly.",
         "EMERGENCY emv3 on E4-s 120 m, 12 m/s, ETA 10 s; freed by P3",
     ),
+    LiveRun.get_junction_situation,
 )
-async def get_junction_situation(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_junction_situation, junction_id, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.run_tool(
     READ,
     cm.NetworkSituation,
     doc(
@@ -139,12 +109,11 @@ async def get_junction_situation(
         "junction -> line.",
         "L4: EMERGENCY emv2 on E7-s 80 m (P2)",
     ),
+    LiveRun.get_network_situation,
 )
-async def get_network_situation(ctx: Context, detail: Detail = False) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_network_situation, detail=detail)
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.JunctionSnapshot,
     doc(
@@ -153,13 +122,8 @@ async def get_network_situation(ctx: Context, detail: Detail = False) -> CallToo
         "phase, occupancy, queues, situation, actions.",
         "P1 green for 10 s; occupancy: E1-s: 30%, ...",
     ),
+    LiveRun.get_junction_snapshot,
 )
-async def get_junction_snapshot(
-    ctx: Context,
-    junction_id: JunctionId,
-    detail: Detail = False,
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.get_junction_snapshot, junction_id, detail=detail)
 
 
 @TOOLS.tool(

@@ -90,6 +90,34 @@ class Toolset:
 
         return add
 
+    def run_tool(
+        self,
+        annotations: ToolAnnotations,
+        output: type[BaseModel],
+        description: str,
+        method: Callable[..., BaseModel],
+        junction: bool = False,
+    ) -> None:
+        """A tool that only calls ``method`` of the run, and takes its name: with no argument
+        but ``detail``, or with a ``junction_id`` too."""
+        if junction:
+
+            async def tool(
+                ctx: Context, junction_id: JunctionId, detail: Detail = False
+            ) -> CallToolResult:
+                return await call_run(ctx, method, junction_id, detail=detail)
+        else:
+
+            async def tool(ctx: Context, detail: Detail = False) -> CallToolResult:  # type: ignore[misc]
+                return await call_run(ctx, method, detail=detail)
+
+        tool.__name__ = tool.__qualname__ = method.__name__
+        self.tool(annotations, output, description)(tool)
+
+    def junction_tool(self, *args: Any) -> None:
+        """``run_tool`` with a junction_id."""
+        self.run_tool(*args, junction=True)
+
     def register(self, server: ToolServer) -> None:
         for e in self._entries:
             server.add_checked_tool(e.fn, description=e.description, annotations=e.annotations)

@@ -41,3 +41,15 @@ def small_unitsa_ppo(env, own_critic: bool):
         seed=0,
         policy_kwargs=ppo_policy_kwargs("unitsa", own_critic=own_critic),
     )
+
+
+# a bundled grid of 18 lights, and a real map of 21 (clustered junctions, 166-character SUMO
+# ids, 2 to 8 phases): the pair that tests checking every junction of a map run on
+GRID_AND_CITY = [
+    pytest.param(("shanghai", 18), id="shanghai"),
+    pytest.param(
+        (str(shared_config("ingolstadt21")), 21),
+        id="ingolstadt21",
+        marks=needs_shared("ingolstadt21"),
+    ),
+]

@@ -19,7 +19,7 @@ import pytest
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
-from .conftest import ROOT, needs_shared, shared_config
+from .conftest import GRID_AND_CITY, ROOT
 from .server_helpers import start_http_server
 
 pytestmark = pytest.mark.slow
@@ -39,18 +39,7 @@ ARTIFACTS = Path(os.environ.get("LALIGHT_TEST_ARTIFACTS", ROOT / "runs" / "test-
 WAIT_MS = 30_000
 
 
-# a bundled network, and a real one of 21 lights with 166-character SUMO ids
-NETWORKS = [
-    pytest.param(("shanghai", 18), id="shanghai"),
-    pytest.param(
-        (str(shared_config("ingolstadt21")), 21),
-        id="ingolstadt21",
-        marks=needs_shared("ingolstadt21"),
-    ),
-]
-
-
-@pytest.fixture(params=NETWORKS)
+@pytest.fixture(params=GRID_AND_CITY)
 def served(request) -> Iterator[tuple[str, int]]:
     network, lights = request.param
     proc, url = start_http_server("--network", network, "--scenario", "emv", "--horizon", "900")

@@ -15,7 +15,7 @@ from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 
-from .conftest import COLOGNE1, needs_cologne1, needs_shared, shared_config
+from .conftest import COLOGNE1, GRID_AND_CITY, needs_cologne1
 
 
 def test_weights_ship_small_with_the_record_that_made_them() -> None:
@@ -74,19 +74,8 @@ def test_unitsa_runs_unmodified_on_cologne1(tmp_path: Path) -> None:
     assert metrics.finished > 0
 
 
-# a uniform grid, and a real map of clustered junctions with 2 to 8 phases
-BATCH_NETWORKS = [
-    pytest.param(("shanghai", 18), id="shanghai"),
-    pytest.param(
-        (str(shared_config("ingolstadt21")), 21),
-        id="ingolstadt21",
-        marks=needs_shared("ingolstadt21"),
-    ),
-]
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("network", BATCH_NETWORKS)
+@pytest.mark.parametrize("network", GRID_AND_CITY)
 @pytest.mark.parametrize("name", RL_ADVISORS)
 def test_one_forward_pass_decides_as_one_pass_per_junction(
     name: str, network: tuple[str, int], tmp_path: Path

@@ -31,11 +31,12 @@ def summary(folder: Path) -> dict:
     return json.loads((folder / "summary.json").read_text())
 
 
-def in_sumo_gui(*args: str) -> None:
+def under_xvfb(*module_args: str) -> str:
+    """``python -m MODULE_ARGS`` on a virtual display; what it printed."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     env.pop("DISPLAY", None)  # xvfb-run's display, not the developer's desktop
     done = subprocess.run(
-        [xvfb_run(), "-a", sys.executable, "-m", "lalight.cli", *args, "--gui"],
+        [xvfb_run(), "-a", sys.executable, "-m", *module_args],
         cwd=ROOT,
         env=env,
         capture_output=True,
@@ -43,11 +44,12 @@ def in_sumo_gui(*args: str) -> None:
         timeout=300,
     )
     assert done.returncode == 0, done.stderr[-2000:]
+    return done.stdout
 
 
 @pytest.mark.parametrize("command", [["run", "--controller", "max_pressure"], ["agent"]])
 def test_a_sumo_gui_run_gives_the_summary_of_the_libsumo_run(command, tmp_path: Path) -> None:
-    in_sumo_gui(*command, *RUN, "--out", str(tmp_path / "gui"))
+    under_xvfb("lalight.cli", *command, *RUN, "--gui", "--out", str(tmp_path / "gui"))
     assert main([*command, *RUN, "--out", str(tmp_path / "libsumo")]) == 0
     gui, plain = summary(tmp_path / "gui"), summary(tmp_path / "libsumo")
     assert plain["vehicles"] > 20 and plain["incidents"] > 0
@@ -64,18 +66,8 @@ def test_without_a_display_gui_says_so_in_one_line(tmp_path: Path, monkeypatch, 
 
 
 def test_a_closed_window_a_next_run_and_a_load_error(tmp_path: Path) -> None:
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    env.pop("DISPLAY", None)
-    done = subprocess.run(
-        [xvfb_run(), "-a", sys.executable, "-m", "tests.gui_session", str(tmp_path)],
-        cwd=ROOT,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert done.returncode == 0, done.stderr[-2000:]
-    said = dict(line.split(": ", 1) for line in done.stdout.splitlines())
+    printed = under_xvfb("tests.gui_session", str(tmp_path))
+    said = dict(line.split(": ", 1) for line in printed.splitlines())
     assert said["step"].startswith("sumo-gui closed its connection")
     assert "has no final metrics" in said["close"]
     assert int(said["next run vehicles"]) > 0  # the process can start sumo-gui again

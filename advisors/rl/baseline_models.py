@@ -24,7 +24,6 @@ both gridlocked four_way, ATT over 400 s, within their training budget).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
@@ -35,7 +34,7 @@ from torch import nn
 from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
 
-from .inference import one_thread
+from .inference import BatchedPolicy, one_thread
 from .junction_matrix import MAX_MOVEMENTS, rows_of
 
 MAX_PHASES = 8
@@ -127,7 +126,7 @@ def mlp(inputs: int, outputs: int, activation: type[nn.Module], hidden: int = 64
     )
 
 
-class ShippedPolicy:
+class ShippedPolicy(BatchedPolicy):
     """A trained network plus how it reads a junction and what its action means."""
 
     def __init__(self, name: str, weights: Path | str | None = None):
@@ -140,30 +139,6 @@ class ShippedPolicy:
         # one copy for every junction (the network is stateless), so they share a batch
         self.net = _load(name, str(path.resolve()), path.stat().st_mtime_ns)
 
-    def decide(self, obs: JunctionObservation) -> Decision:
-        return ShippedPolicy.decide_all([self], [obs])[0]
-
-    @staticmethod
-    def decide_all(
-        advisors: Sequence[ShippedPolicy], observations: Sequence[JunctionObservation]
-    ) -> list[Decision]:
-        """Each advisor's decision on its observation, with one forward pass for all the
-        junctions that share a network (a decision interval of a whole map)."""
-        decisions: list[Decision | None] = []
-        batches: dict[int, tuple[nn.Module, list[int], list[np.ndarray]]] = {}
-        for k, (advisor, obs) in enumerate(zip(advisors, observations, strict=True)):
-            decisions.append(advisor._without_network(obs))
-            if decisions[-1] is None:
-                _, rows, states = batches.setdefault(id(advisor.net), (advisor.net, [], []))
-                rows.append(k)
-                states.append(STATES[advisor.name](obs))
-        with torch.inference_mode():
-            for net, rows, states in batches.values():
-                scores = net(torch.from_numpy(np.stack(states)))
-                for k, row in zip(rows, scores, strict=True):
-                    decisions[k] = advisors[k]._choice(observations[k], row)
-        return decisions  # type: ignore[return-value]
-
     def _without_network(self, obs: JunctionObservation) -> Decision | None:
         """The decision when the network has nothing to say (a transition, the slot)."""
         if obs.in_transition:
@@ -172,6 +147,9 @@ class ShippedPolicy:
         if ACTIONS[self.name] != "keep_next" and obs.phase_age < PHASE_SLOT:
             return Decision(current, f"{self.name} holds {phase_label(current)} for its slot")
         return None
+
+    def _features(self, obs: JunctionObservation) -> np.ndarray:
+        return STATES[self.name](obs)
 
     def _choice(self, obs: JunctionObservation, scores: torch.Tensor) -> Decision:
         current, n = obs.current_phase, len(obs.phases)

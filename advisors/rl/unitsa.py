@@ -6,7 +6,6 @@ order), which is what makes one model fit every junction layout.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
@@ -17,7 +16,7 @@ from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
 
 from .attention_model import PolicyHead
-from .inference import one_thread
+from .inference import BatchedPolicy, one_thread
 from .junction_matrix import MatrixHistory, junction_matrix, next_phase
 
 WEIGHTS = Path(__file__).resolve().parent / "weights"
@@ -42,41 +41,19 @@ def _load(path: str, mtime_ns: int) -> PolicyHead:
     return head
 
 
-class UniTSA:
+class UniTSA(BatchedPolicy):
     name = "unitsa"
 
     def __init__(self, weights: Path | str | None = None):
-        self.head = load_policy(Path(weights) if weights else WEIGHTS / "unitsa.pt")
+        self.net = load_policy(Path(weights) if weights else WEIGHTS / "unitsa.pt")
         self.history = MatrixHistory()
+        self.frames = np.zeros(0, dtype=np.float32)  # the history with the newest observation
         self.last_time: float | None = None
 
-    def decide(self, obs: JunctionObservation) -> Decision:
-        return UniTSA.decide_all([self], [obs])[0]
-
-    @staticmethod
-    def decide_all(
-        advisors: Sequence[UniTSA], observations: Sequence[JunctionObservation]
-    ) -> list[Decision]:
-        """Each advisor's decision on its observation, with one forward pass for all the
-        junctions that share a network (a decision interval of a whole map)."""
-        decisions: list[Decision | None] = []
-        batches: dict[int, tuple[PolicyHead, list[int], list[np.ndarray]]] = {}
-        for k, (advisor, obs) in enumerate(zip(advisors, observations, strict=True)):
-            frames = advisor._remember(obs)
-            if obs.in_transition:
-                decisions.append(hold_during_transition(obs))
-                continue
-            decisions.append(None)
-            _, rows, stacked = batches.setdefault(id(advisor.head), (advisor.head, [], []))
-            rows.append(k)
-            stacked.append(frames)
-        with torch.inference_mode():
-            for head, rows, stacked in batches.values():
-                logits = head(torch.from_numpy(np.stack(stacked)))
-                p_next = torch.softmax(logits, dim=1)[:, 1].tolist()
-                for k, p in zip(rows, p_next, strict=True):
-                    decisions[k] = advisors[k]._choice(observations[k], p)
-        return decisions  # type: ignore[return-value]
+    def _without_network(self, obs: JunctionObservation) -> Decision | None:
+        """The history takes ``obs`` in any case; during a transition the decision is to wait."""
+        self.frames = self._remember(obs)
+        return hold_during_transition(obs) if obs.in_transition else None
 
     def _remember(self, obs: JunctionObservation) -> np.ndarray:
         """The junction's frames with ``obs`` as the newest."""
@@ -87,8 +64,11 @@ class UniTSA:
         self.last_time = obs.time
         return self.history.push(junction_matrix(obs))
 
-    @staticmethod
-    def _choice(obs: JunctionObservation, p_next: float) -> Decision:
+    def _features(self, obs: JunctionObservation) -> np.ndarray:
+        return self.frames
+
+    def _choice(self, obs: JunctionObservation, row: torch.Tensor) -> Decision:
+        p_next = float(torch.softmax(row, dim=0)[1])
         current = obs.current_phase
         if p_next > 0.5:
             nxt = next_phase(obs)
