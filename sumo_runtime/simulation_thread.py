@@ -9,7 +9,9 @@ fresh-process figures exactly, where the same runs on one thread did not.
 
 So a server runs every SUMO call of one simulation on that simulation's own thread, and keeps
 the thread (idle) after the run: a thread that ends hands its arena, with the old run's
-leftovers, to the next thread.
+leftovers, to the next thread. Other threads end too (a server's worker threads), so a new
+thread is kept for a simulation only when glibc made a new arena for it; one that was handed
+a used arena is parked, which takes that arena out of circulation, and another is started.
 """
 
 from __future__ import annotations
@@ -38,13 +40,55 @@ def _glibc() -> ctypes.CDLL | None:
 _LIBC = _glibc()
 if _LIBC is not None:
     _LIBC.mallopt(M_ARENA_MAX, ARENAS)
+    _LIBC.open_memstream.restype = ctypes.c_void_p
+    _LIBC.open_memstream.argtypes = [
+        ctypes.POINTER(ctypes.c_char_p),
+        ctypes.POINTER(ctypes.c_size_t),
+    ]
+    _LIBC.malloc_info.argtypes = [ctypes.c_int, ctypes.c_void_p]
+    _LIBC.fclose.argtypes = [ctypes.c_void_p]
+    _LIBC.free.argtypes = [ctypes.c_void_p]
+_PARKED: list[ThreadPoolExecutor] = []  # threads holding arenas other threads had used
+TRIES = 64  # new threads at most before one without a fresh arena is taken
+
+
+def _arena_count() -> int | None:
+    """How many malloc arenas glibc has made (``malloc_info``); None off glibc."""
+    if _LIBC is None or not hasattr(_LIBC, "malloc_info"):
+        return None
+    text, size = ctypes.c_char_p(), ctypes.c_size_t()
+    stream = _LIBC.open_memstream(ctypes.byref(text), ctypes.byref(size))
+    if not stream:
+        return None
+    _LIBC.malloc_info(0, stream)
+    _LIBC.fclose(stream)
+    info = ctypes.string_at(text, size.value)
+    _LIBC.free(ctypes.cast(text, ctypes.c_void_p))
+    return info.count(b"<heap nr=")
+
+
+def _allocate() -> None:
+    bytearray(1 << 16)  # the thread's first allocation from malloc: glibc gives it an arena
+
+
+def _fresh_thread() -> ThreadPoolExecutor:
+    for _ in range(TRIES):
+        before = _arena_count()
+        pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="sumo")
+        pool.submit(_allocate).result()
+        after = _arena_count()
+        if before is None or after is None or after > before:
+            return pool
+        _PARKED.append(pool)
+    return pool
 
 
 class SimulationThread:
-    """Runs callables one at a time on one thread that lives as long as the process."""
+    """Runs callables one at a time on one thread that lives as long as the process and
+    allocates from a malloc arena no other thread used before it."""
 
     def __init__(self) -> None:
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="sumo")
+        self._pool = _fresh_thread()
 
     def run(self, fn: Callable[[], T]) -> T:
         """``fn()`` on the thread, waiting for it here."""
