@@ -11,6 +11,7 @@ too early, so advisors only honour it where their own rule does.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -70,3 +71,15 @@ def lane_shares(obs: JunctionObservation) -> dict[str, float]:
         m.movement_id: sum(1.0 / users[lane] for lane in m.lanes) / len(m.lanes) if m.lanes else 1.0
         for m in obs.movements
     }
+
+
+def decide_each(
+    advisors: Sequence[Advisor], observations: Sequence[JunctionObservation]
+) -> list[Decision]:
+    """Each advisor's decision on its observation; advisors of one class that decides many
+    junctions at once (``decide_all``: the RL advisors' one forward pass) do so."""
+    kind = type(advisors[0]) if advisors else None
+    together = getattr(kind, "decide_all", None)
+    if together is not None and all(type(a) is kind for a in advisors):
+        return together(advisors, observations)
+    return [a.decide(o) for a, o in zip(advisors, observations, strict=True)]

@@ -11,6 +11,7 @@ from sumo_runtime.simulation import Simulation
 from sumo_runtime.static_program import StaticProgram
 
 from . import ADVISORS, Advisor, make_advisor
+from .base import decide_each
 
 
 class AdvisorController:
@@ -29,19 +30,11 @@ class AdvisorController:
             jid: make_advisor(name, **(params or {})) for jid in network.junctions
         }
         self.rationale: dict[str, str] = {}  # each junction's latest reason (the live view)
-        # the RL advisors decide every junction of an interval in one forward pass
-        first = next(iter(self.advisors.values()), None)
-        self._decide_all = getattr(type(first), "decide_all", None)
 
     def act(self, sim: Simulation) -> None:
         junctions = list(self.advisors)
         observations = [sim.observe(jid) for jid in junctions]
-        if self._decide_all is not None:
-            decisions = self._decide_all([self.advisors[j] for j in junctions], observations)
-        else:
-            decisions = [
-                self.advisors[j].decide(o) for j, o in zip(junctions, observations, strict=True)
-            ]
+        decisions = decide_each([self.advisors[j] for j in junctions], observations)
         for jid, decision in zip(junctions, decisions, strict=True):
             self.rationale[jid] = decision.rationale
             sim.request_phase(jid, decision.phase)

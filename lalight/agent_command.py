@@ -144,10 +144,9 @@ def _http_server(
         while not wait_listening(port, 0.5):  # a server that stopped is reported at once
             if proc.poll() is not None or time.monotonic() > deadline:
                 errlog.flush()
-                text = Path(errlog.name).read_text()
-                said = [line for line in text.splitlines() if SERVE_ERROR in line]
-                if said:
-                    raise ValueError(said[-1].split(SERVE_ERROR, 1)[1])
+                said = _said_error(Path(errlog.name))
+                if said is not None:
+                    raise said
                 raise RuntimeError(f"the MCP server did not start; its output is in {errlog.name}")
         print(f"live view: http://127.0.0.1:{port}/view", file=sys.stderr, flush=True)
         yield f"http://127.0.0.1:{port}/mcp"
@@ -157,6 +156,12 @@ def _http_server(
             proc.wait(timeout=30)
         except subprocess.TimeoutExpired:
             proc.kill()
+
+
+def _said_error(server_log: Path) -> ValueError | None:
+    """The error line our own server ended with, as the caller's mistake it names."""
+    said = [line for line in server_log.read_text().splitlines() if SERVE_ERROR in line]
+    return ValueError(said[-1].split(SERVE_ERROR, 1)[1]) if said else None
 
 
 def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Exception | None:
@@ -172,10 +177,9 @@ def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Ex
         return ValueError(f"the MCP server at {options.url} failed: {error}{hint}")
     if options.url or options.transport != "stdio" or not isinstance(error, MCPError):
         return None
-    said = [line for line in server_log.read_text().splitlines() if SERVE_ERROR in line]
-    if said:
-        return ValueError(said[-1].split(SERVE_ERROR, 1)[1])
-    return RuntimeError(f"the MCP server stopped ({error}); its output is in {server_log}")
+    return _said_error(server_log) or RuntimeError(
+        f"the MCP server stopped ({error}); its output is in {server_log}"
+    )
 
 
 def _connect_and_run(

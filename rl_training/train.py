@@ -169,6 +169,11 @@ def inference_network(advisor: str, model) -> nn.Module:
     return RECIPES[advisor].export(model.policy)
 
 
+def next_multiple(steps: int, every: int) -> int:
+    """The first multiple of ``every`` after ``steps``."""
+    return (steps // every + 1) * every
+
+
 class BestCheckpoint(BaseCallback):
     """Every ``every`` steps, scores the policy by ATT on validation hours (seeds apart from
     the reported ones) and keeps the best; training curves of these methods are noisy, and
@@ -196,6 +201,9 @@ class BestCheckpoint(BaseCallback):
         if self.after_score is not None:
             self.after_score()
 
+    def _on_training_start(self) -> None:
+        self.next_at = next_multiple(self.model.num_timesteps, self.every)  # after a resume
+
     def _on_step(self) -> bool:
         if self.num_timesteps >= self.next_at:
             self.next_at += self.every
@@ -221,7 +229,7 @@ class Progress(BaseCallback):
         self.episodes: list[float] = []  # ATT of each finished training hour
 
     def _on_training_start(self) -> None:
-        self.next_at = (self.num_timesteps // self.every + 1) * self.every  # after a resume
+        self.next_at = next_multiple(self.model.num_timesteps, self.every)  # after a resume
 
     def _on_step(self) -> bool:
         self.episodes += [i["episode_att"] for i in self.locals["infos"] if "episode_att" in i]
@@ -302,7 +310,6 @@ class ResumePoint:
         checkpoints.scores = [tuple(s) for s in state["scores"]]
         best = torch.load(self._file(".best.pt"), weights_only=True)
         checkpoints.best = (state["best"]["att"], state["best"]["steps"], best)
-        checkpoints.next_at = (model.num_timesteps // checkpoints.every + 1) * checkpoints.every
         return model, state
 
     def remove(self) -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from advisors import Advisor, Decision, make_advisor
+from advisors.base import decide_each
 from sumo_runtime.simulation import Simulation
 
 
@@ -45,9 +46,9 @@ class Autopilot:
         """Request every free junction's advisor choice: the junctions driven, and the
         decisions the interlock applied."""
         free = self.free(sim)
+        decisions = decide_each([self.advisors[j] for j in free], [sim.observe(j) for j in free])
         applied = []
-        for jid in free:
-            decision = self.advisors[jid].decide(sim.observe(jid))
+        for jid, decision in zip(free, decisions, strict=True):
             if sim.request_phase(jid, decision.phase).status == "applied":
                 applied.append((jid, decision))
         return free, applied

@@ -8,11 +8,11 @@ from dataclasses import asdict
 from importlib.resources import files
 from typing import Any
 
-from sumo_runtime.situation import junction_situation
+from advisors.base import phase_label
 
+from .decision_log import LogEntry
 from .junction_picture import junction_drawing
 from .live_run import LiveRun
-from .situation_models import JunctionSituation
 
 DECISIONS_SHOWN = 12  # newest decisions per junction in the state
 PAGE = files("server").joinpath("view/index.html")
@@ -67,9 +67,10 @@ def view_state(run: LiveRun) -> dict[str, Any]:
                 "metrics": run.final.as_dict(), "emergency": [], "junctions": {}}  # fmt: skip
     readings = sim.lane_readings_all()
     closed = sim.schedule.closed_lanes(sim.time)
-    decisions: dict[str, list[dict[str, Any]]] = {}
+    unusual = run.get_network_situation().unusual
+    decisions: dict[str, list[LogEntry]] = {}
     for entry in run.log.entries:
-        decisions.setdefault(entry.junction_id, []).append(asdict(entry))
+        decisions.setdefault(entry.junction_id, []).append(entry)
     junctions = {}
     for jid, j in run.network.junctions.items():
         name, il = run.names.name[jid], sim.interlocks[jid]
@@ -85,13 +86,12 @@ def view_state(run: LiveRun) -> dict[str, Any]:
             for d in drawn
             if d.incoming
         }
-        facts = junction_situation(sim, jid)
         junctions[name] = {
-            "phase": f"P{il.phase + 1}",
+            "phase": phase_label(il.phase),
             "changing": il.stage.value != "green",
             "lanes": lanes,
-            "situation": JunctionSituation.of(j, facts, name).summary(),
-            "decisions": decisions.get(name, [])[-DECISIONS_SHOWN:],
+            "situation": unusual.get(name, ""),
+            "decisions": [asdict(e) for e in decisions.get(name, [])[-DECISIONS_SHOWN:]],
         }
     return {
         "run": run_id(run),

@@ -3,14 +3,11 @@ situation show now."""
 
 from __future__ import annotations
 
-from mcp.server.mcpserver import Context
-from mcp.types import CallToolResult
-
 from . import control_models as cm
 from . import perception_models as pm
 from . import situation_models as sm
 from .live_run import LiveRun
-from .toolkit import READ, Detail, JunctionId, Toolset, call_run, doc
+from .toolkit import READ, Toolset, doc
 
 TOOLS = Toolset()
 
@@ -126,7 +123,7 @@ TOOLS.junction_tool(
 )
 
 
-@TOOLS.tool(
+TOOLS.junction_tool(
     READ,
     pm.JunctionPicture,
     doc(
@@ -137,8 +134,5 @@ TOOLS.junction_tool(
         "a PNG and a caption.",
         "J t=310: P3 green for 5 s; normal",
     ),
+    LiveRun.render_junction,
 )
-async def render_junction(
-    ctx: Context, junction_id: JunctionId, detail: Detail = False
-) -> CallToolResult:
-    return await call_run(ctx, LiveRun.render_junction, junction_id, detail=detail)

@@ -20,6 +20,7 @@ import uvicorn
 from starlette.applications import Starlette
 from starlette.routing import Route
 
+from advisors.base import phase_label
 from sumo_runtime.episode import Controller, Pace, check_interval
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import PreparedRun
@@ -75,7 +76,7 @@ def record_changes(run: LiveRun, controller: Controller, act: Callable[[], None]
         else:  # the controller asked for the current phase: the queued switch is withdrawn
             target, status = il.phase, "kept"
         entry = LogEntry(
-            sim.time, run.names.name[jid], controller.name, f"P{target + 1}", status,
+            sim.time, run.names.name[jid], controller.name, phase_label(target), status,
             reasons.get(jid, ""),
         )  # fmt: skip
         run.log.record(entry)

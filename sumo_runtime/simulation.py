@@ -223,6 +223,8 @@ class Simulation:
             jid: {self._lane_edge[lane] for lane in lanes} for jid, lanes in self.zone_lanes.items()
         }
         self._raw_cache_time = -1.0
+        self._exit_cache_time = -1.0
+        self._exit_cache: dict[str, Reading] = {}
         self._raw_cache: dict[str, Reading] = {}
         self._flow_snapshots: list[tuple[float, dict[str, int]]] = []
         self._started = False
@@ -665,10 +667,15 @@ class Simulation:
         discharges into, for downstream queues and spillback."""
         with SUMO_LOCK:
             self._require_running()
-            return {
-                lane: (FAILED, FAILED, FAILED) if self.sensor_failed(self._lane_edge[lane]) else r
-                for lane, r in self._detector_readings().items()
-            }
+            if self._exit_cache_time != self.time:  # every junction's situation reads it
+                self._exit_cache = {
+                    lane: (FAILED, FAILED, FAILED)
+                    if self.sensor_failed(self._lane_edge[lane])
+                    else r
+                    for lane, r in self._detector_readings().items()
+                }
+                self._exit_cache_time = self.time
+            return self._exit_cache
 
     def observe(self, junction_id: str) -> JunctionObservation:
         with SUMO_LOCK:
