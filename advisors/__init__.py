@@ -2,6 +2,6 @@
 the RL ones (UniTSA, IntelliLight, PressLight, AttendLight) with their shipped weights."""
 
 from advisors.base import Advisor, Decision
-from advisors.registry import ADVISORS, make_advisor
+from advisors.registry import ADVISORS, check_advisor, make_advisor
 
-__all__ = ["ADVISORS", "Advisor", "Decision", "make_advisor"]
+__all__ = ["ADVISORS", "Advisor", "Decision", "check_advisor", "make_advisor"]

@@ -28,21 +28,36 @@ def _shipped(name: str) -> Callable[..., Advisor]:
 
 
 RL_ADVISORS = ("unitsa", "intellilight", "presslight", "attendlight")
+# trained on the network they run on (UniTSA is one model for every layout)
+PER_NETWORK = RL_ADVISORS[1:]
 ADVISORS: dict[str, Callable[..., Advisor]] = {
     "fixed_time": FixedTime,
     "webster": Webster,
     "sotl": SOTL,
     "max_pressure": MaxPressure,
     "unitsa": _unitsa,
-    **{name: _shipped(name) for name in RL_ADVISORS[1:]},
+    **{name: _shipped(name) for name in PER_NETWORK},
 }
 
 
-def make_advisor(name: str, **params: object) -> Advisor:
-    """New advisor ``name`` built with ``params`` (the class's constructor arguments)."""
+def make_advisor(name: str, network: str | None = None, **params: object) -> Advisor:
+    """New advisor ``name`` for a junction of ``network`` (its name: a per-network advisor
+    loads the weights trained there) built with ``params`` (the class's constructor
+    arguments)."""
     try:
         factory = ADVISORS[name]
     except KeyError:
         valid = ", ".join(sorted(ADVISORS))
         raise ValueError(f"unknown advisor {name!r}; valid names: {valid}") from None
+    if name in PER_NETWORK:
+        params["network"] = network
     return factory(**params)
+
+
+def check_advisor(name: str, network: str) -> None:
+    """ValueError when advisor ``name`` has nothing to run with on ``network``: a per-network
+    advisor without weights for it (the message names the networks that have them)."""
+    if name in PER_NETWORK:
+        from advisors.rl.baseline_models import shipped_weights
+
+        shipped_weights(name, network)

@@ -2,9 +2,10 @@
 
 ``python -m benchmarks.rl_load [--repeats 20] [--out FILE]``
 
-For each shipped policy: the wall time of loading its weights from disk (no cache) plus its
-first decision on a real four_way observation, median over ``repeats``; PyTorch's own import
-is measured once, apart, since any process that runs a network pays it once.
+For each shipped policy (the baselines' four_way weights): the wall time of loading its
+weights from disk (no cache) plus its first decision on a real four_way observation, median
+over ``repeats``; PyTorch's own import is measured once, apart, since any process that runs a
+network pays it once.
 """
 
 from __future__ import annotations
@@ -43,8 +44,8 @@ def main() -> int:
     torch_import = time.perf_counter() - started
     from advisors import make_advisor
     from advisors.registry import RL_ADVISORS
-    from advisors.rl import unitsa
-    from advisors.rl.baseline_models import WEIGHTS
+    from advisors.rl import baseline_models, unitsa
+    from advisors.rl.baseline_models import WEIGHTS, shipped_weights
 
     obs = _observation()
     result: dict[str, object] = {"torch_import_ms": round(1000 * torch_import, 1)}
@@ -52,14 +53,16 @@ def main() -> int:
         samples = []
         for _ in range(args.repeats):
             unitsa._load.cache_clear()
+            baseline_models._load.cache_clear()
             t = time.perf_counter()
-            make_advisor(name).decide(obs)
+            make_advisor(name, "four_way").decide(obs)
             samples.append(time.perf_counter() - t)
+        weights = WEIGHTS / "unitsa.pt" if name == "unitsa" else shipped_weights(name, "four_way")
         result[name] = {
             "load_and_decide_median_ms": round(1000 * statistics.median(samples), 2),
-            "weights_bytes": (WEIGHTS / f"{name}.pt").stat().st_size,
+            "weights_bytes": weights.stat().st_size,
         }
-    result["total_weights_bytes"] = sum(p.stat().st_size for p in WEIGHTS.glob("*.pt"))
+    result["total_weights_bytes"] = sum(p.stat().st_size for p in WEIGHTS.rglob("*.pt"))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=1))
     json.dump(result, sys.stdout, indent=1)

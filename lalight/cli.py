@@ -119,7 +119,11 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--steps", type=int, default=150_000)
     train.add_argument("--jobs", type=int, default=2, help="environments, one SUMO process each")
     add_run_arguments(train, network_default="four_way")
-    train.add_argument("--out", default=None, help="weights folder (default: the package's)")
+    train.add_argument(
+        "--out",
+        default=None,
+        help="weights folder (default: the package's; a baseline's: one named after its network)",
+    )
     train.add_argument("--tensorboard", default=None, help="TensorBoard log folder")
     train.add_argument(
         "--imitate",
@@ -224,7 +228,9 @@ def _cmd_train(args: argparse.Namespace) -> int:
             "--resume continues one training; candidates (--seeds, --executor ray) start afresh"
         )
     out = output_folder(args.out) if args.out is not None else None
-    from rl_training.train import WEIGHTS, train  # torch loads only when training
+    from rl_training.train import train, weights_folder  # torch loads only when training
+
+    out = out or weights_folder(args.advisor, spec)
 
     if candidates:
         from rl_training.train import own_command
@@ -234,7 +240,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         job = TrainJob(
             args.advisor, args.steps, args.jobs, spec, args.imitate, args.eval_every, own_command()
         )
-        record = train_candidates(job, seeds, out or WEIGHTS, args.executor, args.ray_address)
+        record = train_candidates(job, seeds, out, args.executor, args.ray_address)
         print(json.dumps(record, indent=1))
         return 0
     record = train(
@@ -242,7 +248,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         args.steps,
         args.jobs,
         spec,
-        out or WEIGHTS,
+        out,
         args.tensorboard,
         args.imitate,
         args.eval_every,

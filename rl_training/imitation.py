@@ -18,6 +18,7 @@ import torch
 
 from advisors import make_advisor
 from advisors.base import Advisor
+from sumo_runtime.sources import resolve_network
 
 from .junction_env import JunctionEnv
 from .teacher import CyclicPressure
@@ -25,8 +26,8 @@ from .teacher import CyclicPressure
 TEACHERS = ("cyclic_pressure",)  # besides every advisor name
 
 
-def make_teacher(name: str) -> Advisor:
-    return CyclicPressure() if name == "cyclic_pressure" else make_advisor(name)
+def make_teacher(name: str, network: str) -> Advisor:
+    return CyclicPressure() if name == "cyclic_pressure" else make_advisor(name, network)
 
 
 @dataclass
@@ -147,7 +148,8 @@ def dagger(
 ) -> dict:
     """Round 0 follows the teacher only; round r acts as the teacher with p = 0.5**r."""
     rng = np.random.default_rng(seed)
-    teacher = make_teacher(teacher_name)
+    spec = env.run_spec
+    teacher = make_teacher(teacher_name, resolve_network(spec.network, list(spec.routes)).label)
     data = Dataset()
     agreement: list[float] = []
     loss = 0.0

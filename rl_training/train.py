@@ -22,15 +22,18 @@ import torch
 from gymnasium import spaces
 from stable_baselines3 import DQN, PPO
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
+from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 from torch import nn
 
 from advisors import ADVISORS
+from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
-from advisors.rl.baseline_models import PhaseAttention, build_network
+from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
 from advisors.rl.unitsa import WEIGHTS
 from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.sources import resolve_network
 
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 from .evaluation import VALIDATION_SEEDS, mean_att
@@ -60,6 +63,42 @@ class AttendLightExtractor(_NetworkExtractor):
     network = PhaseAttention
 
 
+class _LogitsAndCritic(nn.Module):
+    """AttendLight's latent: its phase logits as they are for the actor, an MLP over the
+    junction's pooled state for the critic."""
+
+    latent_dim_pi = MAX_PHASES
+    latent_dim_vf = 64
+
+    def __init__(self, features_dim: int):
+        super().__init__()
+        self.value = nn.Sequential(nn.Linear(features_dim - MAX_PHASES, 64), nn.Tanh())
+
+    def forward(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self.forward_actor(features), self.forward_critic(features)
+
+    def forward_actor(self, features: torch.Tensor) -> torch.Tensor:
+        return features[..., :MAX_PHASES]
+
+    def forward_critic(self, features: torch.Tensor) -> torch.Tensor:
+        return self.value(features[..., MAX_PHASES:])
+
+
+class PhaseScorePolicy(ActorCriticPolicy):
+    """PPO's actor-critic with AttendLight's phase logits as the action logits, unchanged:
+    SB3's usual linear action layer would mix the phases again."""
+
+    def _build_mlp_extractor(self) -> None:
+        self.mlp_extractor = _LogitsAndCritic(self.features_dim)
+
+    def _build(self, lr_schedule) -> None:
+        super()._build(lr_schedule)
+        self.action_net = nn.Identity()
+        self.optimizer = self.optimizer_class(
+            self.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs
+        )
+
+
 def _unitsa_network(policy) -> nn.Module:
     net = PolicyHead()
     net.features.load_state_dict(policy.features_extractor.net.state_dict())
@@ -70,9 +109,7 @@ def _unitsa_network(policy) -> nn.Module:
 
 def _attendlight_network(policy) -> nn.Module:
     net = build_network("attendlight")
-    net[0].load_state_dict(policy.features_extractor.net.state_dict())
-    net[1][0].load_state_dict(policy.mlp_extractor.policy_net[0].state_dict())
-    net[2].load_state_dict(policy.action_net.state_dict())
+    net.attention.load_state_dict(policy.features_extractor.net.state_dict())
     return net
 
 
@@ -94,6 +131,7 @@ class Recipe:
     export: Callable[[object], nn.Module]  # the SB3 policy's acting part -> inference network
     extractor: type[_NetworkExtractor] | None = None  # the PPO front end
     teacher: str | None = None  # imitation warm start unless told otherwise
+    policy: type[ActorCriticPolicy] | str = "MlpPolicy"  # the PPO actor-critic
 
 
 RECIPES = {
@@ -104,7 +142,11 @@ RECIPES = {
     ),
     "presslight": Recipe(partial(BaselineEncoding, "presslight"), DQN, _q_network("presslight")),
     "attendlight": Recipe(
-        partial(BaselineEncoding, "attendlight"), PPO, _attendlight_network, AttendLightExtractor
+        partial(BaselineEncoding, "attendlight"),
+        PPO,
+        _attendlight_network,
+        AttendLightExtractor,
+        policy=PhaseScorePolicy,
     ),
 }
 
@@ -146,7 +188,7 @@ def _model(advisor: str, vec, seed: int, tensorboard: str | None, fine_tune: boo
             **common,
         )
     return PPO(
-        "MlpPolicy",
+        RECIPES[advisor].policy,
         vec,
         # a critic of its own can be fitted to the warm start's returns without touching
         # the cloned actor
@@ -316,6 +358,14 @@ class ResumePoint:
         for path in self.files:
             path.unlink(missing_ok=True)
             path.with_name(path.name + ".new").unlink(missing_ok=True)
+
+
+def weights_folder(advisor: str, spec: RunSpec) -> Path:
+    """Where the package keeps ``advisor``'s weights: UniTSA's one model for every layout in
+    WEIGHTS, a baseline's in WEIGHTS/<name of the network it is trained on>."""
+    if advisor in PER_NETWORK:
+        return WEIGHTS / resolve_network(spec.network, list(spec.routes)).label
+    return WEIGHTS
 
 
 def own_command() -> str:

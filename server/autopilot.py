@@ -3,10 +3,9 @@ so a client can drive one junction of many, or only those in trouble."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-
 from advisors import Advisor, Decision, make_advisor
 from advisors.base import decide_each
+from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
 
 
@@ -15,8 +14,10 @@ class Autopilot:
     end of the next step (however long), and a deferred client request is kept until the
     interlock has executed it."""
 
-    def __init__(self, advisor: str, junctions: Iterable[str]):
-        self.advisors: dict[str, Advisor] = {jid: make_advisor(advisor) for jid in junctions}
+    def __init__(self, advisor: str, network: NetworkModel):
+        self.advisors: dict[str, Advisor] = {
+            jid: make_advisor(advisor, network.name) for jid in network.junctions
+        }
         self.manual: set[str] = set()  # junctions a client set a phase on before this step
         self.held: set[str] = set()  # junctions whose client request is still deferred
 

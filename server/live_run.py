@@ -50,7 +50,7 @@ class LiveRun:
         self.network = prepared.network
         self.sim: Simulation = prepared.simulation(gui=settings.gui)
         self.sim.start()  # SimulationError when SUMO cannot load it
-        self.autopilot = Autopilot(settings.autopilot, self.network.junctions)
+        self.autopilot = Autopilot(settings.autopilot, self.network)
         self.log = DecisionLog()
         self.names = JunctionNames(list(self.network.junctions))
         self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, settings.autopilot)
@@ -192,7 +192,10 @@ class LiveRun:
             raise UserError(f"unknown advisor {name!r}; valid: {', '.join(sorted(ADVISORS))}")
         key = (j.id, name)
         if key not in self.consulted:
-            self.consulted[key] = make_advisor(name)
+            try:
+                self.consulted[key] = make_advisor(name, self.network.name)
+            except ValueError as exc:  # no weights for this network
+                raise UserError(str(exc)) from None
         decision = self.consulted[key].decide(self.sim.observe(j.id))
         return dm.AuxiliaryDecision(
             junction_id=self.name(j),

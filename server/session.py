@@ -14,6 +14,7 @@ from typing import TypeVar
 
 import anyio
 
+from advisors import check_advisor
 from sumo_runtime.network_model import NetworkError, load_network
 from sumo_runtime.run_setup import PreparedRun, prepare_run
 from sumo_runtime.run_spec import RunSpec, RunSpecError
@@ -46,7 +47,10 @@ def prepare(spec: RunSpec, settings: ServerSettings) -> PreparedRun:
     check_network(spec)
     out = settings.out_dir or Path(tempfile.mkdtemp(prefix=TEMP_PREFIX))
     try:
-        return prepare_run(spec, out)
+        prepared = prepare_run(spec, out)
+        for name in (settings.autopilot, settings.default_advisor):
+            check_advisor(name, prepared.network.name)
+        return prepared
     except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
         if settings.out_dir is None:
             shutil.rmtree(out, ignore_errors=True)

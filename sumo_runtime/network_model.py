@@ -94,6 +94,7 @@ class NetworkModel:
     node_types: dict[str, str] = field(default_factory=dict)
     # car lane -> car lanes feeding it through a node without a signal (the approach upstream)
     lane_predecessors: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    name: str = ""  # a bundled network's name, else its configuration file's stem
 
     def fringe_origins(self) -> list[str]:
         """Edges entering the network from a node that is not a junction of its interior."""
@@ -127,7 +128,8 @@ def _shape(text: str) -> tuple[tuple[float, float], ...]:
     return tuple(points)
 
 
-def load_network(path: str | Path) -> NetworkModel:
+def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
+    """``name``: the network's name (default: the file's name without .net.xml)."""
     path = Path(path)
     try:
         root = ET.parse(path).getroot()
@@ -215,6 +217,7 @@ def load_network(path: str | Path) -> NetworkModel:
         edge_to,
         node_types,
         {lane: tuple(p) for lane, p in predecessors.items()},
+        name or path.name.removesuffix(".xml").removesuffix(".net"),
     )
 
 

@@ -104,7 +104,7 @@ def prepare_run(spec: RunSpec, out_dir: Path, demand_scale: float = 1.0) -> Prep
     seed = spec.seed
     kinds = parse_scenario(spec.scenario)
     source = resolve_network(spec.network, list(spec.routes))
-    model = load_network(source.net_file)
+    model = load_network(source.net_file, source.label)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     own_routes = list(source.route_files)

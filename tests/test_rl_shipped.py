@@ -9,7 +9,7 @@ import pytest
 
 from advisors import make_advisor
 from advisors.controller import AdvisorController
-from advisors.registry import RL_ADVISORS
+from advisors.registry import PER_NETWORK, RL_ADVISORS
 from advisors.rl.unitsa import WEIGHTS
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
@@ -19,15 +19,20 @@ from .conftest import COLOGNE1, GRID_AND_CITY, needs_cologne1
 
 
 def test_weights_ship_small_with_the_record_that_made_them() -> None:
-    total = 0
-    for name in RL_ADVISORS:
-        weights, record = WEIGHTS / f"{name}.pt", WEIGHTS / f"{name}.json"
-        meta = json.loads(record.read_text())
-        assert meta["advisor"] == name and meta["steps"] > 0 and meta["wall_seconds"] > 0
+    """UniTSA's one model, and each baseline's weights for every network they ship for
+    (four_way at least), each beside the record of its training on that network."""
+    shipped = sorted(WEIGHTS.rglob("*.pt"))
+    names = {p.stem for p in shipped}
+    assert names == set(RL_ADVISORS) and (WEIGHTS / "unitsa.pt") in shipped
+    assert {p.stem for p in (WEIGHTS / "four_way").glob("*.pt")} == set(PER_NETWORK)
+    for weights in shipped:
+        meta = json.loads(weights.with_suffix(".json").read_text())
+        assert meta["advisor"] == weights.stem and meta["steps"] > 0 and meta["wall_seconds"] > 0
         assert meta["command"].startswith("lalight train") and "seed" in meta
         assert meta["weights_bytes"] == weights.stat().st_size
-        total += weights.stat().st_size
-    assert total < 10 * 1024 * 1024
+        if weights.parent != WEIGHTS:  # trained on the network it is shipped for
+            assert Path(meta["network"]).stem == weights.parent.name
+    assert sum(p.stat().st_size for p in shipped) < 10 * 1024 * 1024
 
 
 def _short_run(network: str, controller: str, tmp_path: Path, horizon: float = 300.0):
@@ -87,8 +92,9 @@ def test_one_forward_pass_decides_as_one_pass_per_junction(
     path, lights = network
     prepared = prepare_run(RunSpec(network=path, horizon=600), tmp_path)
     junctions = sorted(prepared.network.junctions)
-    batched = [make_advisor(name) for _ in junctions]
-    alone = [make_advisor(name) for _ in junctions]
+    # the four_way weights (a policy's origin does not matter to how it batches)
+    batched = [make_advisor(name, "four_way") for _ in junctions]
+    alone = [make_advisor(name, "four_way") for _ in junctions]
     decide_all = type(batched[0]).decide_all
     compared = 0
     with prepared.simulation() as sim:

@@ -12,10 +12,15 @@ phases), so one trained model runs on any junction of up to that size:
   phase; action: the phase to show; reward minus the junction's pressure; a DQN. Simplified:
   lanes are not split into segments.
 - AttendLight (Oroojlooy et al., NeurIPS 2020): attention over the movements of each phase
-  gives phase embeddings from which the phase is chosen; trained by policy gradient (PPO
-  here, REINFORCE in the paper). Simplified: the final attention over phases is a linear
-  layer over the padded phase embeddings, so a junction may have at most 8 phases.
-Phases a junction does not have are never chosen: their logits are masked at inference.
+  gives phase embeddings; one scorer shared by every phase (the paper's action attention)
+  turns each phase's embedding, beside the junction's pooled state, into its logit, so a
+  phase is judged by its movements, not by its index; trained by policy gradient (PPO here,
+  REINFORCE in the paper). Simplified: the scorer is a small MLP, not an LSTM-fed attention,
+  and a junction may have at most 8 phases. (Before, a linear layer over the 8 padded phase
+  embeddings gave the logits: each phase index had weights of its own to learn, and within
+  its budget it learned no useful policy, ATT 443.5 s on four_way.)
+Phases a junction does not have are never chosen: PressLight's logits for them are masked at
+inference, AttendLight's inside its network (so also while it trains).
 PressLight and AttendLight choose a phase; like ``advisors.max_pressure``, a chosen phase is held
 for a slot of PHASE_SLOT seconds before they choose again, in training and when deployed
 (without it, a policy that changes its mind every 5 s spends its time in yellow: from scratch
@@ -33,6 +38,7 @@ from torch import nn
 
 from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
+from sumo_runtime.scenarios import BUNDLED
 
 from .inference import BatchedPolicy, one_thread
 from .junction_matrix import MAX_MOVEMENTS, rows_of
@@ -67,6 +73,7 @@ def presslight_state(obs: JunctionObservation) -> np.ndarray:
 
 
 ATTEND_FEATURES = 6  # queue, occupancy, flow, sensor ok, lanes, valid
+NO_PHASE = -1e9  # the logit of a phase the junction does not have
 
 
 def attendlight_state(obs: JunctionObservation) -> np.ndarray:
@@ -90,13 +97,16 @@ def attendlight_state(obs: JunctionObservation) -> np.ndarray:
 
 
 class PhaseAttention(nn.Module):
-    """AttendLight's shape: attention over movements, pooled per phase, one logit each."""
+    """AttendLight's shape: attention over movements, pooled per phase, one shared scorer per
+    phase. Output: MAX_PHASES logits (phases the junction lacks at NO_PHASE), then the
+    junction's pooled state (``embed`` values, for a critic)."""
 
     def __init__(self, embed: int = 32):
         super().__init__()
         self.embed = nn.Sequential(nn.Linear(ATTEND_FEATURES, embed), nn.ReLU())
         self.attention = nn.MultiheadAttention(embed, 4, batch_first=True)
-        self.features_dim = embed * MAX_PHASES
+        self.score = nn.Sequential(nn.Linear(2 * embed, embed), nn.ReLU(), nn.Linear(embed, 1))
+        self.features_dim = MAX_PHASES + embed
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         feats, member = x[..., :ATTEND_FEATURES], x[..., ATTEND_FEATURES:]
@@ -107,7 +117,23 @@ class PhaseAttention(nn.Module):
         h = h + attended  # (batch, movements, embed)
         weights = member / member.sum(dim=1, keepdim=True).clamp(min=1.0)
         phases = torch.einsum("bmp,bme->bpe", weights, h)  # mean over each phase's movements
-        return phases.flatten(1)
+        mask = valid.float().unsqueeze(-1)
+        state = (h * mask).sum(dim=1) / mask.sum(dim=1)  # (batch, embed)
+        both = torch.cat([phases, state.unsqueeze(1).expand_as(phases)], dim=-1)
+        logits = self.score(both).squeeze(-1)
+        logits = logits.masked_fill(member.sum(dim=1) < 0.5, NO_PHASE)
+        return torch.cat([logits, state], dim=-1)
+
+
+class PhaseLogits(nn.Module):
+    """AttendLight at inference: the phase logits of ``PhaseAttention``."""
+
+    def __init__(self):
+        super().__init__()
+        self.attention = PhaseAttention()
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.attention(x)[..., :MAX_PHASES]
 
 
 def next_in_program(obs: JunctionObservation) -> int:
@@ -127,15 +153,24 @@ def mlp(inputs: int, outputs: int, activation: type[nn.Module], hidden: int = 64
 
 
 class ShippedPolicy(BatchedPolicy):
-    """A trained network plus how it reads a junction and what its action means."""
+    """A trained network plus how it reads a junction and what its action means.
 
-    def __init__(self, name: str, weights: Path | str | None = None):
+    ``network``: the name of the network it runs on, whose shipped weights it loads (each
+    baseline is trained where it runs); ``weights``: a weights file instead.
+    """
+
+    def __init__(self, name: str, weights: Path | str | None = None, network: str | None = None):
         self.name = name
-        path = Path(weights) if weights else WEIGHTS / f"{name}.pt"
-        if not path.is_file():
-            raise FileNotFoundError(
-                f"no trained weights at {path}; train them with lalight train --advisor {name}"
-            )
+        if weights:
+            path = Path(weights)
+            if not path.is_file():
+                raise ValueError(
+                    f"no trained weights at {path}; train them with lalight train --advisor {name}"
+                )
+        elif network:
+            path = shipped_weights(name, network)
+        else:
+            raise ValueError(f"{name} is trained per network: give the network it runs on")
         # one copy for every junction (the network is stateless), so they share a batch
         self.net = _load(name, str(path.resolve()), path.stat().st_mtime_ns)
 
@@ -168,6 +203,21 @@ class ShippedPolicy(BatchedPolicy):
         """Stateless between decisions."""
 
 
+def shipped_weights(name: str, network: str) -> Path:
+    """The weights of baseline ``name`` shipped for ``network`` (``WEIGHTS/<network>/``);
+    ValueError naming the networks it has weights for and the command that trains it."""
+    path = WEIGHTS / network / f"{name}.pt"
+    if path.is_file():
+        return path
+    have = sorted(p.parent.name for p in WEIGHTS.glob(f"*/{name}.pt"))
+    shipped = f"has weights for {', '.join(have)}" if have else "has weights for no network yet"
+    where = network if network in BUNDLED else f"<{network}'s .sumocfg>"
+    raise ValueError(
+        f"{name} has no weights for network {network!r}: it is trained per network, and "
+        f"{shipped}; train it for {network!r} with lalight train --advisor {name} --network {where}"
+    )
+
+
 @lru_cache(maxsize=8)
 def _load(name: str, path: str, mtime_ns: int) -> nn.Module:
     one_thread()
@@ -196,7 +246,5 @@ def action_count(name: str) -> int:
 def build_network(name: str) -> nn.Module:
     """The inference network; the trainer exports SB3's weights into exactly this shape."""
     if name == "attendlight":
-        features = PhaseAttention()
-        head = nn.Sequential(nn.Linear(features.features_dim, 64), nn.Tanh())
-        return nn.Sequential(features, head, nn.Linear(64, MAX_PHASES))
+        return PhaseLogits()
     return mlp(STATE_SIZES[name], action_count(name), nn.ReLU)

@@ -1,0 +1,117 @@
+"""The baselines are trained where they run: weights per network, chosen by network name,
+and one clear error where a network has none. AttendLight scores every phase with one shared
+scorer (what made it learn)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import anyio
+import numpy as np
+import pytest
+import torch
+from mcp import Client
+from stable_baselines3.common.vec_env import DummyVecEnv
+
+from advisors import make_advisor
+from advisors.registry import PER_NETWORK
+from advisors.rl.baseline_models import (
+    MAX_PHASES,
+    NO_PHASE,
+    WEIGHTS,
+    ShippedPolicy,
+    attendlight_state,
+    build_network,
+    shipped_weights,
+)
+from rl_training.train import _make_env, _model, inference_network, weights_folder
+from server.settings import ServerSettings
+from sumo_runtime.observation import JunctionObservation, MovementObservation
+from sumo_runtime.run_spec import RunSpec
+
+from .conftest import COLOGNE1, needs_cologne1
+from .server_helpers import MonitoredServer
+from .test_cli_errors import _cli, _one_error
+
+CITY = str(COLOGNE1 / "cologne1.sumocfg")  # a network no baseline has weights for
+
+
+@pytest.mark.parametrize("name", PER_NETWORK)
+def test_a_baseline_loads_the_weights_of_its_network(name: str) -> None:
+    assert shipped_weights(name, "four_way") == WEIGHTS / "four_way" / f"{name}.pt"
+    assert isinstance(make_advisor(name, "four_way"), ShippedPolicy)
+    with pytest.raises(ValueError) as missing:
+        make_advisor(name, "atlantis")
+    message = str(missing.value)
+    assert f"{name} has no weights for network 'atlantis'" in message
+    assert "four_way" in message  # a network that has them
+    assert f"lalight train --advisor {name} --network <atlantis's .sumocfg>" in message
+    with pytest.raises(ValueError, match="trained per network"):
+        make_advisor(name)
+
+
+def test_training_writes_a_baseline_beside_its_network_name() -> None:
+    assert weights_folder("presslight", RunSpec(network="three_way")) == WEIGHTS / "three_way"
+    assert weights_folder("unitsa", RunSpec(network="three_way")) == WEIGHTS  # one model
+
+
+@needs_cologne1
+def test_no_weights_for_the_network_is_one_cli_error() -> None:
+    proc = _cli("run", "--network", CITY, "--controller", "attendlight", "--horizon", "60")
+    _one_error(proc, "attendlight has no weights for network 'cologne1'")
+    proc = _cli("serve", "--network", CITY, "--autopilot", "presslight")
+    _one_error(proc, "presslight has no weights for network 'cologne1'")
+
+
+@needs_cologne1
+def test_no_weights_for_the_network_is_a_clear_tool_error(tmp_path: Path) -> None:
+    srv = MonitoredServer(RunSpec(network=CITY, horizon=60), ServerSettings(out_dir=tmp_path))
+
+    async def go():
+        async with Client(srv.server) as c:
+            asked = await c.call_tool(
+                "get_auxiliary_decision", {"junction_id": "L1", "advisor": "intellilight"}
+            )
+            after = await c.call_tool("step", {"seconds": 5})
+        return asked, after
+
+    asked, after = anyio.run(go)
+    assert asked.is_error
+    assert "intellilight has no weights for network 'cologne1'" in asked.content[0].text
+    assert "has weights for four_way" in asked.content[0].text
+    assert not after.is_error  # the run goes on
+
+
+def _junction(phases: tuple[tuple[str, ...], ...], current: int = 0) -> JunctionObservation:
+    queues = {"N-s": 12.0, "S-s": 10.0, "E-s": 1.0, "W-s": 0.0}
+    moves = tuple(
+        MovementObservation(m, "s", (f"{m}_0",), 5 * q, q, 300.0, 0.0) for m, q in queues.items()
+    )
+    return JunctionObservation("J", 100.0, moves, phases, current, 30.0, False)
+
+
+def test_attendlight_judges_a_phase_by_its_movements_not_its_index(tmp_path: Path) -> None:
+    """The exported network is the SB3 policy's actor; phases the junction lacks get no
+    probability; swapping two phases swaps their logits (one scorer for every phase)."""
+    vec = DummyVecEnv([_make_env(0, RunSpec(horizon=60), "attendlight")])
+    model = _model("attendlight", vec, 1, None)
+    frame = vec.reset()
+    vec.close()
+    net = inference_network("attendlight", model)
+    x = torch.as_tensor(frame)
+    with torch.no_grad():
+        expected = model.policy.get_distribution(x).distribution.logits
+        assert torch.allclose(torch.log_softmax(net(x), dim=1), expected, atol=1e-5)
+    torch.save(net.state_dict(), tmp_path / "attendlight.pt")
+    loaded = build_network("attendlight")
+    loaded.load_state_dict(torch.load(tmp_path / "attendlight.pt", weights_only=True))
+
+    ns, ew = ("N-s", "S-s"), ("E-s", "W-s")
+    with torch.no_grad():
+        one = loaded(torch.as_tensor(attendlight_state(_junction((ns, ew))))[None])[0]
+        swapped = loaded(torch.as_tensor(attendlight_state(_junction((ew, ns))))[None])[0]
+    assert one[2:].tolist() == [NO_PHASE] * (MAX_PHASES - 2)
+    assert np.allclose(one[:2].numpy(), swapped[:2].flip(0).numpy(), atol=1e-5)
+    assert one[0] != one[1]  # the two phases' queues differ, and so do their logits
+    advisor = ShippedPolicy("attendlight", tmp_path / "attendlight.pt")
+    assert advisor.decide(_junction((ns, ew))).phase in (0, 1)
