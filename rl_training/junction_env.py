@@ -1,6 +1,8 @@
 """A gymnasium environment around one signalised junction of a SUMO run.
 
-Each episode is a fresh simulated hour with its own seed. UniTSA's traffic-state
+Each episode is a fresh simulated hour with its own seed, and one junction, drawn at random,
+learns; on a network of several junctions the others follow MaxPressure meanwhile (a junction
+nobody drives would stay on its first phase and jam its neighbours). UniTSA's traffic-state
 augmentations are applied here: movement shuffling (a random row order per episode),
 movement masking (rows blanked at random), flow scaling (the demand of the episode scaled
 at random) and noise on the matrix.
@@ -16,6 +18,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 
+from advisors.max_pressure import MaxPressure
 from advisors.rl.junction_matrix import MAX_MOVEMENTS
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.run_setup import prepare_run
@@ -47,6 +50,7 @@ class JunctionEnv(gym.Env):
         self.sim: Simulation | None = None
         self.obs: JunctionObservation | None = None  # the observation the last step ended on
         self.junction = ""
+        self.neighbours: dict[str, MaxPressure] = {}  # the other junctions, and who drives them
         self.episode = Episode(self.rng)
         self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))
 
@@ -68,6 +72,7 @@ class JunctionEnv(gym.Env):
         self.sim.start()
         ids = sorted(prepared.network.junctions)
         self.junction = ids[int(self.rng.integers(0, len(ids)))]
+        self.neighbours = {jid: MaxPressure() for jid in ids if jid != self.junction}
         count = min(len(prepared.network.junctions[self.junction].movements), MAX_MOVEMENTS)
         episode = Episode(self.rng, aug.noise)
         episode.order = list(self.rng.permutation(count)) if aug.shuffle else None
@@ -87,6 +92,8 @@ class JunctionEnv(gym.Env):
         if not obs.in_transition:
             chosen = obs.current_phase if target is None else target
             self.sim.request_phase(self.junction, chosen)
+        for jid, advisor in self.neighbours.items():
+            self.sim.request_phase(jid, advisor.decide(self.sim.observe(jid)).phase)
         self.sim.step(self.interval)
         self.obs = obs = self.sim.observe(self.junction)
         reward = self.encoding.reward(obs, target is not None)

@@ -66,7 +66,7 @@ def make_obs(
 
 @pytest.mark.parametrize("name", sorted(ADVISORS))
 def test_registry_builds_advisor_with_matching_name(name: str) -> None:
-    advisor = make_advisor(name)
+    advisor = make_advisor(name, "four_way")
     assert isinstance(advisor, Advisor)
     assert advisor.name == name
     assert isinstance(advisor.decide(make_obs()), Decision)
@@ -89,7 +89,7 @@ def test_make_advisor_unknown_name_lists_valid_names() -> None:
 
 @pytest.mark.parametrize("name", sorted(ADVISORS))
 def test_in_transition_returns_current_phase(name: str) -> None:
-    advisor = make_advisor(name)
+    advisor = make_advisor(name, "four_way")
     # Heavy demand elsewhere and a long-expired green would make every rule switch otherwise.
     obs = make_obs(
         queue={"E1-s": 20, "E3-s": 20, "E2-l": 20},

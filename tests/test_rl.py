@@ -138,6 +138,27 @@ def test_training_environment_passes_gymnasium_checks(advisor: str) -> None:
         env.close()
 
 
+@pytest.mark.slow
+def test_on_a_grid_the_other_junctions_follow_max_pressure_while_one_learns() -> None:
+    """One junction of shanghai learns (here it only ever keeps); every other one is driven,
+    not left on its first phase."""
+    from rl_training.junction_env import JunctionEnv
+
+    env = JunctionEnv(RunSpec(network="shanghai", horizon=300), seed=4)
+    try:
+        env.reset()
+        assert len(env.neighbours) == 17 and env.junction not in env.neighbours
+        served = {jid: set() for jid in env.neighbours}
+        for _ in range(50):
+            env.step(0)
+            for jid in served:
+                served[jid].add(env.sim.observe(jid).current_phase)
+        assert env.sim.observe(env.junction).current_phase == 0
+        assert all(len(phases) > 1 for phases in served.values())
+    finally:
+        env.close()
+
+
 def test_every_rl_advisor_has_one_training_recipe() -> None:
     from advisors.registry import RL_ADVISORS
     from rl_training.train import RECIPES

@@ -21,7 +21,7 @@ from .conftest import COLOGNE1, GRID_AND_CITY, needs_cologne1
 def test_weights_ship_small_with_the_record_that_made_them() -> None:
     """UniTSA's one model, and each baseline's weights for every network they ship for
     (four_way at least), each beside the record of its training on that network."""
-    shipped = sorted(WEIGHTS.rglob("*.pt"))
+    shipped = sorted(p for p in WEIGHTS.rglob("*.pt") if ".resume." not in p.name)
     names = {p.stem for p in shipped}
     assert names == set(RL_ADVISORS) and (WEIGHTS / "unitsa.pt") in shipped
     assert {p.stem for p in (WEIGHTS / "four_way").glob("*.pt")} == set(PER_NETWORK)

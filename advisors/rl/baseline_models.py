@@ -19,8 +19,8 @@ phases), so one trained model runs on any junction of up to that size:
   and a junction may have at most 8 phases. (Before, a linear layer over the 8 padded phase
   embeddings gave the logits: each phase index had weights of its own to learn, and within
   its budget it learned no useful policy, ATT 443.5 s on four_way.)
-Phases a junction does not have are never chosen: PressLight's logits for them are masked at
-inference, AttendLight's inside its network (so also while it trains).
+Phases a junction does not have are never shown: PressLight choosing one keeps the current
+phase, in training and deployed alike; AttendLight's network gives them no probability.
 PressLight and AttendLight choose a phase; like ``advisors.max_pressure``, a chosen phase is held
 for a slot of PHASE_SLOT seconds before they choose again, in training and when deployed
 (without it, a policy that changes its mind every 5 s spends its time in yellow: from scratch
@@ -195,8 +195,9 @@ class ShippedPolicy(BatchedPolicy):
             return Decision(
                 target, f"{self.name}: {'next' if move else 'keep'} -> {phase_label(target)}"
             )
-        scores = scores[: min(n, MAX_PHASES)]
         target = int(torch.argmax(scores))
+        if target >= n:  # a phase the junction lacks means keep, as in training
+            return Decision(current, f"{self.name} keeps {phase_label(current)}")
         return Decision(target, f"{self.name} picks {phase_label(target)}")
 
     def reset(self) -> None:
