@@ -401,6 +401,7 @@ def train(
         raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
     if imitate and RECIPES[advisor].algorithm is not PPO:
         raise ValueError("imitation warm start is for the policy-gradient advisors")
+    out_dir.mkdir(parents=True, exist_ok=True)
     point = ResumePoint(out_dir, advisor)
     same = {"advisor": advisor, "run": spec.to_argv(), "steps": steps, "jobs": jobs}
     same |= {"imitate": imitate, "eval_every": eval_every}

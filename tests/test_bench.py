@@ -344,6 +344,29 @@ def test_real_network_checks_are_ratios_of_seed_means() -> None:
     assert cells["la-light/aux AEWT (emv)"] == "0.250"
 
 
+def test_rl_checks_compare_each_rl_advisor_in_normal_traffic() -> None:
+    from benchmarks.rl_checks import HEADER, check_rows
+
+    def r(scenario: str, controller: str, seed: int, att: float, unfinished: float) -> dict:
+        base = {"network": "net", "scenario": scenario, "controller": controller, "seed": seed}
+        return base | {"att": str(att), "unfinished": str(unfinished)}
+
+    rows = [
+        r("normal", "fixed_time", 1, 200, 30),
+        r("normal", "max_pressure", 1, 100, 10),
+        r("normal", "max_pressure", 2, 140, 20),
+        r("normal", "presslight", 1, 120, 12),
+        r("normal", "presslight", 2, 144, 20),
+        r("emv", "presslight", 1, 900, 99),  # another scenario: not counted
+    ]
+    (line,) = check_rows(rows)  # no row for an advisor that did not run
+    cells = dict(zip(HEADER, line, strict=True))
+    assert cells["advisor"] == "presslight" and cells["ATT"] == "132.0"
+    assert cells["/ fixed_time ATT"] == "0.660"
+    assert cells["/ max_pressure ATT"] == "1.100"
+    assert cells["unfinished"] == "16.0" and cells["max_pressure unfinished"] == "15.0"
+
+
 def test_tables_of_several_sweeps_render_together(tmp_path: Path, capsys) -> None:
     from benchmarks.tables import main
 
