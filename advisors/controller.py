@@ -27,7 +27,7 @@ class AdvisorController:
         self.name = name
         self.interval = interval
         self.advisors: dict[str, Advisor] = {
-            jid: make_advisor(name, network.name, **(params or {})) for jid in network.junctions
+            jid: make_advisor(name, network, **(params or {})) for jid in network.junctions
         }
         self.rationale: dict[str, str] = {}  # each junction's latest reason (the live view)
 

@@ -9,6 +9,7 @@ from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
 from advisors.sotl import SOTL
 from advisors.webster import Webster
+from sumo_runtime.network_model import NetworkModel
 
 
 # the RL advisors import PyTorch, so only when one is asked for
@@ -40,10 +41,9 @@ ADVISORS: dict[str, Callable[..., Advisor]] = {
 }
 
 
-def make_advisor(name: str, network: str | None = None, **params: object) -> Advisor:
-    """New advisor ``name`` for a junction of ``network`` (its name: a per-network advisor
-    loads the weights trained there) built with ``params`` (the class's constructor
-    arguments)."""
+def make_advisor(name: str, network: NetworkModel | None = None, **params: object) -> Advisor:
+    """New advisor ``name`` for a junction of ``network`` (a per-network advisor loads the
+    weights trained on it) built with ``params`` (the class's constructor arguments)."""
     try:
         factory = ADVISORS[name]
     except KeyError:
@@ -54,10 +54,15 @@ def make_advisor(name: str, network: str | None = None, **params: object) -> Adv
     return factory(**params)
 
 
-def check_advisor(name: str, network: str) -> None:
-    """ValueError when advisor ``name`` has nothing to run with on ``network``: a per-network
-    advisor without weights for it (the message names the networks that have them)."""
-    if name in PER_NETWORK:
+def check_advisor(name: str, network: NetworkModel) -> None:
+    """ValueError when advisor ``name`` has no weights to run with on ``network`` (the
+    message says which exist and how to train them)."""
+    if name == "unitsa":
+        from advisors.rl.inference import weights_file
+        from advisors.rl.unitsa import WEIGHTS
+
+        weights_file(WEIGHTS / "unitsa.pt", name)
+    elif name in PER_NETWORK:
         from advisors.rl.baseline_models import shipped_weights
 
         shipped_weights(name, network)

@@ -37,6 +37,7 @@ from tqdm import tqdm
 
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import SUMMARY_FILE, RunSummary
+from sumo_runtime.sources import network_name
 
 from .tables import render_tables
 
@@ -88,7 +89,7 @@ class BenchRun:
 
     @property
     def label(self) -> str:
-        return network_label(self.spec.network)
+        return network_name(self.spec.network)
 
     def folder(self, out_dir: Path) -> Path:
         return (
@@ -99,15 +100,6 @@ class BenchRun:
             / self.controller
             / f"seed{self.spec.seed}"
         )
-
-
-def network_label(network: str) -> str:
-    """The name a run reports for its network (the file stem for a .sumocfg path)."""
-    name = Path(network).name
-    for suffix in (".sumocfg", ".net.xml"):
-        if name.endswith(suffix):
-            return name[: -len(suffix)]
-    return network
 
 
 def check_networks(networks: Sequence[str]) -> None:
@@ -126,7 +118,7 @@ def check_networks(networks: Sequence[str]) -> None:
             )
         if not Path(n).is_file():
             raise ValueError(f"network configuration not found: {n}")
-    labels = [network_label(n) for n in networks]
+    labels = [network_name(n) for n in networks]
     if len(set(labels)) != len(labels):
         raise ValueError(f"two networks share a name, their run folders would clash: {labels}")
 
@@ -314,7 +306,7 @@ def write_outputs(
     from .charts import write_charts  # matplotlib is slow to import; workers never need it
 
     out = Path(sweep["out_dir"])
-    labels = [network_label(n) for n in sweep["networks"]]
+    labels = [network_name(n) for n in sweep["networks"]]
     scenarios, controllers = sweep["scenarios"], sweep["controllers"]
     write_csv(rows, out / "results.csv")
     write_csv(rows, out / "timings.csv", TIMING_COLUMNS)

@@ -12,7 +12,7 @@ from pathlib import Path
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
 
-from .controllers import check_controller, controller_names
+from .controllers import check_controller, check_weights, controller_names
 
 DEFAULT_NETWORKS = "three_way,four_way,shanghai"
 DEFAULT_SCENARIOS = "normal,emv,rbi,so"
@@ -120,6 +120,7 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
     for c in controllers:
         check_controller(c)
     plan(networks, scenarios, controllers, seeds, base)  # a bad scenario or seed fails here
+    check_weights(networks, controllers)
     return BenchConfig(
         networks,
         scenarios,

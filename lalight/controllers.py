@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from advisors.controller import signal_controller_names
 from client_examples.modes import MODES
 
@@ -13,3 +15,22 @@ def controller_names() -> list[str]:
 def check_controller(name: str) -> None:
     if name not in controller_names():
         raise ValueError(f"unknown controller {name!r}; valid: {', '.join(controller_names())}")
+
+
+def check_weights(networks: Sequence[str], controllers: Sequence[str]) -> None:
+    """ValueError, before any run starts, for an RL advisor among ``controllers`` that has no
+    weights for one of ``networks`` (a network that cannot be loaded is left to its runs)."""
+    from advisors import check_advisor
+    from advisors.registry import RL_ADVISORS
+    from sumo_runtime.network_model import NetworkError, load_network
+    from sumo_runtime.sources import resolve_network
+
+    rl = [c for c in controllers if c in RL_ADVISORS]
+    for n in networks if rl else ():
+        try:
+            source = resolve_network(n)
+            network = load_network(source.net_file, source.label)
+        except (NetworkError, ValueError):
+            continue
+        for c in rl:
+            check_advisor(c, network)

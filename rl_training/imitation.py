@@ -18,6 +18,8 @@ import torch
 
 from advisors import make_advisor
 from advisors.base import Advisor
+from sumo_runtime.network_model import load_network
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import resolve_network
 
 from .junction_env import JunctionEnv
@@ -26,8 +28,11 @@ from .teacher import CyclicPressure
 TEACHERS = ("cyclic_pressure",)  # besides every advisor name
 
 
-def make_teacher(name: str, network: str) -> Advisor:
-    return CyclicPressure() if name == "cyclic_pressure" else make_advisor(name, network)
+def make_teacher(name: str, spec: RunSpec) -> Advisor:
+    if name == "cyclic_pressure":
+        return CyclicPressure()
+    source = resolve_network(spec.network, list(spec.routes))
+    return make_advisor(name, load_network(source.net_file, source.label))
 
 
 @dataclass
@@ -148,8 +153,7 @@ def dagger(
 ) -> dict:
     """Round 0 follows the teacher only; round r acts as the teacher with p = 0.5**r."""
     rng = np.random.default_rng(seed)
-    spec = env.run_spec
-    teacher = make_teacher(teacher_name, resolve_network(spec.network, list(spec.routes)).label)
+    teacher = make_teacher(teacher_name, env.run_spec)
     data = Dataset()
     agreement: list[float] = []
     loss = 0.0

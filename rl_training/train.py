@@ -30,10 +30,10 @@ from torch import nn
 from advisors import ADVISORS
 from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
-from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
+from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network, file_sha256
 from advisors.rl.unitsa import WEIGHTS
 from sumo_runtime.run_spec import RunSpec
-from sumo_runtime.sources import resolve_network
+from sumo_runtime.sources import network_name, resolve_network
 
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 from .evaluation import VALIDATION_SEEDS, mean_att
@@ -64,15 +64,15 @@ class AttendLightExtractor(_NetworkExtractor):
 
 
 class _LogitsAndCritic(nn.Module):
-    """AttendLight's latent: its phase logits as they are for the actor, an MLP over the
+    """AttendLight's latent: its phase logits as they are for the actor, one layer over the
     junction's pooled state for the critic."""
 
     latent_dim_pi = MAX_PHASES
-    latent_dim_vf = 64
 
-    def __init__(self, features_dim: int):
+    def __init__(self, features_dim: int, hidden: int, activation: type[nn.Module]):
         super().__init__()
-        self.value = nn.Sequential(nn.Linear(features_dim - MAX_PHASES, 64), nn.Tanh())
+        self.latent_dim_vf = hidden
+        self.value = nn.Sequential(nn.Linear(features_dim - MAX_PHASES, hidden), activation())
 
     def forward(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         return self.forward_actor(features), self.forward_critic(features)
@@ -85,11 +85,13 @@ class _LogitsAndCritic(nn.Module):
 
 
 class PhaseScorePolicy(ActorCriticPolicy):
-    """PPO's actor-critic with AttendLight's phase logits as the action logits, unchanged:
-    SB3's usual linear action layer would mix the phases again."""
+    """PPO's actor-critic with AttendLight's phase logits as the action logits, unchanged
+    (SB3's usual linear action layer would mix the phases again); the critic is the first
+    ``vf`` layer of ``net_arch`` over the pooled state."""
 
     def _build_mlp_extractor(self) -> None:
-        self.mlp_extractor = _LogitsAndCritic(self.features_dim)
+        hidden = self.net_arch["vf"][0]  # type: ignore[index]
+        self.mlp_extractor = _LogitsAndCritic(self.features_dim, hidden, self.activation_fn)
 
     def _build(self, lr_schedule) -> None:
         super()._build(lr_schedule)
@@ -363,9 +365,7 @@ class ResumePoint:
 def weights_folder(advisor: str, spec: RunSpec) -> Path:
     """Where the package keeps ``advisor``'s weights: UniTSA's one model for every layout in
     WEIGHTS, a baseline's in WEIGHTS/<name of the network it is trained on>."""
-    if advisor in PER_NETWORK:
-        return WEIGHTS / resolve_network(spec.network, list(spec.routes)).label
-    return WEIGHTS
+    return WEIGHTS / network_name(spec.network) if advisor in PER_NETWORK else WEIGHTS
 
 
 def own_command() -> str:
@@ -377,7 +377,7 @@ def train(
     steps: int,
     jobs: int,
     spec: RunSpec,
-    out_dir: Path = WEIGHTS,
+    out_dir: Path | None = None,
     tensorboard: str | None = None,
     imitate: str | None = None,
     eval_every: int = 10_000,
@@ -401,6 +401,7 @@ def train(
         raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
     if imitate and RECIPES[advisor].algorithm is not PPO:
         raise ValueError("imitation warm start is for the policy-gradient advisors")
+    out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
     out_dir.mkdir(parents=True, exist_ok=True)
     point = ResumePoint(out_dir, advisor)
     same = {"advisor": advisor, "run": spec.to_argv(), "steps": steps, "jobs": jobs}
@@ -457,6 +458,7 @@ def train(
         "advisor": advisor,
         "command": command if command is not None else own_command(),
         "network": spec.network,
+        "net_sha256": file_sha256(resolve_network(spec.network, list(spec.routes)).net_file),
         "seed": seed,
         "steps": steps,
         "jobs": jobs,

@@ -16,7 +16,7 @@ class Autopilot:
 
     def __init__(self, advisor: str, network: NetworkModel):
         self.advisors: dict[str, Advisor] = {
-            jid: make_advisor(advisor, network.name) for jid in network.junctions
+            jid: make_advisor(advisor, network) for jid in network.junctions
         }
         self.manual: set[str] = set()  # junctions a client set a phase on before this step
         self.held: set[str] = set()  # junctions whose client request is still deferred

@@ -106,7 +106,7 @@ def serve(args: argparse.Namespace) -> int:
     from .http_transport import HttpLimits, load_token, serve_http
 
     spec = from_args(args)
-    check_network(spec)
+    check_network(spec, (args.autopilot, args.advisor))
     settings = settings_from(args, spec)
     token = load_token(args.token_file) if args.transport == "http" else None
     server = build_server(spec, settings)

@@ -48,9 +48,9 @@ class LiveRun:
         self.settings = settings
         self.prepared = prepared
         self.network = prepared.network
+        self.autopilot = Autopilot(settings.autopilot, self.network)  # before SUMO starts
         self.sim: Simulation = prepared.simulation(gui=settings.gui)
         self.sim.start()  # SimulationError when SUMO cannot load it
-        self.autopilot = Autopilot(settings.autopilot, self.network)
         self.log = DecisionLog()
         self.names = JunctionNames(list(self.network.junctions))
         self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, settings.autopilot)
@@ -193,7 +193,7 @@ class LiveRun:
         key = (j.id, name)
         if key not in self.consulted:
             try:
-                self.consulted[key] = make_advisor(name, self.network.name)
+                self.consulted[key] = make_advisor(name, self.network)
             except ValueError as exc:  # no weights for this network
                 raise UserError(str(exc)) from None
         decision = self.consulted[key].decide(self.sim.observe(j.id))

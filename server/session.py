@@ -7,7 +7,7 @@ import logging
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
 from pathlib import Path
 from typing import TypeVar
@@ -33,10 +33,14 @@ TEMP_PREFIX = "lalight-serve-"  # SUMO's outputs when the server was given no --
 log = logging.getLogger("lalight.server")
 
 
-def check_network(spec: RunSpec) -> None:
-    """Load the network of ``spec`` without touching the running simulation."""
+def check_network(spec: RunSpec, advisors: Iterable[str]) -> None:
+    """Load the network of ``spec``, and check that ``advisors`` can run on it, without
+    touching the running simulation."""
     try:
-        load_network(resolve_network(spec.network, list(spec.routes)).net_file)
+        source = resolve_network(spec.network, list(spec.routes))
+        network = load_network(source.net_file, source.label)
+        for name in advisors:
+            check_advisor(name, network)
     except (NetworkError, ValueError) as exc:
         raise UserError(str(exc)) from None
 
@@ -44,13 +48,10 @@ def check_network(spec: RunSpec) -> None:
 def prepare(spec: RunSpec, settings: ServerSettings) -> PreparedRun:
     """Everything a run needs before SUMO starts; any mistake surfaces here, while the
     current run is still untouched."""
-    check_network(spec)
+    check_network(spec, (settings.autopilot, settings.default_advisor))
     out = settings.out_dir or Path(tempfile.mkdtemp(prefix=TEMP_PREFIX))
     try:
-        prepared = prepare_run(spec, out)
-        for name in (settings.autopilot, settings.default_advisor):
-            check_advisor(name, prepared.network.name)
-        return prepared
+        return prepare_run(spec, out)
     except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
         if settings.out_dir is None:
             shutil.rmtree(out, ignore_errors=True)

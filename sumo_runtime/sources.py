@@ -13,7 +13,7 @@ from .scenarios import BUNDLED, BundledNetwork, bundled_names
 
 @dataclass(frozen=True)
 class NetworkSource:
-    label: str  # bundled name or the file's stem
+    label: str  # network_name of what the user named
     net_file: Path
     route_files: tuple[Path, ...] = ()  # the network's own demand (not for bundled ones)
     additional_files: tuple[Path, ...] = ()
@@ -23,6 +23,16 @@ class NetworkSource:
     def files(self) -> tuple[Path, ...]:
         """Every file the run reads."""
         return (self.net_file, *self.route_files, *self.additional_files)
+
+
+def network_name(network: str) -> str:
+    """The name of the network a user names: a bundled network's own, else the file's name
+    without .sumocfg or .net.xml (runs report it; a baseline's weights are kept under it)."""
+    name = Path(network).name
+    for suffix in (".sumocfg", ".net.xml"):
+        if name.endswith(suffix):
+            return name[: -len(suffix)]
+    return network
 
 
 def _valid() -> str:
@@ -50,7 +60,7 @@ def resolve_network(network: str, routes: list[str] | None = None) -> NetworkSou
         for f in files:
             if not f.is_file():
                 raise NetworkError(f"route file not found: {f}")
-        return NetworkSource(path.name.removesuffix(".net.xml"), path, files)
+        return NetworkSource(network_name(network), path, files)
     raise NetworkError(f"unknown network {network!r}; valid: {_valid()}")
 
 
@@ -80,7 +90,7 @@ def _from_sumocfg(path: Path) -> NetworkSource:
             f"{path}: <begin> must be a number of seconds, got {begin[0]!r}"
         ) from None
     source = NetworkSource(
-        label=path.stem,
+        label=network_name(str(path)),
         net_file=base / nets[0],
         route_files=tuple(base / r for r in values("route-files")),
         additional_files=tuple(base / a for a in values("additional-files")),

@@ -53,3 +53,22 @@ GRID_AND_CITY = [
         marks=needs_shared("ingolstadt21"),
     ),
 ]
+
+
+def bundled_model(name: str):
+    """The NetworkModel of bundled network ``name``, named as runs name it."""
+    from sumo_runtime.network_model import load_network
+    from sumo_runtime.scenarios import BUNDLED
+
+    return load_network(BUNDLED[name].net_file, name)
+
+
+def cologne1_named(folder: Path, name: str) -> Path:
+    """A .sumocfg called ``name`` in ``folder`` that runs cologne1's network and demand."""
+    config = folder / f"{name}.sumocfg"
+    config.write_text(
+        f'<configuration><input><net-file value="{COLOGNE1 / "cologne1.net.xml"}"/>'
+        f'<route-files value="{COLOGNE1 / "cologne1.rou.xml"}"/></input>'
+        '<time><begin value="25200"/><end value="28800"/></time></configuration>'
+    )
+    return config

@@ -11,6 +11,8 @@ from advisors.sotl import SOTL
 from advisors.webster import Webster, lost_time_per_cycle, webster_cycle, webster_plan
 from sumo_runtime.observation import FAILED, JunctionObservation, MovementObservation
 
+from .conftest import bundled_model
+
 MOVEMENT_IDS = ("E1-s", "E1-l", "E2-s", "E2-l", "E3-s", "E3-l", "E4-s", "E4-l")
 PHASES = (("E1-s", "E3-s"), ("E1-l", "E3-l"), ("E2-s", "E4-s"), ("E2-l", "E4-l"))
 
@@ -66,7 +68,7 @@ def make_obs(
 
 @pytest.mark.parametrize("name", sorted(ADVISORS))
 def test_registry_builds_advisor_with_matching_name(name: str) -> None:
-    advisor = make_advisor(name, "four_way")
+    advisor = make_advisor(name, bundled_model("four_way"))
     assert isinstance(advisor, Advisor)
     assert advisor.name == name
     assert isinstance(advisor.decide(make_obs()), Decision)
@@ -89,7 +91,7 @@ def test_make_advisor_unknown_name_lists_valid_names() -> None:
 
 @pytest.mark.parametrize("name", sorted(ADVISORS))
 def test_in_transition_returns_current_phase(name: str) -> None:
-    advisor = make_advisor(name, "four_way")
+    advisor = make_advisor(name, bundled_model("four_way"))
     # Heavy demand elsewhere and a long-expired green would make every rule switch otherwise.
     obs = make_obs(
         queue={"E1-s": 20, "E3-s": 20, "E2-l": 20},

@@ -26,22 +26,23 @@ from advisors.rl.baseline_models import (
 )
 from rl_training.train import _make_env, _model, inference_network, weights_folder
 from server.settings import ServerSettings
+from sumo_runtime.network_model import load_network
 from sumo_runtime.observation import JunctionObservation, MovementObservation
 from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.scenarios import BUNDLED
 
-from .conftest import COLOGNE1, needs_cologne1
+from .conftest import ROOT, bundled_model, cologne1_named, needs_cologne1
 from .server_helpers import MonitoredServer
 from .test_cli_errors import _cli, _one_error
-
-CITY = str(COLOGNE1 / "cologne1.sumocfg")  # a network no baseline has weights for
 
 
 @pytest.mark.parametrize("name", PER_NETWORK)
 def test_a_baseline_loads_the_weights_of_its_network(name: str) -> None:
-    assert shipped_weights(name, "four_way") == WEIGHTS / "four_way" / f"{name}.pt"
-    assert isinstance(make_advisor(name, "four_way"), ShippedPolicy)
+    four_way = bundled_model("four_way")
+    assert shipped_weights(name, four_way) == WEIGHTS / "four_way" / f"{name}.pt"
+    assert isinstance(make_advisor(name, four_way), ShippedPolicy)
     with pytest.raises(ValueError) as missing:
-        make_advisor(name, "atlantis")
+        make_advisor(name, load_network(BUNDLED["four_way"].net_file, "atlantis"))
     message = str(missing.value)
     assert f"{name} has no weights for network 'atlantis'" in message
     assert "four_way" in message  # a network that has them
@@ -50,22 +51,35 @@ def test_a_baseline_loads_the_weights_of_its_network(name: str) -> None:
         make_advisor(name)
 
 
+@pytest.mark.parametrize("name", PER_NETWORK)
+def test_another_network_of_the_same_name_does_not_get_its_weights(name: str) -> None:
+    """A user's own four_way.sumocfg is not the bundled four_way its weights were trained on."""
+    impostor = load_network(BUNDLED["three_way"].net_file, "four_way")
+    with pytest.raises(ValueError, match="trained on another network of that name"):
+        make_advisor(name, impostor)
+
+
 def test_training_writes_a_baseline_beside_its_network_name() -> None:
     assert weights_folder("presslight", RunSpec(network="three_way")) == WEIGHTS / "three_way"
     assert weights_folder("unitsa", RunSpec(network="three_way")) == WEIGHTS  # one model
 
 
 @needs_cologne1
-def test_no_weights_for_the_network_is_one_cli_error() -> None:
-    proc = _cli("run", "--network", CITY, "--controller", "attendlight", "--horizon", "60")
-    _one_error(proc, "attendlight has no weights for network 'cologne1'")
-    proc = _cli("serve", "--network", CITY, "--autopilot", "presslight")
-    _one_error(proc, "presslight has no weights for network 'cologne1'")
+def test_no_weights_for_the_network_is_one_cli_error(tmp_path: Path) -> None:
+    city = str(cologne1_named(tmp_path, "no_weights_city"))
+    proc = _cli("run", "--network", city, "--controller", "attendlight", "--horizon", "60")
+    _one_error(proc, "attendlight has no weights for network 'no_weights_city'")
+    proc = _cli("serve", "--network", city, "--autopilot", "presslight")
+    _one_error(proc, "presslight has no weights for network 'no_weights_city'")
+    proc = _cli("bench", "--networks", f"four_way,{city}", "--controllers", "presslight")
+    _one_error(proc, "presslight has no weights for network 'no_weights_city'")
+    assert not (ROOT / "runs" / "sweep" / "runs" / "no_weights_city").exists()  # none started
 
 
 @needs_cologne1
 def test_no_weights_for_the_network_is_a_clear_tool_error(tmp_path: Path) -> None:
-    srv = MonitoredServer(RunSpec(network=CITY, horizon=60), ServerSettings(out_dir=tmp_path))
+    city = str(cologne1_named(tmp_path, "no_weights_city"))
+    srv = MonitoredServer(RunSpec(network=city, horizon=60), ServerSettings(out_dir=tmp_path))
 
     async def go():
         async with Client(srv.server) as c:
@@ -77,7 +91,7 @@ def test_no_weights_for_the_network_is_a_clear_tool_error(tmp_path: Path) -> Non
 
     asked, after = anyio.run(go)
     assert asked.is_error
-    assert "intellilight has no weights for network 'cologne1'" in asked.content[0].text
+    assert "intellilight has no weights for network 'no_weights_city'" in asked.content[0].text
     assert "has weights for four_way" in asked.content[0].text
     assert not after.is_error  # the run goes on
 

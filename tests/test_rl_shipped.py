@@ -6,16 +6,20 @@ import json
 from pathlib import Path
 
 import pytest
+import torch
 
 from advisors import make_advisor
 from advisors.controller import AdvisorController
 from advisors.registry import PER_NETWORK, RL_ADVISORS
+from advisors.rl.attention_model import PolicyHead
+from advisors.rl.baseline_models import build_network, shipped_weights
 from advisors.rl.unitsa import WEIGHTS
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.sources import network_name
 
-from .conftest import COLOGNE1, GRID_AND_CITY, needs_cologne1
+from .conftest import COLOGNE1, GRID_AND_CITY, bundled_model, needs_cologne1
 
 
 def test_weights_ship_small_with_the_record_that_made_them() -> None:
@@ -24,14 +28,17 @@ def test_weights_ship_small_with_the_record_that_made_them() -> None:
     shipped = sorted(p for p in WEIGHTS.rglob("*.pt") if ".resume." not in p.name)
     names = {p.stem for p in shipped}
     assert names == set(RL_ADVISORS) and (WEIGHTS / "unitsa.pt") in shipped
-    assert {p.stem for p in (WEIGHTS / "four_way").glob("*.pt")} == set(PER_NETWORK)
+    assert {p.stem for p in shipped if p.parent.name == "four_way"} == set(PER_NETWORK)
     for weights in shipped:
         meta = json.loads(weights.with_suffix(".json").read_text())
         assert meta["advisor"] == weights.stem and meta["steps"] > 0 and meta["wall_seconds"] > 0
         assert meta["command"].startswith("lalight train") and "seed" in meta
         assert meta["weights_bytes"] == weights.stat().st_size
         if weights.parent != WEIGHTS:  # trained on the network it is shipped for
-            assert Path(meta["network"]).stem == weights.parent.name
+            assert network_name(meta["network"]) == weights.parent.name
+            assert shipped_weights(weights.stem, bundled_model(weights.parent.name)) == weights
+        net = build_network(weights.stem) if weights.parent != WEIGHTS else PolicyHead()
+        net.load_state_dict(torch.load(weights, weights_only=True))  # today's shapes
     assert sum(p.stat().st_size for p in shipped) < 10 * 1024 * 1024
 
 
@@ -93,8 +100,8 @@ def test_one_forward_pass_decides_as_one_pass_per_junction(
     prepared = prepare_run(RunSpec(network=path, horizon=600), tmp_path)
     junctions = sorted(prepared.network.junctions)
     # the four_way weights (a policy's origin does not matter to how it batches)
-    batched = [make_advisor(name, "four_way") for _ in junctions]
-    alone = [make_advisor(name, "four_way") for _ in junctions]
+    batched = [make_advisor(name, bundled_model("four_way")) for _ in junctions]
+    alone = [make_advisor(name, bundled_model("four_way")) for _ in junctions]
     decide_all = type(batched[0]).decide_all
     compared = 0
     with prepared.simulation() as sim:

@@ -29,6 +29,8 @@ both gridlocked four_way, ATT over 400 s, within their training budget).
 
 from __future__ import annotations
 
+import hashlib
+import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -37,10 +39,11 @@ import torch
 from torch import nn
 
 from advisors.base import Decision, hold_during_transition, phase_label
+from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.scenarios import BUNDLED
 
-from .inference import BatchedPolicy, one_thread
+from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MAX_MOVEMENTS, rows_of
 
 MAX_PHASES = 8
@@ -155,19 +158,17 @@ def mlp(inputs: int, outputs: int, activation: type[nn.Module], hidden: int = 64
 class ShippedPolicy(BatchedPolicy):
     """A trained network plus how it reads a junction and what its action means.
 
-    ``network``: the name of the network it runs on, whose shipped weights it loads (each
-    baseline is trained where it runs); ``weights``: a weights file instead.
+    ``network``: the network it runs on, whose shipped weights it loads (each baseline is
+    trained where it runs); ``weights``: a weights file instead.
     """
 
-    def __init__(self, name: str, weights: Path | str | None = None, network: str | None = None):
+    def __init__(
+        self, name: str, weights: Path | str | None = None, network: NetworkModel | None = None
+    ):
         self.name = name
         if weights:
-            path = Path(weights)
-            if not path.is_file():
-                raise ValueError(
-                    f"no trained weights at {path}; train them with lalight train --advisor {name}"
-                )
-        elif network:
+            path = weights_file(Path(weights), name)
+        elif network is not None:
             path = shipped_weights(name, network)
         else:
             raise ValueError(f"{name} is trained per network: give the network it runs on")
@@ -204,19 +205,38 @@ class ShippedPolicy(BatchedPolicy):
         """Stateless between decisions."""
 
 
-def shipped_weights(name: str, network: str) -> Path:
-    """The weights of baseline ``name`` shipped for ``network`` (``WEIGHTS/<network>/``);
-    ValueError naming the networks it has weights for and the command that trains it."""
-    path = WEIGHTS / network / f"{name}.pt"
-    if path.is_file():
-        return path
-    have = sorted(p.parent.name for p in WEIGHTS.glob(f"*/{name}.pt"))
-    shipped = f"has weights for {', '.join(have)}" if have else "has weights for no network yet"
-    where = network if network in BUNDLED else f"<{network}'s .sumocfg>"
-    raise ValueError(
-        f"{name} has no weights for network {network!r}: it is trained per network, and "
-        f"{shipped}; train it for {network!r} with lalight train --advisor {name} --network {where}"
-    )
+def shipped_weights(name: str, network: NetworkModel) -> Path:
+    """The weights of baseline ``name`` shipped for ``network``: ``WEIGHTS/<its name>/``, and
+    trained on that very network file (the record's ``net_sha256``). ValueError naming the
+    networks it has weights for and the command that trains it."""
+    path = WEIGHTS / network.name / f"{name}.pt"
+    where = network.name if network.name in BUNDLED else f"<{network.name}'s .sumocfg>"
+    train = f"lalight train --advisor {name} --network {where}"
+    if not path.is_file():
+        have = sorted(p.parent.name for p in WEIGHTS.glob(f"*/{name}.pt"))
+        shipped = f"has weights for {', '.join(have)}" if have else "has weights for no network yet"
+        raise ValueError(
+            f"{name} has no weights for network {network.name!r}: it is trained per network, "
+            f"and {shipped}; train it for {network.name!r} with {train}"
+        )
+    record = json.loads(path.with_suffix(".json").read_text())
+    if record.get("net_sha256") != file_sha256(network.path):
+        raise ValueError(
+            f"{name}'s weights for {network.name!r} were trained on another network of that "
+            f"name, not on {network.path}: give this network a file name of its own and train "
+            f"it with lalight train --advisor {name} --network <that .sumocfg>"
+        )
+    return path
+
+
+def file_sha256(path: Path) -> str:
+    stat = path.stat()
+    return _sha256(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=16)
+def _sha256(path: str, mtime_ns: int, size: int) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 @lru_cache(maxsize=8)

@@ -9,6 +9,7 @@ thread, as ``rl_training`` does for training.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -16,6 +17,15 @@ from torch import nn
 
 from advisors.base import Decision
 from sumo_runtime.observation import JunctionObservation
+
+
+def weights_file(path: Path, advisor: str) -> Path:
+    """``path`` if it is a file; ValueError naming the command that trains ``advisor``."""
+    if not path.is_file():
+        raise ValueError(
+            f"no trained weights at {path}; train them with lalight train --advisor {advisor}"
+        )
+    return path
 
 
 def one_thread() -> None:

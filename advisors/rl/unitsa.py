@@ -16,7 +16,7 @@ from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.observation import JunctionObservation
 
 from .attention_model import PolicyHead
-from .inference import BatchedPolicy, one_thread
+from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MatrixHistory, junction_matrix, next_phase
 
 WEIGHTS = Path(__file__).resolve().parent / "weights"
@@ -25,10 +25,7 @@ STALE_AFTER = 10.0  # seconds between decisions after which the history starts a
 
 def load_policy(path: Path) -> PolicyHead:
     """The inference network of ``path``; one copy serves every junction (it is stateless)."""
-    if not path.is_file():
-        raise FileNotFoundError(
-            f"no trained weights at {path}; train them with lalight train --advisor {path.stem}"
-        )
+    path = weights_file(path, "unitsa")
     return _load(str(path.resolve()), path.stat().st_mtime_ns)
 
 
