@@ -206,14 +206,18 @@ def render_tables(
 
 
 def main(argv: list[str] | None = None) -> None:
-    """``python -m benchmarks.tables A/results.csv [B/results.csv ...]``: the tables of the
-    sweeps together (e.g. a classical sweep and an agent sweep over the same seeds)."""
+    """``python -m benchmarks.tables A/results.csv [B/results.csv ...] [--networks N,..]
+    [--scenarios S,..] [--controllers C,..]``: the tables of the sweeps together (e.g. a
+    classical sweep and an agent sweep over the same seeds), in the given orders (default:
+    as the rows come)."""
     import argparse
     import csv
     import sys
 
     parser = argparse.ArgumentParser(description="tables.md from one or more results.csv")
     parser.add_argument("results", nargs="+", help="results.csv files of sweeps")
+    for name in ("networks", "scenarios", "controllers"):
+        parser.add_argument(f"--{name}", default=None, help="comma separated, in table order")
     args = parser.parse_args(argv)
     rows: list[dict] = []
     for path in args.results:
@@ -223,7 +227,10 @@ def main(argv: list[str] | None = None) -> None:
         parser.error("the results files hold no runs")
     seeds = sorted({int(r["seed"]) for r in rows})
     horizon = float(rows[0]["horizon"])
-    sys.stdout.write(render_tables(rows, seeds, horizon))
+    orders = [
+        v.split(",") if v else None for v in (args.networks, args.scenarios, args.controllers)
+    ]
+    sys.stdout.write(render_tables(rows, seeds, horizon, *orders))
 
 
 if __name__ == "__main__":

@@ -378,3 +378,7 @@ def test_tables_of_several_sweeps_render_together(tmp_path: Path, capsys) -> Non
     out = capsys.readouterr().out
     assert "Seeds 1 (n = 1), horizon 600 s" in out
     assert "| la-light | **40.0** |" in out and "| static | <u>50.0</u> |" in out
+    assert out.index("| static |") < out.index("| la-light |")  # as the rows came
+    main([str(a), str(b), "--controllers", "la-light,static"])
+    out = capsys.readouterr().out
+    assert out.index("| la-light |") < out.index("| static |")  # as asked
