@@ -30,7 +30,7 @@ def _observation():
         sim.step(300)  # traffic on the detectors
         obs = sim.observe(sorted(prepared.network.junctions)[0])
         sim.close()
-    return obs
+    return obs, prepared.network
 
 
 def main() -> int:
@@ -47,7 +47,7 @@ def main() -> int:
     from advisors.rl import baseline_models, unitsa
     from advisors.rl.baseline_models import WEIGHTS, shipped_weights
 
-    obs = _observation()
+    obs, four_way = _observation()
     result: dict[str, object] = {"torch_import_ms": round(1000 * torch_import, 1)}
     for name in RL_ADVISORS:
         samples = []
@@ -55,9 +55,9 @@ def main() -> int:
             unitsa._load.cache_clear()
             baseline_models._load.cache_clear()
             t = time.perf_counter()
-            make_advisor(name, "four_way").decide(obs)
+            make_advisor(name, four_way).decide(obs)
             samples.append(time.perf_counter() - t)
-        weights = WEIGHTS / "unitsa.pt" if name == "unitsa" else shipped_weights(name, "four_way")
+        weights = WEIGHTS / "unitsa.pt" if name == "unitsa" else shipped_weights(name, four_way)
         result[name] = {
             "load_and_decide_median_ms": round(1000 * statistics.median(samples), 2),
             "weights_bytes": weights.stat().st_size,
