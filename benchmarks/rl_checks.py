@@ -10,13 +10,14 @@ shows n/a.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 from pathlib import Path
 
 from advisors.registry import RL_ADVISORS
 
+from .harness import read_csv
 from .real_network_checks import _mean, _num, _ratio
+from .tables import _line
 
 HEADER = [
     "network",
@@ -55,19 +56,15 @@ def check_rows(rows: list[dict]) -> list[list[str]]:
 
 
 def render(lines: list[list[str]]) -> str:
-    table = [HEADER, ["---", "---"] + ["---:"] * (len(HEADER) - 2), *lines]
-    return "\n".join("| " + " | ".join(row) + " |" for row in table)
+    aligns = ["---", "---"] + ["---:"] * (len(HEADER) - 2)
+    return "\n".join(_line(row) for row in (HEADER, aligns, *lines))
 
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results", type=Path, nargs="+", help="results.csv files of sweeps")
     args = parser.parse_args(argv)
-    rows: list[dict] = []
-    for path in args.results:
-        with path.open() as f:
-            rows += list(csv.DictReader(f))
-    print(render(check_rows(rows)))
+    print(render(check_rows([row for path in args.results for row in read_csv(path)])))
 
 
 if __name__ == "__main__":

@@ -22,14 +22,13 @@ def check_weights(networks: Sequence[str], controllers: Sequence[str]) -> None:
     weights for one of ``networks`` (a network that cannot be loaded is left to its runs)."""
     from advisors import check_advisor
     from advisors.registry import RL_ADVISORS
-    from sumo_runtime.network_model import NetworkError, load_network
+    from sumo_runtime.network_model import NetworkError
     from sumo_runtime.sources import resolve_network
 
     rl = [c for c in controllers if c in RL_ADVISORS]
     for n in networks if rl else ():
         try:
-            source = resolve_network(n)
-            network = load_network(source.net_file, source.label)
+            network = resolve_network(n).model()
         except (NetworkError, ValueError):
             continue
         for c in rl:

@@ -18,7 +18,6 @@ import torch
 
 from advisors import make_advisor
 from advisors.base import Advisor
-from sumo_runtime.network_model import load_network
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import resolve_network
 
@@ -31,8 +30,7 @@ TEACHERS = ("cyclic_pressure",)  # besides every advisor name
 def make_teacher(name: str, spec: RunSpec) -> Advisor:
     if name == "cyclic_pressure":
         return CyclicPressure()
-    source = resolve_network(spec.network, list(spec.routes))
-    return make_advisor(name, load_network(source.net_file, source.label))
+    return make_advisor(name, resolve_network(spec.network, list(spec.routes)).model())
 
 
 @dataclass

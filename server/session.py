@@ -15,7 +15,7 @@ from typing import TypeVar
 import anyio
 
 from advisors import check_advisor
-from sumo_runtime.network_model import NetworkError, load_network
+from sumo_runtime.network_model import NetworkError, NetworkModel
 from sumo_runtime.run_setup import PreparedRun, prepare_run
 from sumo_runtime.run_spec import RunSpec, RunSpecError
 from sumo_runtime.scenarios import bundled_names
@@ -33,25 +33,25 @@ TEMP_PREFIX = "lalight-serve-"  # SUMO's outputs when the server was given no --
 log = logging.getLogger("lalight.server")
 
 
-def check_network(spec: RunSpec, advisors: Iterable[str]) -> None:
-    """Load the network of ``spec``, and check that ``advisors`` can run on it, without
-    touching the running simulation."""
+def check_network(spec: RunSpec, advisors: Iterable[str]) -> NetworkModel:
+    """The network of ``spec``, once ``advisors`` are known to run on it; nothing touches the
+    running simulation."""
     try:
-        source = resolve_network(spec.network, list(spec.routes))
-        network = load_network(source.net_file, source.label)
+        network = resolve_network(spec.network, list(spec.routes)).model()
         for name in advisors:
             check_advisor(name, network)
     except (NetworkError, ValueError) as exc:
         raise UserError(str(exc)) from None
+    return network
 
 
 def prepare(spec: RunSpec, settings: ServerSettings) -> PreparedRun:
     """Everything a run needs before SUMO starts; any mistake surfaces here, while the
     current run is still untouched."""
-    check_network(spec, (settings.autopilot, settings.default_advisor))
+    network = check_network(spec, (settings.autopilot, settings.default_advisor))
     out = settings.out_dir or Path(tempfile.mkdtemp(prefix=TEMP_PREFIX))
     try:
-        return prepare_run(spec, out)
+        return prepare_run(spec, out, network=network)
     except (NetworkError, ValueError, OSError, ET.ParseError) as exc:
         if settings.out_dir is None:
             shutil.rmtree(out, ignore_errors=True)

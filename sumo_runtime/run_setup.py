@@ -10,7 +10,7 @@ from pathlib import Path
 
 from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write_routes
 from .events import EventSchedule, build_schedule, parse_scenario
-from .network_model import NetworkModel, load_network
+from .network_model import NetworkModel
 from .route_demand import check_routes, driven_edges, pick_emergency, read_vehicles
 from .run_spec import RunSpec
 from .scenarios import bundled_demand
@@ -99,12 +99,15 @@ def clear_outputs(folder: Path, inputs: Iterable[Path] = ()) -> None:
         (folder / SERVER_FOLDER).rmdir()
 
 
-def prepare_run(spec: RunSpec, out_dir: Path, demand_scale: float = 1.0) -> PreparedRun:
-    """``demand_scale`` multiplies the bundled demand (RL training varies it)."""
+def prepare_run(
+    spec: RunSpec, out_dir: Path, demand_scale: float = 1.0, network: NetworkModel | None = None
+) -> PreparedRun:
+    """``demand_scale`` multiplies the bundled demand (RL training varies it); ``network``:
+    the spec's network already parsed (``NetworkSource.model``), else it is parsed here."""
     seed = spec.seed
     kinds = parse_scenario(spec.scenario)
     source = resolve_network(spec.network, list(spec.routes))
-    model = load_network(source.net_file, source.label)
+    model = network or source.model()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     own_routes = list(source.route_files)

@@ -310,8 +310,7 @@ class Simulation:
                 self._scan_standstills()
                 self.sumo.close()
             except SimulationError:
-                if not self.gui:
-                    raise  # a sumo-gui already gone has nothing left to stop
+                pass  # only sumo-gui's calls raise it: a window already gone has nothing to stop
             finally:
                 self._closed = True
                 _open.remove(self)

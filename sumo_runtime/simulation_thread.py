@@ -34,7 +34,9 @@ def _glibc() -> ctypes.CDLL | None:
         libc = ctypes.CDLL(name) if name else None
     except OSError:
         return None
-    return libc if libc is not None and hasattr(libc, "mallopt") else None
+    # glibc: it sets the arena limit and counts arenas
+    wanted = ("mallopt", "malloc_info")
+    return libc if libc is not None and all(hasattr(libc, f) for f in wanted) else None
 
 
 _LIBC = _glibc()
@@ -54,7 +56,7 @@ TRIES = 64  # new threads at most before one without a fresh arena is taken
 
 def _arena_count() -> int | None:
     """How many malloc arenas glibc has made (``malloc_info``); None off glibc."""
-    if _LIBC is None or not hasattr(_LIBC, "malloc_info"):
+    if _LIBC is None:
         return None
     text, size = ctypes.c_char_p(), ctypes.c_size_t()
     stream = _LIBC.open_memstream(ctypes.byref(text), ctypes.byref(size))

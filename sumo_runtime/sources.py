@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from .network_model import NetworkError
+from .network_model import NetworkError, NetworkModel, load_network
 from .scenarios import BUNDLED, BundledNetwork, bundled_names
 
 
@@ -19,6 +19,10 @@ class NetworkSource:
     additional_files: tuple[Path, ...] = ()
     begin: float = 0.0
     bundled: BundledNetwork | None = None
+
+    def model(self) -> NetworkModel:
+        """The network, parsed, under this source's name."""
+        return load_network(self.net_file, self.label)
 
     def files(self) -> tuple[Path, ...]:
         """Every file the run reads."""
