@@ -45,8 +45,8 @@ safety interlock: an early request is deferred, never executed early.
    opposite approach and recent history.
 4. The auxiliary decision sees queues only: no advisor sees emergency vehicles, incidents or
    failed sensors (a failed sensor looks like an empty road to it), and unitsa only keeps
-   the current phase or moves to the next in program order. In normal traffic follow it
-   unless the queues say otherwise.
+   the current phase or moves to the next in program order that a vehicle waits for. In
+   normal traffic follow it unless the queues say otherwise.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
 
 ## Output format

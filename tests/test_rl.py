@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -121,6 +122,36 @@ def test_next_skips_a_phase_that_only_keeps_current_movements_green() -> None:
     at = {k: JunctionObservation("J", 0.0, base.movements, phases, k, 9.0, False) for k in range(4)}
     assert [next_phase(at[k]) for k in range(4)] == [2, 2, 0, 0]
     assert next_phase(obs()) == 1  # disjoint phases: plain program order
+
+
+def with_readings(o: JunctionObservation, readings: dict[str, tuple[float, float]]):
+    """``o`` with (occupancy, queue) replaced for the named movements."""
+    moves = tuple(
+        replace(m, occupancy=readings[m.movement_id][0], queue=readings[m.movement_id][1])
+        if m.movement_id in readings
+        else m
+        for m in o.movements
+    )
+    return replace(o, movements=moves)
+
+
+def test_next_skips_a_phase_nobody_waits_for() -> None:
+    base = obs(movements=6)
+    ids = [m.movement_id for m in base.movements]
+    three = replace(base, phases=((ids[0], ids[1]), (ids[2], ids[3]), (ids[4], ids[5])))
+    empty = {ids[2]: (0.0, 0.0), ids[3]: (0.0, 0.0)}
+    assert next_phase(three) == 1  # P2 has vehicles waiting: program order
+    assert next_phase(with_readings(three, empty)) == 2  # nobody on P2's detectors: P3
+    # one vehicle driving over P2's detectors (occupancy, no queue) is a call
+    assert next_phase(with_readings(three, {**empty, ids[3]: (4.0, 0.0)})) == 1
+    # a failed sensor is never read as "nobody waits"
+    assert next_phase(with_readings(three, {**empty, ids[2]: (FAILED, FAILED)})) == 1
+    # no phase wanted: the next one that releases something new
+    idle = {mid: (0.0, 0.0) for mid in ids}
+    assert next_phase(with_readings(three, idle)) == 1
+    # a call for a movement the current phase already serves keeps a phase in the cycle
+    shared = replace(three, phases=((ids[0], ids[1]), (ids[1], ids[2]), (ids[4], ids[5])))
+    assert next_phase(with_readings(shared, {ids[2]: (0.0, 0.0)})) == 1
 
 
 @pytest.mark.slow

@@ -13,7 +13,7 @@ from collections import deque
 
 import numpy as np
 
-from sumo_runtime.observation import JunctionObservation
+from sumo_runtime.observation import JunctionObservation, MovementObservation
 
 MAX_MOVEMENTS = 12
 HISTORY = 4  # decision steps of history fed to the model
@@ -37,18 +37,33 @@ FLOW_SCALE = 1800.0  # veh/h, one lane's saturation flow
 AGE_SCALE = 60.0  # seconds
 
 
+def waited_for(m: MovementObservation) -> bool:
+    """A vehicle stands or drives on the movement's detectors; a failed reading counts as one,
+    so a blind sensor never makes a phase look unwanted."""
+    return m.queue != 0 or m.occupancy != 0
+
+
 def next_phase(obs: JunctionObservation) -> int:
     """Where UniTSA's "next" leads: the next phase in program order that releases a movement
-    the current one does not. A phase that only keeps some of the current movements green (a
-    protected turn after a permissive one, as in cologne1) adds nothing to move on to, and
-    passing through it costs a minimum green and two yellows."""
+    the current one does not, and that a vehicle on its detectors waits for.
+
+    A phase that only keeps some of the current movements green (a protected turn after a
+    permissive one, as in cologne1) adds nothing to move on to, and passing through it costs a
+    minimum green and two yellows. A phase with no vehicle on the detectors of any of its
+    movements is skipped, as an actuated controller skips a phase nobody has called. When no
+    phase is wanted, the first that releases something new (program order)."""
     n = len(obs.phases)
     served = set(obs.phases[obs.current_phase])
-    for k in range(1, n):
-        candidate = (obs.current_phase + k) % n
-        if not set(obs.phases[candidate]) <= served:
+    readings = {m.movement_id: m for m in obs.movements}
+    releasing = [
+        candidate
+        for candidate in ((obs.current_phase + k) % n for k in range(1, n))
+        if not set(obs.phases[candidate]) <= served
+    ]
+    for candidate in releasing:
+        if any(waited_for(readings[mid]) for mid in obs.phases[candidate]):
             return candidate
-    return (obs.current_phase + 1) % n
+    return releasing[0] if releasing else (obs.current_phase + 1) % n
 
 
 def rows_of(obs: JunctionObservation) -> list:

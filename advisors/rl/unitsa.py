@@ -1,7 +1,8 @@
 """UniTSA as an advisor: the shipped universal policy, run with plain PyTorch on the CPU.
 
 The action is UniTSA's "keep the current phase or move to the next one" (in program
-order), which is what makes one model fit every junction layout.
+order, skipping a phase nobody waits for: ``junction_matrix.next_phase``), which is what
+makes one model fit every junction layout.
 """
 
 from __future__ import annotations
