@@ -2,11 +2,12 @@
 action, "keep the current phase or move to the next one".
 
 Max pressure proper may jump to any phase; the keep/next policy cannot, so cloning it maps a
-jump onto several short greens in a row. This rule compares only the current phase with the
-next one in program order and moves on when the next one's pressure exceeds the current
-one's by ``margin`` vehicles (or the current one has none); "next" is UniTSA's, which skips
-a phase nobody waits for. Measured on four_way normal, seeds 1-3, mean ATT, before that skip
-existed: margin 5 -> 99.3 s, 12 -> 97.0 s, 16 -> 96.8 s; max pressure 95.2 s.
+jump onto several short greens in a row. This rule compares only the current phase with
+UniTSA's "next" (``junction_matrix.next_phase``: program order, skipping phases that add
+nothing or that nobody waits for) and moves on when the next one's pressure exceeds the
+current one's by ``margin`` vehicles (or the current one has none). Measured on four_way
+normal, seeds 1-3, mean ATT, before "next" skipped phases nobody waits for: margin 5 ->
+99.3 s, 12 -> 97.0 s, 16 -> 96.8 s; max pressure 95.2 s.
 """
 
 from __future__ import annotations

@@ -43,9 +43,9 @@ safety interlock: an early request is deferred, never executed early.
    nobody. Prefer phases whose vehicles can actually move.
 3. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the
    opposite approach and recent history.
-4. The auxiliary decision sees queues only: no advisor sees emergency vehicles, incidents or
-   failed sensors (a failed sensor looks like an empty road to it), and unitsa only keeps
-   the current phase or moves to the next in program order that a vehicle waits for. In
+4. The auxiliary decision sees queues only: no advisor sees emergency vehicles or incidents,
+   a failed sensor looks like an empty road to the pressure advisors, and unitsa only keeps
+   the current phase or moves on in program order, skipping phases nobody waits for. In
    normal traffic follow it unless the queues say otherwise.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
 

@@ -149,6 +149,12 @@ def test_next_skips_a_phase_nobody_waits_for() -> None:
     # no phase wanted: the next one that releases something new
     idle = {mid: (0.0, 0.0) for mid in ids}
     assert next_phase(with_readings(three, idle)) == 1
+    # from the last phase the search wraps round: P1 empty, so P2
+    last = replace(three, current_phase=2)
+    assert next_phase(with_readings(last, {ids[0]: (0.0, 0.0), ids[1]: (0.0, 0.0)})) == 1
+    # no phase wanted, and P2 adds nothing to P1: the first that releases something new
+    subset = replace(three, phases=((ids[0], ids[1]), (ids[1],), (ids[4], ids[5])))
+    assert next_phase(with_readings(subset, idle)) == 2
     # a call for a movement the current phase already serves keeps a phase in the cycle
     shared = replace(three, phases=((ids[0], ids[1]), (ids[1], ids[2]), (ids[4], ids[5])))
     assert next_phase(with_readings(shared, {ids[2]: (0.0, 0.0)})) == 1

@@ -50,8 +50,10 @@ def next_phase(obs: JunctionObservation) -> int:
     A phase that only keeps some of the current movements green (a protected turn after a
     permissive one, as in cologne1) adds nothing to move on to, and passing through it costs a
     minimum green and two yellows. A phase with no vehicle on the detectors of any of its
-    movements is skipped, as an actuated controller skips a phase nobody has called. When no
-    phase is wanted, the first that releases something new (program order)."""
+    movements is skipped, as an actuated controller skips a phase nobody has called; a
+    vehicle on a movement it shares with the current phase counts (skipping on new movements
+    alone gridlocked ingolstadt21 seed 1: ATT 398.0 s against 215.5 s). When no phase is
+    wanted, the first that releases something new."""
     n = len(obs.phases)
     served = set(obs.phases[obs.current_phase])
     readings = {m.movement_id: m for m in obs.movements}
