@@ -2,8 +2,8 @@
 
     python -m benchmarks.rl_checks runs/sweep/results.csv [MORE.csv ...]
 
-Per network and RL advisor: its ATT against FixedTime's and MaxPressure's, and its unfinished
-trips beside MaxPressure's (a gridlock shows there). Prints one markdown table; a missing run
+Per network and RL advisor: its ATT against the network's own program's (static), FixedTime's
+and MaxPressure's, and its unfinished trips beside MaxPressure's (a gridlock shows there). Prints one markdown table; a missing run
 shows n/a.
 """
 
@@ -23,6 +23,7 @@ HEADER = [
     "network",
     "advisor",
     "ATT",
+    "/ static ATT",
     "/ fixed_time ATT",
     "/ max_pressure ATT",
     "unfinished",
@@ -46,6 +47,7 @@ def check_rows(rows: list[dict]) -> list[list[str]]:
                     network,
                     advisor,
                     _num(att),
+                    _ratio(att, m("static", "att")),
                     _ratio(att, m("fixed_time", "att")),
                     _ratio(att, m("max_pressure", "att")),
                     _num(m(advisor, "unfinished")),

@@ -352,6 +352,7 @@ def test_rl_checks_compare_each_rl_advisor_in_normal_traffic() -> None:
         return base | {"att": str(att), "unfinished": str(unfinished)}
 
     rows = [
+        r("normal", "static", 1, 160, 25),
         r("normal", "fixed_time", 1, 200, 30),
         r("normal", "max_pressure", 1, 100, 10),
         r("normal", "max_pressure", 2, 140, 20),
@@ -362,6 +363,7 @@ def test_rl_checks_compare_each_rl_advisor_in_normal_traffic() -> None:
     (line,) = check_rows(rows)  # no row for an advisor that did not run
     cells = dict(zip(HEADER, line, strict=True))
     assert cells["advisor"] == "presslight" and cells["ATT"] == "132.0"
+    assert cells["/ static ATT"] == "0.825"
     assert cells["/ fixed_time ATT"] == "0.660"
     assert cells["/ max_pressure ATT"] == "1.100"
     assert cells["unfinished"] == "16.0" and cells["max_pressure unfinished"] == "15.0"
