@@ -3,8 +3,8 @@
     python -m benchmarks.rl_checks runs/sweep/results.csv [MORE.csv ...]
 
 Per network and RL advisor: its ATT against the network's own program's (static), FixedTime's
-and MaxPressure's, and its unfinished trips beside MaxPressure's (a gridlock shows there). Prints one markdown table; a missing run
-shows n/a.
+and MaxPressure's, and its unfinished trips beside MaxPressure's (a gridlock shows there).
+Prints one markdown table; a missing run shows n/a.
 """
 
 from __future__ import annotations
