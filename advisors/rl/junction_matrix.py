@@ -43,29 +43,39 @@ def waited_for(m: MovementObservation) -> bool:
     return m.queue != 0 or m.occupancy != 0
 
 
-def next_phase(obs: JunctionObservation) -> int:
-    """Where UniTSA's "next" leads: the next phase in program order that releases a movement
-    the current one does not, and that a vehicle on its detectors waits for.
+def next_in_cycle(obs: JunctionObservation) -> int:
+    """The next phase in program order that releases a movement the current one does not.
 
     A phase that only keeps some of the current movements green (a protected turn after a
     permissive one, as in cologne1) adds nothing to move on to, and passing through it costs a
-    minimum green and two yellows. A phase with no vehicle on the detectors of any of its
-    movements is skipped, as an actuated controller skips a phase nobody has called; a
-    vehicle on a movement it shares with the current phase counts (skipping on new movements
-    alone gridlocked ingolstadt21 seed 1: ATT 398.0 s against 215.5 s). When no phase is
-    wanted, the first that releases something new."""
+    minimum green and two yellows. The matrix's ``in_next`` column marks this phase's
+    movements, as the shipped weights were trained with."""
+    n = len(obs.phases)
+    served = set(obs.phases[obs.current_phase])
+    for k in range(1, n):
+        candidate = (obs.current_phase + k) % n
+        if not set(obs.phases[candidate]) <= served:
+            return candidate
+    return (obs.current_phase + 1) % n
+
+
+def next_phase(obs: JunctionObservation) -> int:
+    """Where UniTSA's "next" leads: ``next_in_cycle``, or past it to the first phase in
+    program order that a vehicle waits for.
+
+    A phase with no vehicle on the detectors of any of its movements is skipped, as an
+    actuated controller skips a phase nobody has called; a vehicle on a movement it shares with
+    the current phase counts (skipping on new movements alone gridlocked ingolstadt21 seed 1:
+    ATT 398.0 s against 215.5 s). When no phase is wanted, ``next_in_cycle``."""
     n = len(obs.phases)
     served = set(obs.phases[obs.current_phase])
     readings = {m.movement_id: m for m in obs.movements}
-    releasing = [
-        candidate
-        for candidate in ((obs.current_phase + k) % n for k in range(1, n))
-        if not set(obs.phases[candidate]) <= served
-    ]
-    for candidate in releasing:
-        if any(waited_for(readings[mid]) for mid in obs.phases[candidate]):
+    for k in range(1, n):
+        candidate = (obs.current_phase + k) % n
+        movements = obs.phases[candidate]
+        if not set(movements) <= served and any(waited_for(readings[m]) for m in movements):
             return candidate
-    return releasing[0] if releasing else (obs.current_phase + 1) % n
+    return next_in_cycle(obs)
 
 
 def rows_of(obs: JunctionObservation) -> list:
@@ -86,7 +96,7 @@ def junction_matrix(obs: JunctionObservation, order: list[int] | None = None) ->
     out = np.zeros((MAX_MOVEMENTS, FEATURES), dtype=np.float32)
     n = len(obs.phases)
     current = set(obs.phases[obs.current_phase]) if n else set()
-    upcoming = set(obs.phases[next_phase(obs)]) if n else set()
+    upcoming = set(obs.phases[next_in_cycle(obs)]) if n else set()
     movements = rows_of(obs)
     rows = order if order is not None else list(range(len(movements)))
     age = 0.0 if obs.in_transition else min(obs.phase_age / AGE_SCALE, 2.0)
