@@ -116,7 +116,8 @@ def test_the_autopilot_is_named_in_the_listing_the_resource_and_the_prompt(conne
     assert "autopilot max_pressure drives every junction not set before a step" in listing
     assert scenario["scenario"]["autopilot"] == "max_pressure"
     assert "driven by the autopilot (max_pressure)" in prompt
-    assert "no advisor sees emergency vehicles, incidents or\n   failed sensors" in prompt
+    assert "no advisor sees emergency vehicles or incidents" in prompt
+    assert "a failed sensor looks like an empty road to the pressure advisors" in prompt
 
 
 @pytest.mark.parametrize("connect", TRANSPORTS, indirect=True)
