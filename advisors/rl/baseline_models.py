@@ -141,7 +141,7 @@ class PhaseLogits(nn.Module):
 
 def next_in_program(obs: JunctionObservation) -> int:
     """IntelliLight's "next": the following phase in program order (UniTSA's own "next" skips
-    subset phases, see ``junction_matrix.next_phase``)."""
+    subset phases and phases nobody waits for, see ``junction_matrix.next_phase``)."""
     return (obs.current_phase + 1) % len(obs.phases)
 
 

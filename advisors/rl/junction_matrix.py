@@ -43,38 +43,35 @@ def waited_for(m: MovementObservation) -> bool:
     return m.queue != 0 or m.occupancy != 0
 
 
-def next_in_cycle(obs: JunctionObservation) -> int:
-    """The next phase in program order that releases a movement the current one does not.
+def releasing(obs: JunctionObservation) -> list[int]:
+    """The phases after the current one, in program order, that release a movement it does not.
 
     A phase that only keeps some of the current movements green (a protected turn after a
     permissive one, as in cologne1) adds nothing to move on to, and passing through it costs a
-    minimum green and two yellows. The matrix's ``in_next`` column marks this phase's
-    movements, as the shipped weights were trained with."""
+    minimum green and two yellows."""
     n = len(obs.phases)
     served = set(obs.phases[obs.current_phase])
-    for k in range(1, n):
-        candidate = (obs.current_phase + k) % n
-        if not set(obs.phases[candidate]) <= served:
-            return candidate
-    return (obs.current_phase + 1) % n
+    ahead = ((obs.current_phase + k) % n for k in range(1, n))
+    return [p for p in ahead if not set(obs.phases[p]) <= served]
+
+
+def next_in_cycle(obs: JunctionObservation) -> int:
+    """The first of ``releasing`` (the following phase when there is none). The matrix's
+    ``in_next`` column marks this phase's movements, as the shipped weights were trained with."""
+    return next(iter(releasing(obs)), (obs.current_phase + 1) % len(obs.phases))
 
 
 def next_phase(obs: JunctionObservation) -> int:
-    """Where UniTSA's "next" leads: ``next_in_cycle``, or past it to the first phase in
-    program order that a vehicle waits for.
+    """Where UniTSA's "next" leads: the first of ``releasing`` that a vehicle waits for.
 
     A phase with no vehicle on the detectors of any of its movements is skipped, as an
     actuated controller skips a phase nobody has called; a vehicle on a movement it shares with
     the current phase counts (skipping on new movements alone gridlocked ingolstadt21 seed 1:
     ATT 398.0 s against 215.5 s). When no phase is wanted, ``next_in_cycle``."""
-    n = len(obs.phases)
-    served = set(obs.phases[obs.current_phase])
     readings = {m.movement_id: m for m in obs.movements}
-    for k in range(1, n):
-        candidate = (obs.current_phase + k) % n
-        movements = obs.phases[candidate]
-        if not set(movements) <= served and any(waited_for(readings[m]) for m in movements):
-            return candidate
+    for phase in releasing(obs):
+        if any(waited_for(readings[m]) for m in obs.phases[phase]):
+            return phase
     return next_in_cycle(obs)
 
 
