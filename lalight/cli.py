@@ -118,7 +118,12 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--advisor", default="unitsa")
     train.add_argument("--steps", type=int, default=150_000)
     train.add_argument("--jobs", type=int, default=2, help="environments, one SUMO process each")
-    add_run_arguments(train, network_default="four_way")
+    add_run_arguments(
+        train,
+        network_default="four_way",
+        network_help="; unitsa takes several, comma separated, one drawn per training hour, "
+        "such as its training shapes four_way,cross_2lane,t_2lane,cross_3x2",
+    )
     train.add_argument(
         "--out",
         default=None,
@@ -205,7 +210,9 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    spec = from_args(args)
+    # UniTSA trains one model over several networks: --network four_way,cross_2lane,...
+    first, *networks = [n.strip() for n in args.network.split(",") if n.strip()] or [""]
+    spec = from_args(args, network=first)
     candidates = args.seeds is not None or args.executor == "ray"
     if candidates:
         from .bench_command import split_list
@@ -238,7 +245,14 @@ def _cmd_train(args: argparse.Namespace) -> int:
         from .train_command import train_candidates
 
         job = TrainJob(
-            args.advisor, args.steps, args.jobs, spec, args.imitate, args.eval_every, own_command()
+            args.advisor,
+            args.steps,
+            args.jobs,
+            spec,
+            args.imitate,
+            args.eval_every,
+            own_command(),
+            tuple(networks),
         )
         record = train_candidates(job, seeds, out, args.executor, args.ray_address)
         print(json.dumps(record, indent=1))
@@ -253,6 +267,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         args.imitate,
         args.eval_every,
         resume=args.resume,
+        networks=networks,
     )
     print(json.dumps(record, indent=1))
     return 0

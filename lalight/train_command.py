@@ -30,6 +30,7 @@ class TrainJob:
     imitate: str | None
     eval_every: int
     command: str | None = None  # the driver's command line, for every candidate's record
+    networks: tuple[str, ...] = ()  # further networks mixed into the training (UniTSA)
 
 
 def train_in_scratch(job: TrainJob) -> Result:
@@ -48,6 +49,7 @@ def train_in_scratch(job: TrainJob) -> Result:
             job.imitate,
             job.eval_every,
             job.command,
+            networks=job.networks,
         )
         files = {p.name: p.read_bytes() for p in scratch.iterdir() if p.is_file()}
     finally:

@@ -15,30 +15,29 @@ from sumo_runtime.run_spec import RunSpec
 VALIDATION_SEEDS = (1001, 1002)  # apart from the seeds results are reported on (1-3)
 
 
-def episode_att(advisor: str, weights: str, spec: RunSpec) -> float:
+def episode_att(advisor: str, weights: str | None, spec: RunSpec) -> float:
+    """One hour's ATT under ``advisor`` (its own shipped weights, or none, when None)."""
     from advisors.controller import AdvisorController
     from sumo_runtime.episode import run_episode
     from sumo_runtime.run_setup import prepare_run
 
     with tempfile.TemporaryDirectory(prefix="lalight-eval-") as out:
         prepared = prepare_run(spec, Path(out))
-        controller = AdvisorController(
-            advisor, prepared.network, spec.interval, params={"weights": weights}
-        )
+        params = {"weights": weights} if weights is not None else None
+        controller = AdvisorController(advisor, prepared.network, spec.interval, params=params)
         return float(run_episode(prepared.simulation(), controller).att)
 
 
 def mean_att(
     advisor: str,
-    weights: Path,
+    weights: Path | None,
     spec: RunSpec,
     seeds: tuple[int, ...] = VALIDATION_SEEDS,
     workers: int = 2,
 ) -> float:
     """Mean ATT over ``seeds`` of ``spec`` (its own seed is not used)."""
     context = get_context("spawn")
+    path = str(weights) if weights is not None else None
     with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
-        futures = [
-            pool.submit(episode_att, advisor, str(weights), replace(spec, seed=s)) for s in seeds
-        ]
+        futures = [pool.submit(episode_att, advisor, path, replace(spec, seed=s)) for s in seeds]
         return sum(f.result() for f in futures) / len(futures)

@@ -11,6 +11,7 @@ first updates start from sensible advantages instead of undoing the cloned polic
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -163,6 +164,12 @@ def dagger(
         ]
         agreement.append(round(float(np.mean(shares)), 3))
         loss = clone(policy, data, epochs, rng)
+        print(
+            f"warm start: round {r + 1}/{rounds}, agreement with {teacher_name} "
+            f"{agreement[-1]:.3f}, {len(data.labels):,} labelled states",
+            file=sys.stderr,
+            flush=True,
+        )
     env.close()
     value_loss = fit_value(policy, data, epochs * 3, rng)
     return {

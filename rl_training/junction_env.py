@@ -1,17 +1,19 @@
 """A gymnasium environment around one signalised junction of a SUMO run.
 
-Each episode is a fresh simulated hour with its own seed, and one junction, drawn at random,
-learns; on a network of several junctions the others follow MaxPressure meanwhile (a junction
-nobody drives would stay on its first phase and jam its neighbours). UniTSA's traffic-state
-augmentations are applied here: movement shuffling (a random row order per episode),
-movement masking (rows blanked at random), flow scaling (the demand of the episode scaled
-at random) and noise on the matrix.
+Each episode is a fresh simulated hour with its own seed, on one of the environment's
+networks (drawn at random when it has several: UniTSA trains one model over several junction
+shapes), and one junction, drawn at random, learns; on a network of several junctions the
+others follow MaxPressure meanwhile (a junction nobody drives would stay on its first phase
+and jam its neighbours). UniTSA's traffic-state augmentations are applied here: movement
+shuffling (a random row order per episode), movement masking (rows blanked at random), flow
+scaling (the demand of the episode scaled at random) and noise on the matrix.
 """
 
 from __future__ import annotations
 
 import shutil
 import tempfile
+from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -33,14 +35,20 @@ class JunctionEnv(gym.Env):
 
     def __init__(
         self,
-        spec: RunSpec | None = None,
+        spec: RunSpec | Sequence[RunSpec] | None = None,
         seed: int = 0,
         augmentation: Augmentation | None = None,
         encoding: Encoding | None = None,
     ):
-        """``spec``: the network, scenario, horizon and timings of every episode; each
-        episode draws its own simulation seed from ``seed``."""
-        self.run_spec = spec or RunSpec()
+        """``spec``: the network, scenario, horizon and timings of every episode, or several
+        of them (same decision interval), one drawn per episode; each episode draws its own
+        simulation seed from ``seed``."""
+        self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))  # first: __del__ removes it
+        specs = [RunSpec()] if spec is None else [spec] if isinstance(spec, RunSpec) else spec
+        if not specs or len({s.steps_per_decision for s in specs}) != 1:
+            raise ValueError("the training networks need one decision interval between them")
+        self.specs = list(specs)
+        self.run_spec = self.specs[0]  # the current episode's
         self.interval = self.run_spec.steps_per_decision
         self.encoding = encoding or UniTSAEncoding()
         self.augmentation = augmentation or self.encoding.augmentation
@@ -52,7 +60,6 @@ class JunctionEnv(gym.Env):
         self.junction = ""
         self.neighbours: dict[str, MaxPressure] = {}  # the other junctions, and who drives them
         self.episode = Episode(self.rng)
-        self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))
 
     def _frame(self, obs: JunctionObservation) -> np.ndarray:
         return self.encoding.frame(obs, self.episode)
@@ -63,6 +70,8 @@ class JunctionEnv(gym.Env):
             self.rng = np.random.default_rng(seed)
         self.close()
         aug = self.augmentation
+        if len(self.specs) > 1:
+            self.run_spec = self.specs[int(self.rng.integers(0, len(self.specs)))]
         episode_seed = int(self.rng.integers(1_000, 1_000_000))
         scale = float(self.rng.uniform(*aug.scale))
         prepared = prepare_run(
@@ -79,7 +88,7 @@ class JunctionEnv(gym.Env):
         episode.masked[:count] = self.rng.random(count) < aug.mask_probability
         self.episode = episode
         self.obs = self.sim.observe(self.junction)
-        return self._frame(self.obs), {"junction": self.junction}
+        return self._frame(self.obs), {"junction": self.junction, "network": self.run_spec.network}
 
     def step(self, action: int):
         assert self.sim is not None

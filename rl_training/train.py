@@ -13,8 +13,8 @@ import shutil
 import sys
 import tempfile
 import time
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 from functools import partial
 from pathlib import Path
 
@@ -163,10 +163,10 @@ def ppo_policy_kwargs(advisor: str, own_critic: bool = False) -> dict:
     }
 
 
-def _make_env(rank: int, spec: RunSpec, advisor: str):
+def _make_env(rank: int, specs: Sequence[RunSpec], advisor: str):
     def build() -> JunctionEnv:
         encoding = RECIPES[advisor].encoding()
-        return JunctionEnv(spec, seed=spec.seed * 1000 + rank, encoding=encoding)
+        return JunctionEnv(specs, seed=specs[0].seed * 1000 + rank, encoding=encoding)
 
     return build
 
@@ -218,14 +218,21 @@ def next_multiple(steps: int, every: int) -> int:
     return (steps // every + 1) * every
 
 
-class BestCheckpoint(BaseCallback):
-    """Every ``every`` steps, scores the policy by ATT on validation hours (seeds apart from
-    the reported ones) and keeps the best; training curves of these methods are noisy, and
-    the last policy is not always the best one seen."""
+REFERENCE = "max_pressure"  # what validation on several networks measures against
 
-    def __init__(self, advisor: str, spec: RunSpec, path: Path, every: int):
+
+class BestCheckpoint(BaseCallback):
+    """Every ``every`` steps, scores the policy on validation hours (seeds apart from the
+    reported ones) and keeps the best; training curves of these methods are noisy, and the
+    last policy is not always the best one seen. The score is the ATT on one network; on
+    several, the mean over them of ATT / MaxPressure's ATT on the same hours (networks of
+    different sizes weigh the same)."""
+
+    def __init__(self, advisor: str, specs: Sequence[RunSpec], path: Path, every: int):
         super().__init__()
-        self.advisor, self.spec, self.path, self.every = advisor, spec, path, every
+        self.advisor, self.specs, self.path, self.every = advisor, list(specs), path, every
+        self.reference: dict[str, float] = {}  # network -> MaxPressure's validation ATT
+        self.by_network: list[tuple[int, dict[str, float]]] = []
         # candidates are scored from a scratch file: the weights at ``path`` stay as they
         # were until training ends, even if it is interrupted
         self.scratch = Path(tempfile.mkdtemp(prefix="lalight-train-")) / f"{advisor}.pt"
@@ -234,14 +241,37 @@ class BestCheckpoint(BaseCallback):
         self.next_at = every
         self.after_score: Callable[[], None] | None = None  # e.g. save a resume point
 
+    @property
+    def relative(self) -> bool:
+        return len(self.specs) > 1
+
+    def describe(self, score: float) -> str:
+        return f"{score:.3f}x {REFERENCE}" if self.relative else f"{score:.1f} s"
+
     def score(self, model, steps: int) -> None:
         net = inference_network(self.advisor, model)
         torch.save(net.state_dict(), self.scratch)
-        att = mean_att(self.advisor, self.scratch, self.spec)
-        self.scores.append((steps, round(att, 2)))
-        print(f"{self.advisor}: {steps} steps, validation ATT {att:.1f} s", file=sys.stderr)
-        if self.best is None or att < self.best[0]:
-            self.best = (att, steps, {k: v.clone() for k, v in net.state_dict().items()})
+        atts = {s.network: mean_att(self.advisor, self.scratch, s) for s in self.specs}
+        if self.relative:
+            for s in self.specs:
+                if s.network not in self.reference:
+                    self.reference[s.network] = round(mean_att(REFERENCE, None, s), 2)
+            score = sum(atts[n] / self.reference[n] for n in atts) / len(atts)
+            self.by_network.append((steps, {n: round(a, 2) for n, a in atts.items()}))
+            each = ", ".join(f"{n} {a:.1f} s" for n, a in atts.items())
+            print(
+                f"{self.advisor}: {steps} steps, validation {self.describe(score)} ({each})",
+                file=sys.stderr,
+            )
+        else:
+            score = next(iter(atts.values()))
+            print(
+                f"{self.advisor}: {steps} steps, validation ATT {self.describe(score)}",
+                file=sys.stderr,
+            )
+        self.scores.append((steps, round(score, 4 if self.relative else 2)))
+        if self.best is None or score < self.best[0]:
+            self.best = (score, steps, {k: v.clone() for k, v in net.state_dict().items()})
         if self.after_score is not None:
             self.after_score()
 
@@ -288,8 +318,8 @@ class Progress(BaseCallback):
             recent = self.episodes[-5:]
             parts.append(f"episode ATT {sum(recent) / len(recent):.1f} s (last {len(recent)})")
         if self.best.best is not None:
-            att, steps, _ = self.best.best
-            parts.append(f"best validation {att:.1f} s at {steps:,}")
+            score, steps, _ = self.best.best
+            parts.append(f"best validation {self.best.describe(score)} at {steps:,}")
         parts.append(f"{time.perf_counter() - self.started:.0f} s")
         return ", ".join(parts)
 
@@ -326,6 +356,7 @@ class ResumePoint:
         best = {"att": checkpoints.best[0], "steps": checkpoints.best[1]}
         record = {**state, "at_steps": model.num_timesteps}
         record |= {"scores": checkpoints.scores, "best": best}
+        record |= {"reference": checkpoints.reference, "by_network": checkpoints.by_network}
         aside[self._file(".json")].write_text(json.dumps(record, indent=1))
         for final, new in aside.items():
             if new.exists():
@@ -352,6 +383,8 @@ class ResumePoint:
         if isinstance(model, DQN) and self._file(".buffer.pkl").is_file():
             model.load_replay_buffer(self._file(".buffer.pkl"))
         checkpoints.scores = [tuple(s) for s in state["scores"]]
+        checkpoints.reference = state.get("reference", {})
+        checkpoints.by_network = [(k, dict(v)) for k, v in state.get("by_network", [])]
         best = torch.load(self._file(".best.pt"), weights_only=True)
         checkpoints.best = (state["best"]["att"], state["best"]["steps"], best)
         return model, state
@@ -383,12 +416,15 @@ def train(
     eval_every: int = 10_000,
     command: str | None = None,
     resume: bool = False,
+    networks: Sequence[str] = (),
 ) -> dict:
     """``spec``: the network, scenario, horizon and timings of the training hours, and the
-    training seed. ``imitate``: the teacher of the warm start; None means the advisor's
-    default (its recipe's teacher), "none" none at all. ``command``: the command line the
-    record keeps (default: this process's own). ``resume``: continue the interrupted
-    training of the same command from its last validation (``ResumePoint``)."""
+    training seed. ``networks``: further networks (bundled or training shapes) whose hours
+    are mixed in, one network drawn per episode; UniTSA's one model for every layout.
+    ``imitate``: the teacher of the warm start; None means the advisor's default (its
+    recipe's teacher), "none" none at all. ``command``: the command line the record keeps
+    (default: this process's own). ``resume``: continue the interrupted training of the
+    same command from its last validation (``ResumePoint``)."""
     seed = spec.seed
     if advisor not in RECIPES:
         raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
@@ -401,10 +437,18 @@ def train(
         raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
     if imitate and RECIPES[advisor].algorithm is not PPO:
         raise ValueError("imitation warm start is for the policy-gradient advisors")
+    if networks and advisor in PER_NETWORK:
+        raise ValueError(f"{advisor} is trained per network: give it one --network")
+    if networks and imitate and imitate not in TEACHERS:
+        valid = ", ".join(TEACHERS)
+        raise ValueError(f"on several networks the warm start's teacher must be one of: {valid}")
+    specs = [spec, *(replace(spec, network=n, routes=()) for n in networks if n != spec.network)]
     out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
     out_dir.mkdir(parents=True, exist_ok=True)
     point = ResumePoint(out_dir, advisor)
     same = {"advisor": advisor, "run": spec.to_argv(), "steps": steps, "jobs": jobs}
+    if len(specs) > 1:
+        same["networks"] = [s.network for s in specs]
     same |= {"imitate": imitate, "eval_every": eval_every}
     if resume and not point.exists():
         raise ValueError(
@@ -416,8 +460,8 @@ def train(
     torch.set_num_threads(1)
     started = time.perf_counter()
     weights = out_dir / f"{advisor}.pt"
-    checkpoints = BestCheckpoint(advisor, spec, weights, eval_every)
-    envs = [_make_env(k, spec, advisor) for k in range(jobs)]
+    checkpoints = BestCheckpoint(advisor, specs, weights, eval_every)
+    envs = [_make_env(k, specs, advisor) for k in range(jobs)]
     vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
     try:
         if resume:
@@ -428,7 +472,7 @@ def train(
             model = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
             imitation, spent, resumed = None, 0.0, []
             if imitate:
-                teacher_env = _make_env(99, spec, advisor)()
+                teacher_env = _make_env(99, specs, advisor)()
                 imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
 
         def save_point() -> None:
@@ -459,6 +503,16 @@ def train(
         "command": command if command is not None else own_command(),
         "network": spec.network,
         "net_sha256": file_sha256(resolve_network(spec.network, list(spec.routes)).net_file),
+        **(
+            {
+                "networks": {
+                    s.network: file_sha256(resolve_network(s.network, list(s.routes)).net_file)
+                    for s in specs
+                }
+            }
+            if len(specs) > 1
+            else {}
+        ),
         "seed": seed,
         "steps": steps,
         "jobs": jobs,
@@ -471,8 +525,15 @@ def train(
             "seeds": list(VALIDATION_SEEDS),
             "att_by_steps": checkpoints.scores,
             "shipped_after_steps": checkpoints.best[1],
-            "shipped_att": round(checkpoints.best[0], 2),
+            "shipped_att": round(checkpoints.best[0], 4 if checkpoints.relative else 2),
         },
     }
+    if checkpoints.relative:
+        # the scores above are then mean ATT / MaxPressure's ATT over the networks
+        record["validation"] |= {
+            "score": f"mean over the networks of ATT / {REFERENCE} ATT",
+            "reference_att": checkpoints.reference,
+            "att_by_network_by_steps": checkpoints.by_network,
+        }
     (out_dir / f"{advisor}.json").write_text(json.dumps(record, indent=1))
     return record

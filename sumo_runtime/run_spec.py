@@ -112,15 +112,18 @@ def add_run_arguments(
     *,
     network_default: str | None = None,
     single_run: bool = True,
+    network_help: str = "",
 ) -> None:
     """Add the run options to ``parser``. ``single_run=False`` leaves out network, routes,
-    scenario and seed, for commands that take lists of them (``bench``)."""
+    scenario and seed, for commands that take lists of them (``bench``). ``network_help``
+    is added to the --network help."""
     if single_run:
         parser.add_argument(
             "--network",
             required=network_default is None,
             default=network_default,
-            help="three_way, four_way, shanghai, a .sumocfg file, or a .net.xml with --routes",
+            help="three_way, four_way, shanghai, a .sumocfg file, or a .net.xml with --routes"
+            + network_help,
         )
         parser.add_argument("--routes", default="", help="route files (comma separated)")
         parser.add_argument("--scenario", default="normal", help=SCENARIOS_HELP)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .network_model import NetworkError, NetworkModel, load_network
-from .scenarios import BUNDLED, BundledNetwork, bundled_names
+from .scenarios import BUNDLED, TRAINING, BundledNetwork, bundled_names
 
 
 @dataclass(frozen=True)
@@ -45,10 +45,10 @@ def _valid() -> str:
 
 def resolve_network(network: str, routes: list[str] | None = None) -> NetworkSource:
     routes = routes or []
-    if network in BUNDLED:
+    if network in BUNDLED or network in TRAINING:
         if routes:
             raise NetworkError(f"--routes is only for a .net.xml network, not for {network!r}")
-        spec = BUNDLED[network]
+        spec = BUNDLED.get(network) or TRAINING[network]
         return NetworkSource(network, spec.net_file, bundled=spec)
     path = Path(network)
     if path.suffix == ".sumocfg":

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from sumo_runtime.network_model import NetworkError, load_network
-from sumo_runtime.scenarios import BUNDLED
+from sumo_runtime.scenarios import BUNDLED, TRAINING
 from sumo_runtime.scenarios.network_generator import generate_all
 
 from .conftest import COLOGNE1, needs_cologne1
@@ -82,6 +82,9 @@ def test_generator_regenerates_committed_networks_identically(tmp_path: Path) ->
     generate_all(tmp_path)
     for name, spec in BUNDLED.items():
         assert (tmp_path / name / f"{name}.net.xml").read_bytes() == spec.net_file.read_bytes()
+    for name, spec in TRAINING.items():
+        made = tmp_path / "training" / name / f"{name}.net.xml"
+        assert made.read_bytes() == spec.net_file.read_bytes()
 
 
 @needs_cologne1

@@ -234,3 +234,59 @@ def test_an_interrupted_training_resumes_from_its_last_validation(
     assert re.search(line + r"best validation [\d.]+ s at 600, \d+ s", said), said
     with pytest.raises(ValueError, match="nothing to resume"):
         train("intellilight", 1_300, 1, spec, out_dir=tmp_path, resume=True)
+
+
+def test_a_training_environment_over_several_networks_draws_one_per_episode() -> None:
+    """UniTSA's one model trains over several junction shapes: each hour is on one of them,
+    drawn from the environment's seed, so the same seed gives the same sequence."""
+    from rl_training.junction_env import JunctionEnv
+
+    specs = [RunSpec(network="four_way", horizon=30), RunSpec(network="t_2lane", horizon=30)]
+
+    def drawn(seed: int) -> list[tuple[str, int]]:
+        env = JunctionEnv(specs, seed=seed)
+        try:
+            out = []
+            for _ in range(6):
+                _, info = env.reset()
+                movements = len(env.sim.network.junctions[env.junction].movements)
+                out.append((info["network"], movements))
+            return out
+        finally:
+            env.close()
+
+    first = drawn(3)
+    assert first == drawn(3)
+    # both shapes come up, each with its own junction: 12 movements on the cross, 6 on the T
+    assert {n for n, _ in first} == {"four_way", "t_2lane"}
+    assert {m for n, m in first if n == "t_2lane"} == {6}
+    with pytest.raises(ValueError, match="one decision interval"):
+        JunctionEnv([specs[0], replace(specs[1], interval=10.0)])
+
+
+def test_a_baseline_refuses_several_training_networks(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="presslight is trained per network"):
+        train("presslight", 100, 1, RunSpec(), out_dir=tmp_path, networks=("t_2lane",))
+    with pytest.raises(ValueError, match="teacher must be one of: cyclic_pressure"):
+        train("unitsa", 100, 1, RunSpec(), out_dir=tmp_path, imitate="sotl", networks=("t_2lane",))
+
+
+@pytest.mark.slow
+def test_unitsa_trains_over_several_networks_and_scores_them_against_max_pressure(
+    tmp_path: Path,
+) -> None:
+    spec = RunSpec(horizon=300)
+    record = train(
+        "unitsa", 600, 1, spec, out_dir=tmp_path, imitate="none", eval_every=300,
+        networks=("t_2lane", "cross_3x2"),
+    )  # fmt: skip
+    assert set(record["networks"]) == {"four_way", "t_2lane", "cross_3x2"}
+    validation = record["validation"]
+    assert set(validation["reference_att"]) == set(record["networks"])
+    steps, each = validation["att_by_network_by_steps"][-1]
+    score = dict(validation["att_by_steps"])[steps]
+    # the score is the mean over the networks of ATT relative to MaxPressure's
+    relative = [each[n] / validation["reference_att"][n] for n in each]
+    assert score == pytest.approx(sum(relative) / len(relative), abs=1e-3)
+    assert validation["shipped_att"] == min(s for _, s in validation["att_by_steps"])
+    UniTSA(weights=str(tmp_path / "unitsa.pt"))  # the shipped file loads as a UniTSA

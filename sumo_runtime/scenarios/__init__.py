@@ -19,10 +19,12 @@ class BundledNetwork:
     synthetic: bool
     major_rate: float  # veh/h per origin on the major approaches (hour mean)
     minor_rate: float
+    training: bool = False  # a training shape of UniTSA's, no results are reported on it
 
     @property
     def net_file(self) -> Path:
-        return HERE / self.name / f"{self.name}.net.xml"
+        folder = HERE / "training" if self.training else HERE
+        return folder / self.name / f"{self.name}.net.xml"
 
 
 BUNDLED: dict[str, BundledNetwork] = {
@@ -50,6 +52,39 @@ BUNDLED: dict[str, BundledNetwork] = {
         synthetic=True,
         major_rate=500.0,
         minor_rate=170.0,
+    ),
+}
+
+
+# UniTSA's training junctions besides four_way (``lalight train --advisor unitsa --network
+# four_way,cross_2lane,t_2lane,cross_3x2``); runnable like the bundled networks
+TRAINING: dict[str, BundledNetwork] = {
+    "cross_2lane": BundledNetwork(
+        "cross_2lane",
+        "Training shape: one signalised cross, 4 approaches of 250 m, 2 lanes each "
+        "(through+right, left), 4 phases as four_way's.",
+        synthetic=False,
+        major_rate=480.0,
+        minor_rate=380.0,
+        training=True,
+    ),
+    "t_2lane": BundledNetwork(
+        "t_2lane",
+        "Training shape: one signalised T-junction, 3 approaches of 250 m, 2 lanes each, "
+        "3 phases as three_way's.",
+        synthetic=False,
+        major_rate=700.0,
+        minor_rate=480.0,
+        training=True,
+    ),
+    "cross_3x2": BundledNetwork(
+        "cross_3x2",
+        "Training shape: one signalised cross, a 3-lane major road (N-S) and a 2-lane minor "
+        "road (E-W), approaches of 250 m, 4 phases as four_way's.",
+        synthetic=False,
+        major_rate=760.0,
+        minor_rate=400.0,
+        training=True,
     ),
 }
 

@@ -218,13 +218,17 @@ def build(
     return target
 
 
-def isolated(name: str, arms: list[str], lanes: int, length: float, root: Path) -> None:
+def isolated(
+    name: str, arms: list[str], lanes: int | dict[str, int], length: float, root: Path
+) -> None:
+    """One signalised junction; ``lanes``: per approach, or one count for all of them."""
     j = JunctionSpec(node="J", x=0.0, y=0.0)
     fringe = {}
     for k, arm in enumerate(a for a in ARMS if a in arms):
         dx, dy = OFFSET[arm]
         fringe[f"n{arm}"] = (dx * length, dy * length)
-        j.arms[arm] = (f"n{arm}", f"E{k + 1}", f"-E{k + 1}", lanes)
+        count = lanes if isinstance(lanes, int) else lanes[arm]
+        j.arms[arm] = (f"n{arm}", f"E{k + 1}", f"-E{k + 1}", count)
     build(name, [j], fringe, root)
 
 
@@ -264,6 +268,13 @@ def generate_all(root: Path = HERE) -> None:
     isolated("three_way", ["W", "E", "S"], lanes=3, length=300.0, root=root)
     isolated("four_way", ["N", "E", "S", "W"], lanes=3, length=300.0, root=root)
     shanghai(root)
+    # UniTSA's training shapes besides four_way: none of them is a network results are
+    # reported on, so three_way and shanghai stay zero-shot
+    training = root / "training"
+    isolated("cross_2lane", ["N", "E", "S", "W"], lanes=2, length=250.0, root=training)
+    isolated("t_2lane", ["W", "E", "S"], lanes=2, length=250.0, root=training)
+    major_minor = {"N": 3, "S": 3, "E": 2, "W": 2}
+    isolated("cross_3x2", ["N", "E", "S", "W"], lanes=major_minor, length=250.0, root=training)
 
 
 def main() -> int:
