@@ -122,7 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
         train,
         network_default="four_way",
         network_help="; unitsa takes several, comma separated, one drawn per training hour, "
-        "such as its training shapes four_way,cross_2lane,t_2lane,cross_3x2",
+        "such as its training shapes four_way,cross_2lane,t_2lane,cross_3x2,grid2x2",
     )
     train.add_argument(
         "--out",

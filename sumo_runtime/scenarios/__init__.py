@@ -57,7 +57,7 @@ BUNDLED: dict[str, BundledNetwork] = {
 
 
 # UniTSA's training junctions besides four_way (``lalight train --advisor unitsa --network
-# four_way,cross_2lane,t_2lane,cross_3x2``); runnable like the bundled networks
+# four_way,cross_2lane,t_2lane,cross_3x2,grid2x2``); runnable like the bundled networks
 TRAINING: dict[str, BundledNetwork] = {
     "cross_2lane": BundledNetwork(
         "cross_2lane",
@@ -84,6 +84,15 @@ TRAINING: dict[str, BundledNetwork] = {
         synthetic=False,
         major_rate=760.0,
         minor_rate=400.0,
+        training=True,
+    ),
+    "grid2x2": BundledNetwork(
+        "grid2x2",
+        "Training shape: 2 x 2 signalised crosses 200 m apart, 2-lane streets, 4 phases each "
+        "as four_way's: queues reach the next junction.",
+        synthetic=False,
+        major_rate=330.0,
+        minor_rate=330.0,
         training=True,
     ),
 }

@@ -264,6 +264,27 @@ def shanghai(root: Path) -> None:
     build("shanghai", list(junctions.values()), fringe, root)
 
 
+def grid(name: str, cols: int, rows: int, block: float, lanes: int, root: Path) -> None:
+    """``cols`` x ``rows`` signalised crosses ``block`` m apart, every street ``lanes`` lanes."""
+    junctions = {
+        (r, c): JunctionSpec(node=f"J{r}{c}", x=c * block, y=r * block)
+        for r in range(rows)
+        for c in range(cols)
+    }
+    fringe: dict[str, tuple[float, float]] = {}
+    for (r, c), j in junctions.items():
+        for arm in ARMS:
+            dc, dr = {"N": (0, 1), "E": (1, 0), "S": (0, -1), "W": (-1, 0)}[arm]
+            if (r + dr, c + dc) in junctions:
+                other = junctions[(r + dr, c + dc)].node
+            else:
+                other = f"F{r}{c}{arm}"
+                dx, dy = OFFSET[arm]
+                fringe[other] = (j.x + dx * block, j.y + dy * block)
+            j.arms[arm] = (other, f"{other}_{j.node}", f"{j.node}_{other}", lanes)
+    build(name, list(junctions.values()), fringe, root)
+
+
 def generate_all(root: Path = HERE) -> None:
     isolated("three_way", ["W", "E", "S"], lanes=3, length=300.0, root=root)
     isolated("four_way", ["N", "E", "S", "W"], lanes=3, length=300.0, root=root)
@@ -275,6 +296,7 @@ def generate_all(root: Path = HERE) -> None:
     isolated("t_2lane", ["W", "E", "S"], lanes=2, length=250.0, root=training)
     major_minor = {"N": 3, "S": 3, "E": 2, "W": 2}
     isolated("cross_3x2", ["N", "E", "S", "W"], lanes=major_minor, length=250.0, root=training)
+    grid("grid2x2", 2, 2, block=200.0, lanes=2, root=training)
 
 
 def main() -> int:
