@@ -107,7 +107,7 @@ def _junction(phases: tuple[tuple[str, ...], ...], current: int = 0) -> Junction
 def test_attendlight_judges_a_phase_by_its_movements_not_its_index(tmp_path: Path) -> None:
     """The exported network is the SB3 policy's actor; phases the junction lacks get no
     probability; swapping two phases swaps their logits (one scorer for every phase)."""
-    vec = DummyVecEnv([_make_env(0, RunSpec(horizon=60), "attendlight")])
+    vec = DummyVecEnv([_make_env(0, [RunSpec(horizon=60)], "attendlight")])
     model = _model("attendlight", vec, 1, None)
     frame = vec.reset()
     vec.close()
