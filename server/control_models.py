@@ -165,6 +165,9 @@ class MetricsReport(BaseModel):
     stuck_emergency: int
     longest_stop: float
     stuck_share: float = Field(description="share of all waiting spent in those stops")
+    stuck_at: list[tuple[str, int]] = Field(
+        default=[], description="lights with the most stuck vehicles: [light, count], most first"
+    )
 
     def to_text(self) -> str:
         stuck = (
@@ -172,6 +175,8 @@ class MetricsReport(BaseModel):
             if self.stuck_vehicles
             else ""
         )
+        if self.stuck_at:
+            stuck += ", most at " + ", ".join(f"{light} ({n})" for light, n in self.stuck_at)
         return (
             f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
             f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles{stuck}"

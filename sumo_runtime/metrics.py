@@ -44,14 +44,17 @@ class Metrics:
     stuck_emergency: int = 0
     longest_stop: float = 0.0  # s, the longest time any vehicle stood still at once
     stuck_share: float = 0.0  # share of all waiting time spent by stuck vehicles in such stops
+    # the lights with the most stuck vehicles on their approaches or inside them, most first
+    stuck_at: tuple[tuple[str, int], ...] = ()
 
     @property
     def deadlocked(self) -> bool:
         """The metrics measure a gridlock more than the signal control."""
         return self.stuck_share >= DEADLOCK_SHARE
 
-    def as_dict(self) -> dict[str, float | int]:
-        return asdict(self)
+    def as_dict(self) -> dict[str, float | int | list]:
+        """The metrics as JSON values (``stuck_at`` as [light, count] lists)."""
+        return asdict(self) | {"stuck_at": [[light, n] for light, n in self.stuck_at]}
 
 
 def average(total: float, count: int) -> float:

@@ -105,7 +105,12 @@ class RunSummary:
         if not isinstance(data, dict):
             raise ValueError(f"{path}: not a run summary (expected a JSON object)")
         try:
-            metrics = Metrics(**{f.name: _number(data, f.name) for f in fields(Metrics)})
+            numbers = {
+                f.name: _number(data, f.name) for f in fields(Metrics) if f.name != "stuck_at"
+            }
+            # written since 2026-12-17: earlier summaries have no places
+            at = tuple((str(light), int(n)) for light, n in data.get("stuck_at", []))
+            metrics = Metrics(**numbers, stuck_at=at)
             agent = None
             if "llm" in data:
                 agent = AgentFigures(
@@ -149,6 +154,9 @@ class RunSummary:
                 f"  {m.stuck_vehicles} vehicles stuck (stood still >= 300 s at once; "
                 f"{m.stuck_emergency} emergency), longest stop {m.longest_stop:.0f} s"
             )
+            if m.stuck_at:
+                where = ", ".join(f"{light} ({n})" for light, n in m.stuck_at)
+                lines.append(f"  lights with the most of them: {where}")
             if m.stuck_share >= DEADLOCK_SHARE:
                 lines.append(
                     f"  DEADLOCK: stuck vehicles account for {m.stuck_share:.0%} of all "

@@ -18,6 +18,7 @@ import subprocess
 import sys
 import threading
 import xml.etree.ElementTree as ET
+from collections import Counter
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -31,6 +32,7 @@ from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
 from .events import EventSchedule, Incident
 from .interlock import RequestResult, SignalInterlock, Stage
+from .lane_lights import LaneLights
 from .metrics import STUCK_AFTER, Metrics, average, compute_metrics, read_tripinfo
 from .network_model import Movement, NetworkModel
 from .observation import FAILED, JunctionObservation, MovementObservation
@@ -219,6 +221,7 @@ class Simulation:
             )
             for jid, j in network.junctions.items()
         }
+        self._lane_lights = LaneLights.of(network, self.zone_lanes)
         self._zone_edges = {
             jid: {self._lane_edge[lane] for lane in lanes} for jid, lanes in self.zone_lanes.items()
         }
@@ -230,6 +233,7 @@ class Simulation:
         self._started = False
         self._closed = False
         self._longest_stop: dict[str, float] = {}  # vehicle -> longest standstill seen
+        self._stop_lane: dict[str, str] = {}  # vehicle -> the lane of that standstill
         # called after every simulated second, inside the lock (e.g. an independent safety check)
         self.on_second: list[Callable[[Simulation], None]] = []
 
@@ -416,20 +420,33 @@ class Simulation:
         return self._emv_wait.get(v, 0.0) + self._emv_delay.get(v, 0.0)
 
     def _scan_standstills(
-        self, vehicles: Iterable[str] | None = None, into: dict[str, float] | None = None
+        self,
+        vehicles: Iterable[str] | None = None,
+        into: dict[str, float] | None = None,
+        lanes: dict[str, str] | None = None,
     ) -> None:
-        """Long standstills into ``into`` (the run's record unless given)."""
+        """Long standstills, and the lane of each, into ``into`` and ``lanes`` (the run's
+        record unless given)."""
         stops = self._longest_stop if into is None else into
+        places = self._stop_lane if lanes is None else lanes
         # a vehicle's waiting time is its current standstill; only long ones are kept
         for v in self.sumo.vehicle.getIDList() if vehicles is None else vehicles:
             waited = self.sumo.vehicle.getWaitingTime(v)
             if waited >= STUCK_AFTER and self.sumo.vehicle.getTypeID(v) != INCIDENT_TYPE:
+                if waited >= stops.get(v, 0.0):
+                    places[v] = self.sumo.vehicle.getLaneID(v)
                 stops[v] = max(stops.get(v, 0.0), waited)
 
     def _stuck_fields(
-        self, total_waiting: float, stops: dict[str, float] | None = None
-    ) -> dict[str, float | int]:
+        self,
+        total_waiting: float,
+        stops: dict[str, float] | None = None,
+        lanes: dict[str, str] | None = None,
+    ) -> dict[str, object]:
         stops = self._longest_stop if stops is None else stops
+        places = self._stop_lane if lanes is None else lanes
+        lights = Counter(self._lane_lights.light(places.get(v, "")) for v in stops)
+        lights.pop(None, None)
         return {
             "stuck_vehicles": len(stops),
             "stuck_emergency": sum(v in self._emv_ids for v in stops),
@@ -437,6 +454,8 @@ class Simulation:
             "stuck_share": round(min(sum(stops.values()) / total_waiting, 1.0), 3)
             if total_waiting > 0
             else 0.0,
+            # most first, ties by name: the same run gives the same summary
+            "stuck_at": tuple(sorted(lights.items(), key=lambda kv: (-kv[1], kv[0]))[:3]),
         }
 
     def standing_on(self, lanes: Iterable[str]) -> list[tuple[str, str, float]]:
@@ -532,8 +551,8 @@ class Simulation:
             total = count + len(running)
             # on a copy: a reader asking often (get_metrics, the live view) must not add scans
             # to the run's own record, whose 10 s rhythm the final figures come from
-            stops = dict(self._longest_stop)
-            self._scan_standstills(running, stops)
+            stops, places = dict(self._longest_stop), dict(self._stop_lane)
+            self._scan_standstills(running, stops, places)
             return Metrics(
                 att=average(travel, total),
                 awt=average(waiting, total),
@@ -543,7 +562,7 @@ class Simulation:
                 emergency_vehicles=len(emv),
                 finished=count,
                 unfinished=len(running),
-                **self._stuck_fields(waiting, stops),
+                **self._stuck_fields(waiting, stops, places),
             )
 
     def _apply_incidents(self, report: StepReport) -> None:

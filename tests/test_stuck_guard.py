@@ -26,6 +26,27 @@ def test_a_signal_that_never_changes_leaves_stuck_vehicles(tmp_path: Path) -> No
     assert live.stuck_vehicles > 0
     assert metrics.stuck_vehicles >= len(situation.stuck) and metrics.longest_stop >= 400
     assert 0 < metrics.stuck_share <= 1 and metrics.stuck_emergency == 0
+    # every one of them stands at the one light, on its approaches or inside the junction
+    assert metrics.stuck_at == (("J", metrics.stuck_vehicles),)
+    assert live.stuck_at == (("J", live.stuck_vehicles),)
+
+
+def test_a_stuck_vehicle_is_placed_at_the_light_of_its_lane() -> None:
+    """Approach lanes by the light's detection zones; a lane inside a junction by its node,
+    which on a cluster is not the light's name."""
+    from sumo_runtime.lane_lights import LaneLights
+    from sumo_runtime.network_model import load_network
+    from sumo_runtime.scenarios import BUNDLED
+
+    grid = load_network(BUNDLED["shanghai"].net_file)
+    lights = LaneLights.of(grid, {"J11": ("J10_J11_0", "F10S_J10_1")})
+    assert lights.light("J10_J11_0") == "J11"
+    assert lights.light("F10S_J10_1") == "J11"  # upstream, in J11's zone
+    assert lights.light(":J11_3_0") == "J11" and lights.light(":J10_12_1") == "J10"
+    assert lights.light("J11_J10_0") is None  # an exit outside every zone
+    assert lights.light(":nowhere_0_0") is None
+    cluster = LaneLights(by_lane={}, by_node={"cluster_1840209209_268417350": "gneJ257"})
+    assert cluster.light(":cluster_1840209209_268417350_7_0") == "gneJ257"
 
 
 def test_a_cycling_signal_leaves_none(tmp_path: Path) -> None:
