@@ -240,7 +240,11 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         controller=options.mode,
         seed=scenario.get("seed", spec.seed),
         horizon=scenario.get("horizon", spec.horizon),
-        metrics=Metrics(**{f.name: metrics[f.name] for f in fields(Metrics)}),
+        metrics=Metrics(
+            **{f.name: metrics[f.name] for f in fields(Metrics) if f.name != "stuck_at"},
+            # JSON lists back into Metrics' tuples; a server from before 2026-12-17 has none
+            stuck_at=tuple((str(light), int(n)) for light, n in metrics.get("stuck_at", [])),
+        ),
         junctions=len(scenario.get("junctions", [])),
         incidents=scenario.get("events", {}).get("roadblocks", 0),
         sensor_outage_share=scenario.get("sensor_outage_share", 0.0),

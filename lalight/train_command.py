@@ -1,5 +1,6 @@
 """``lalight train --seeds``: one training candidate per seed, on this machine one after the
-other or as Ray tasks, and the candidate with the best validation ATT shipped.
+other or as Ray tasks, and the candidate with the best validation score shipped (its ATT, or on
+several networks its mean ATT relative to MaxPressure's: ``train``'s ``shipped_att``).
 
 A candidate trains in a temporary folder of its own and hands back its record and its files
 (weights and record) as bytes, so Ray workers need no shared filesystem with the driver.

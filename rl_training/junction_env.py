@@ -45,7 +45,9 @@ class JunctionEnv(gym.Env):
         simulation seed from ``seed``."""
         self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))  # first: __del__ removes it
         specs = [RunSpec()] if spec is None else [spec] if isinstance(spec, RunSpec) else spec
-        if not specs or len({s.steps_per_decision for s in specs}) != 1:
+        if not specs:
+            raise ValueError("no network to train on")
+        if len({s.steps_per_decision for s in specs}) != 1:
             raise ValueError("the training networks need one decision interval between them")
         self.specs = list(specs)
         self.run_spec = self.specs[0]  # the current episode's

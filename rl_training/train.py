@@ -437,12 +437,14 @@ def train(
         raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
     if imitate and RECIPES[advisor].algorithm is not PPO:
         raise ValueError("imitation warm start is for the policy-gradient advisors")
-    if networks and advisor in PER_NETWORK:
+    # each network once: a repeat would weigh it twice in training but once in validation
+    names = list(dict.fromkeys([spec.network, *networks]))
+    specs = [spec, *(replace(spec, network=n, routes=()) for n in names[1:])]
+    if len(specs) > 1 and advisor in PER_NETWORK:
         raise ValueError(f"{advisor} is trained per network: give it one --network")
-    if networks and imitate and imitate not in TEACHERS:
+    if len(specs) > 1 and imitate and imitate not in TEACHERS:
         valid = ", ".join(TEACHERS)
         raise ValueError(f"on several networks the warm start's teacher must be one of: {valid}")
-    specs = [spec, *(replace(spec, network=n, routes=()) for n in networks if n != spec.network)]
     out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
     out_dir.mkdir(parents=True, exist_ok=True)
     point = ResumePoint(out_dir, advisor)

@@ -166,7 +166,8 @@ class MetricsReport(BaseModel):
     longest_stop: float
     stuck_share: float = Field(description="share of all waiting spent in those stops")
     stuck_at: list[tuple[str, int]] = Field(
-        default=[], description="lights with the most stuck vehicles: [light, count], most first"
+        default_factory=list,
+        description="the (at most 3) lights with the most stuck vehicles: [light, count]",
     )
 
     def to_text(self) -> str:

@@ -155,7 +155,7 @@ def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
 
 def from_args(args: argparse.Namespace, **overrides) -> RunSpec:
     """The spec of parsed ``add_run_arguments`` options; ``overrides`` fill what a
-    ``single_run=False`` parser left out."""
+    ``single_run=False`` parser left out, or replace a parsed value."""
     fields = {
         "horizon": args.horizon,
         "interval": args.interval,

@@ -259,7 +259,7 @@ def test_a_training_environment_over_several_networks_draws_one_per_episode() ->
     assert first == drawn(3)
     # both shapes come up, each with its own junction: 12 movements on the cross, 6 on the T
     assert {n for n, _ in first} == {"four_way", "t_2lane"}
-    assert {m for n, m in first if n == "t_2lane"} == {6}
+    assert {n: m for n, m in first} == {"four_way": 12, "t_2lane": 6}
     with pytest.raises(ValueError, match="one decision interval"):
         JunctionEnv([specs[0], replace(specs[1], interval=10.0)])
 

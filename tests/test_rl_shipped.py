@@ -38,7 +38,7 @@ def test_weights_ship_small_with_the_record_that_made_them() -> None:
             assert network_name(meta["network"]) == weights.parent.name
             assert shipped_weights(weights.stem, bundled_model(weights.parent.name)) == weights
         else:  # UniTSA: three_way and shanghai, on which results are reported, stay zero-shot
-            trained_on = set(meta.get("networks", [meta["network"]]))
+            trained_on = {network_name(n) for n in meta.get("networks", [meta["network"]])}
             assert trained_on and trained_on.isdisjoint({"three_way", "shanghai"})
         net = build_network(weights.stem) if weights.parent != WEIGHTS else PolicyHead()
         net.load_state_dict(torch.load(weights, weights_only=True))  # today's shapes

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
+from server.control_models import MetricsReport
 from sumo_runtime.episode import run_episode
-from sumo_runtime.metrics import STUCK_AFTER
+from sumo_runtime.metrics import STUCK_AFTER, Metrics
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.run_summary import RunSummary
 from sumo_runtime.situation import junction_situation
 from sumo_runtime.static_program import StaticProgram
 
@@ -29,6 +32,21 @@ def test_a_signal_that_never_changes_leaves_stuck_vehicles(tmp_path: Path) -> No
     # every one of them stands at the one light, on its approaches or inside the junction
     assert metrics.stuck_at == (("J", metrics.stuck_vehicles),)
     assert live.stuck_at == (("J", live.stuck_vehicles),)
+    report = MetricsReport(time=480.0, final=True, **metrics.as_dict())  # get_metrics' answer
+    assert report.stuck_at == [("J", metrics.stuck_vehicles)]
+    assert f"most at J ({metrics.stuck_vehicles})" in report.to_text()
+
+
+def test_the_places_of_stuck_vehicles_survive_summary_json(tmp_path: Path) -> None:
+    metrics = Metrics(400.0, 300.0, 0.0, 0.0, 50, 0, 20, 30, 12, 0, 900.0, 0.8, (("J", 9),))
+    summary = RunSummary("four_way", "normal", "static", 1, 3600.0, metrics, 1, 0, 0.0, False)
+    path = summary.write(tmp_path)
+    assert RunSummary.read(path).metrics == metrics
+    assert "lights with the most of them: J (9)" in summary.text()
+    older = json.loads(path.read_text())
+    del older["stuck_at"]  # a summary written before the places were
+    path.write_text(json.dumps(older))
+    assert RunSummary.read(path).metrics.stuck_at == ()
 
 
 def test_a_stuck_vehicle_is_placed_at_the_light_of_its_lane() -> None:

@@ -107,7 +107,9 @@ def _is_major(network: NetworkModel, name: str, origin: str) -> bool:
         return len(network.edge_lanes[origin]) >= 3  # the arterial
     if name == "four_way":
         return origin in ("E1", "E3")
-    return origin in ("E1", "E3")  # three_way: the main road
+    # three_way and the isolated training shapes: E1 and E3 face each other on the main road
+    # (a grid training shape has no E* origins and one rate for all)
+    return origin in ("E1", "E3")
 
 
 def bundled_demand(network: NetworkModel, spec: BundledNetwork) -> DemandSpec:
