@@ -48,6 +48,9 @@ class RunSpec:
     interval: float = 5.0
     interlock: InterlockConfig = field(default_factory=InterlockConfig)
     detector_length: float = 150.0
+    # s a vehicle stands inside a junction before its foes drive past it (SUMO's
+    # --ignore-junction-blocker); None: never, so a vehicle stuck in the box blocks for good
+    ignore_junction_blocker: float | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.network, str) or not self.network.strip():
@@ -75,6 +78,11 @@ class RunSpec:
             raise RunSpecError(
                 f"detector length must be above 0 and at most {MAX_DETECTOR:g} m, got {length:g}"
             )
+        if self.ignore_junction_blocker is not None:
+            wait = finite("ignore-junction-blocker", self.ignore_junction_blocker)
+            if wait < 0:
+                raise RunSpecError(f"ignore-junction-blocker must be >= 0 s, got {wait:g}")
+            object.__setattr__(self, "ignore_junction_blocker", wait)
         object.__setattr__(self, "horizon", horizon)
         object.__setattr__(self, "interval", interval)
         object.__setattr__(self, "detector_length", length)
@@ -102,6 +110,8 @@ class RunSpec:
         ]  # fmt: skip
         if cfg.max_green is not None:
             argv += ["--max-green", repr(cfg.max_green)]
+        if self.ignore_junction_blocker is not None:
+            argv += ["--ignore-junction-blocker", repr(self.ignore_junction_blocker)]
         if self.routes:
             argv += ["--routes", ",".join(self.routes)]
         return argv
@@ -139,6 +149,14 @@ def add_run_arguments(
     parser.add_argument(
         "--detector-length", type=float, default=150.0, help="metres of detection per approach"
     )
+    parser.add_argument(
+        "--ignore-junction-blocker",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="let vehicles drive past one that has stood this long inside a junction "
+        "(SUMO's option of that name; default: never, teleporting stays off either way)",
+    )
 
 
 def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
@@ -161,6 +179,7 @@ def from_args(args: argparse.Namespace, **overrides) -> RunSpec:
         "interval": args.interval,
         "interlock": interlock_from_args(args),
         "detector_length": args.detector_length,
+        "ignore_junction_blocker": args.ignore_junction_blocker,
     }
     if hasattr(args, "network"):
         fields.update(

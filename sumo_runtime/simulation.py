@@ -280,6 +280,8 @@ class Simulation:
                 "--log",
                 str(self.out_dir / "sumo.log"),
             ]
+            if self.config.ignore_junction_blocker is not None:
+                cmd += ["--ignore-junction-blocker", f"{self.config.ignore_junction_blocker:g}"]
             errors = self.out_dir / "sumo.err"
             try:
                 with _stderr_into(errors):

@@ -54,6 +54,7 @@ def test_argv_round_trip_gives_the_same_spec() -> None:
         interval=3,
         interlock=InterlockConfig(yellow=4, all_red=1.5, min_green=7, max_green=60),
         detector_length=80,
+        ignore_junction_blocker=60,
     )
     parser = argparse.ArgumentParser()
     add_run_arguments(parser)
@@ -67,6 +68,7 @@ def test_argv_round_trip_gives_the_same_spec() -> None:
         ({"scenario": "fog"}, "valid: normal, emv, rbi, so"),
         ({"detector_length": math.nan}, "detector length must be a finite number"),
         ({"interval": 0}, "from 1 to 600"),
+        ({"ignore_junction_blocker": -5}, "ignore-junction-blocker must be >= 0 s, got -5"),
     ],
 )
 def test_spec_names_the_bad_field(fields: dict, message: str) -> None:
@@ -87,3 +89,17 @@ def test_spec_names_the_bad_field(fields: dict, message: str) -> None:
 def test_interlock_refuses_unsafe_timings_whatever_the_caller(timings: dict) -> None:
     with pytest.raises(ValueError, match="yellow|min_green|all_red|max_green"):
         InterlockConfig(**timings)
+
+
+def test_the_junction_blocker_wait_reaches_sumo(tmp_path) -> None:
+    """Off unless asked (a vehicle stuck inside a junction blocks its foes for good), and
+    SUMO runs with the wait that was asked for."""
+    import libsumo
+
+    from sumo_runtime.run_setup import prepare_run
+
+    for wait, expected in ((None, "-1"), (45.0, "45")):
+        spec = RunSpec(horizon=5, ignore_junction_blocker=wait)
+        with prepare_run(spec, tmp_path / str(wait)).simulation() as sim:
+            assert float(libsumo.simulation.getOption("ignore-junction-blocker")) == float(expected)
+            sim.step(1)
