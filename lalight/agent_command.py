@@ -25,7 +25,7 @@ from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
 from server.http_transport import TOKEN_ENV, load_token
-from sumo_runtime.metrics import Metrics
+from sumo_runtime.metrics import Metrics, stuck_places
 from sumo_runtime.run_setup import SERVER_FOLDER, clear_outputs
 from sumo_runtime.run_spec import RunSpec, finite
 from sumo_runtime.run_summary import AgentFigures, RunSummary
@@ -242,8 +242,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         horizon=scenario.get("horizon", spec.horizon),
         metrics=Metrics(
             **{f.name: metrics[f.name] for f in fields(Metrics) if f.name != "stuck_at"},
-            # JSON lists back into Metrics' tuples; a server from before 2026-12-17 has none
-            stuck_at=tuple((str(light), int(n)) for light, n in metrics.get("stuck_at", [])),
+            stuck_at=stuck_places(metrics.get("stuck_at")),
         ),
         junctions=len(scenario.get("junctions", [])),
         incidents=scenario.get("events", {}).get("roadblocks", 0),

@@ -258,17 +258,12 @@ class BestCheckpoint(BaseCallback):
                     self.reference[s.network] = round(mean_att(REFERENCE, None, s), 2)
             score = sum(atts[n] / self.reference[n] for n in atts) / len(atts)
             self.by_network.append((steps, {n: round(a, 2) for n, a in atts.items()}))
-            each = ", ".join(f"{n} {a:.1f} s" for n, a in atts.items())
-            print(
-                f"{self.advisor}: {steps} steps, validation {self.describe(score)} ({each})",
-                file=sys.stderr,
-            )
+            shown = self.describe(score)
+            shown += " (" + ", ".join(f"{n} {a:.1f} s" for n, a in atts.items()) + ")"
         else:
             score = next(iter(atts.values()))
-            print(
-                f"{self.advisor}: {steps} steps, validation ATT {self.describe(score)}",
-                file=sys.stderr,
-            )
+            shown = f"ATT {self.describe(score)}"
+        print(f"{self.advisor}: {steps} steps, validation {shown}", file=sys.stderr)
         self.scores.append((steps, round(score, 4 if self.relative else 2)))
         if self.best is None or score < self.best[0]:
             self.best = (score, steps, {k: v.clone() for k, v in net.state_dict().items()})
@@ -499,22 +494,16 @@ def train(
     wall = spent + time.perf_counter() - started
     checkpoints.save_best()
     point.remove()
+    hashes = {
+        s.network: file_sha256(resolve_network(s.network, list(s.routes)).net_file) for s in specs
+    }
     assert checkpoints.best is not None
     record = {
         "advisor": advisor,
         "command": command if command is not None else own_command(),
         "network": spec.network,
-        "net_sha256": file_sha256(resolve_network(spec.network, list(spec.routes)).net_file),
-        **(
-            {
-                "networks": {
-                    s.network: file_sha256(resolve_network(s.network, list(s.routes)).net_file)
-                    for s in specs
-                }
-            }
-            if len(specs) > 1
-            else {}
-        ),
+        "net_sha256": hashes[spec.network],
+        **({"networks": hashes} if len(specs) > 1 else {}),
         "seed": seed,
         "steps": steps,
         "jobs": jobs,

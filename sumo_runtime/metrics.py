@@ -57,6 +57,12 @@ class Metrics:
         return asdict(self) | {"stuck_at": [[light, n] for light, n in self.stuck_at]}
 
 
+def stuck_places(values: object) -> tuple[tuple[str, int], ...]:
+    """``Metrics.stuck_at`` from its JSON form ([light, count] lists; absent before
+    2026-12-17)."""
+    return tuple((str(light), int(n)) for light, n in (values or []))
+
+
 def average(total: float, count: int) -> float:
     """Mean from a sum and a count, 0 for no trips, rounded as every metric is."""
     return round(total / count, 3) if count else 0.0

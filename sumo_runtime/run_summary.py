@@ -7,7 +7,7 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 from .interlock import InterlockConfig
-from .metrics import DEADLOCK_SHARE, Metrics
+from .metrics import DEADLOCK_SHARE, Metrics, stuck_places
 from .run_setup import PreparedRun
 from .run_spec import RunSpec
 
@@ -108,9 +108,7 @@ class RunSummary:
             numbers = {
                 f.name: _number(data, f.name) for f in fields(Metrics) if f.name != "stuck_at"
             }
-            # written since 2026-12-17: earlier summaries have no places
-            at = tuple((str(light), int(n)) for light, n in data.get("stuck_at", []))
-            metrics = Metrics(**numbers, stuck_at=at)
+            metrics = Metrics(**numbers, stuck_at=stuck_places(data.get("stuck_at")))
             agent = None
             if "llm" in data:
                 agent = AgentFigures(

@@ -16,6 +16,7 @@ import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -241,48 +242,54 @@ STUB = 300.0
 T_JUNCTIONS = {(2, 1): "N", (2, 2): "N", (2, 4): "N", (0, 1): "S", (0, 3): "S", (0, 4): "S"}
 
 
-def shanghai(root: Path) -> None:
-    rows, cols = len(GRID_Y), len(GRID_X)
-    junctions: dict[tuple[int, int], JunctionSpec] = {}
-    for r in range(rows):
-        for c in range(cols):
-            junctions[(r, c)] = JunctionSpec(node=f"J{r}{c}", x=GRID_X[c], y=GRID_Y[r])
-    fringe: dict[str, tuple[float, float]] = {}
-    for (r, c), j in junctions.items():
-        for arm in ARMS:
-            if T_JUNCTIONS.get((r, c)) == arm:
-                continue
-            dc, dr = {"N": (0, 1), "E": (1, 0), "S": (0, -1), "W": (-1, 0)}[arm]
-            lanes = 3 if arm in "EW" and r == ARTERIAL_ROW else 2
-            if (r + dr, c + dc) in junctions:
-                other = junctions[(r + dr, c + dc)].node
-            else:
-                other = f"F{r}{c}{arm}"
-                dx, dy = OFFSET[arm]
-                fringe[other] = (j.x + dx * STUB, j.y + dy * STUB)
-            j.arms[arm] = (other, f"{other}_{j.node}", f"{j.node}_{other}", lanes)
-    build("shanghai", list(junctions.values()), fringe, root)
+GRID_STEP = {"N": (0, 1), "E": (1, 0), "S": (0, -1), "W": (-1, 0)}  # arm -> (columns, rows)
 
 
-def grid(name: str, cols: int, rows: int, block: float, lanes: int, root: Path) -> None:
-    """``cols`` x ``rows`` signalised crosses ``block`` m apart, every street ``lanes`` lanes."""
+def build_grid(
+    name: str,
+    xs: tuple[float, ...],
+    ys: tuple[float, ...],
+    stub: float,
+    lanes: Callable[[int, str], int],
+    root: Path,
+    missing: dict[tuple[int, int], str] | None = None,
+) -> None:
+    """Signalised junctions at every (x, y); neighbours joined both ways, the outer arms led
+    ``stub`` m to a fringe node. ``lanes(row, arm)``: an arm's lane count; ``missing``: the
+    arm a junction lacks (a T-junction)."""
     junctions = {
-        (r, c): JunctionSpec(node=f"J{r}{c}", x=c * block, y=r * block)
-        for r in range(rows)
-        for c in range(cols)
+        (r, c): JunctionSpec(node=f"J{r}{c}", x=x, y=y)
+        for r, y in enumerate(ys)
+        for c, x in enumerate(xs)
     }
     fringe: dict[str, tuple[float, float]] = {}
     for (r, c), j in junctions.items():
         for arm in ARMS:
-            dc, dr = {"N": (0, 1), "E": (1, 0), "S": (0, -1), "W": (-1, 0)}[arm]
+            if (missing or {}).get((r, c)) == arm:
+                continue
+            dc, dr = GRID_STEP[arm]
             if (r + dr, c + dc) in junctions:
                 other = junctions[(r + dr, c + dc)].node
             else:
                 other = f"F{r}{c}{arm}"
                 dx, dy = OFFSET[arm]
-                fringe[other] = (j.x + dx * block, j.y + dy * block)
-            j.arms[arm] = (other, f"{other}_{j.node}", f"{j.node}_{other}", lanes)
+                fringe[other] = (j.x + dx * stub, j.y + dy * stub)
+            j.arms[arm] = (other, f"{other}_{j.node}", f"{j.node}_{other}", lanes(r, arm))
     build(name, list(junctions.values()), fringe, root)
+
+
+def shanghai(root: Path) -> None:
+    def lanes(row: int, arm: str) -> int:
+        return 3 if arm in "EW" and row == ARTERIAL_ROW else 2
+
+    build_grid("shanghai", GRID_X, GRID_Y, STUB, lanes, root, missing=T_JUNCTIONS)
+
+
+def grid(name: str, cols: int, rows: int, block: float, lanes: int, root: Path) -> None:
+    """``cols`` x ``rows`` signalised crosses ``block`` m apart, every street ``lanes`` lanes."""
+    xs = tuple(c * block for c in range(cols))
+    ys = tuple(r * block for r in range(rows))
+    build_grid(name, xs, ys, block, lambda _row, _arm: lanes, root)
 
 
 def generate_all(root: Path = HERE) -> None:
