@@ -17,6 +17,8 @@ from .interlock import InterlockConfig
 MAX_HORIZON = 86400.0  # one simulated day
 MAX_INTERVAL = 600
 MAX_DETECTOR = 1000.0
+DEFAULT_JUNCTION_BLOCKER = 60.0
+NEVER = "never"  # --ignore-junction-blocker's word for no wait limit
 
 
 class RunSpecError(ValueError):
@@ -49,8 +51,10 @@ class RunSpec:
     interlock: InterlockConfig = field(default_factory=InterlockConfig)
     detector_length: float = 150.0
     # s a vehicle stands inside a junction before its foes drive past it (SUMO's
-    # --ignore-junction-blocker); None: never, so a vehicle stuck in the box blocks for good
-    ignore_junction_blocker: float | None = None
+    # --ignore-junction-blocker); None: never, so a vehicle stuck in the box blocks for good.
+    # 60 s by default: without it two lights joined by short links can lock each other's
+    # junction boxes for the rest of the hour (docs/results.md, "Real networks")
+    ignore_junction_blocker: float | None = DEFAULT_JUNCTION_BLOCKER
 
     def __post_init__(self) -> None:
         if not isinstance(self.network, str) or not self.network.strip():
@@ -110,8 +114,8 @@ class RunSpec:
         ]  # fmt: skip
         if cfg.max_green is not None:
             argv += ["--max-green", repr(cfg.max_green)]
-        if self.ignore_junction_blocker is not None:
-            argv += ["--ignore-junction-blocker", repr(self.ignore_junction_blocker)]
+        blocker = self.ignore_junction_blocker
+        argv += ["--ignore-junction-blocker", NEVER if blocker is None else repr(blocker)]
         if self.routes:
             argv += ["--routes", ",".join(self.routes)]
         return argv
@@ -151,12 +155,23 @@ def add_run_arguments(
     )
     parser.add_argument(
         "--ignore-junction-blocker",
-        type=float,
-        default=None,
+        type=junction_blocker_wait,
+        default=DEFAULT_JUNCTION_BLOCKER,
         metavar="SECONDS",
         help="let vehicles drive past one that has stood this long inside a junction "
-        "(SUMO's option of that name; default: never, teleporting stays off either way)",
+        f"(SUMO's option of that name; default {DEFAULT_JUNCTION_BLOCKER:g}, '{NEVER}' for "
+        "never; teleporting stays off either way)",
     )
+
+
+def junction_blocker_wait(text: str) -> float | None:
+    """--ignore-junction-blocker's value: seconds, or 'never' (None)."""
+    if text.strip().lower() == NEVER:
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected seconds or '{NEVER}', got {text!r}") from None
 
 
 def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:

@@ -179,6 +179,7 @@ def _number(data: dict, name: str) -> float:
 
 
 def _spec(data: dict) -> RunSpec:
-    fields_ = {**data, "routes": tuple(data.get("routes", ()))}
+    # summaries from before 2026-12-17 have no such field: those runs had no wait limit
+    fields_ = {"ignore_junction_blocker": None, **data, "routes": tuple(data.get("routes", ()))}
     fields_["interlock"] = InterlockConfig(**data["interlock"])
     return RunSpec(**fields_)

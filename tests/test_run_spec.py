@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import math
 
 import pytest
@@ -42,9 +43,8 @@ def test_every_entry_point_refuses_bad_timings_in_one_line(
     assert not (tmp_path / "out").exists()  # refused before anything was written
 
 
-def test_argv_round_trip_gives_the_same_spec() -> None:
-    import argparse
-
+@pytest.mark.parametrize("blocker", [60.0, 12.5, None])
+def test_argv_round_trip_gives_the_same_spec(blocker: float | None) -> None:
     spec = RunSpec(
         network="shanghai",
         routes=("a.rou.xml", "b.rou.xml"),
@@ -54,7 +54,7 @@ def test_argv_round_trip_gives_the_same_spec() -> None:
         interval=3,
         interlock=InterlockConfig(yellow=4, all_red=1.5, min_green=7, max_green=60),
         detector_length=80,
-        ignore_junction_blocker=60,
+        ignore_junction_blocker=blocker,
     )
     parser = argparse.ArgumentParser()
     add_run_arguments(parser)
@@ -92,14 +92,27 @@ def test_interlock_refuses_unsafe_timings_whatever_the_caller(timings: dict) -> 
 
 
 def test_the_junction_blocker_wait_reaches_sumo(tmp_path) -> None:
-    """Off unless asked (a vehicle stuck inside a junction blocks its foes for good), and
-    SUMO runs with the wait that was asked for."""
+    """60 s unless asked otherwise, never (SUMO's -1: a vehicle stuck inside a junction
+    blocks its foes for good) when asked, and SUMO runs with the wait that was asked for."""
     import libsumo
 
     from sumo_runtime.run_setup import prepare_run
 
-    for wait, expected in ((None, "-1"), (45.0, "45")):
+    parser = argparse.ArgumentParser()
+    add_run_arguments(parser, network_default="four_way")
+    asked = {(): "60", ("never",): "-1", ("45",): "45"}
+    for value, expected in asked.items():
+        argv = ["--ignore-junction-blocker", *value] if value else []
+        wait = from_args(parser.parse_args(argv)).ignore_junction_blocker
         spec = RunSpec(horizon=5, ignore_junction_blocker=wait)
         with prepare_run(spec, tmp_path / str(wait)).simulation() as sim:
             assert float(libsumo.simulation.getOption("ignore-junction-blocker")) == float(expected)
             sim.step(1)
+
+
+def test_a_junction_blocker_wait_that_is_not_a_number_is_refused(capsys) -> None:
+    parser = argparse.ArgumentParser()
+    add_run_arguments(parser)
+    with pytest.raises(SystemExit):
+        parser.parse_args(["--ignore-junction-blocker", "soon"])
+    assert "expected seconds or 'never', got 'soon'" in capsys.readouterr().err
