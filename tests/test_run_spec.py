@@ -116,3 +116,20 @@ def test_a_junction_blocker_wait_that_is_not_a_number_is_refused(capsys) -> None
     with pytest.raises(SystemExit):
         parser.parse_args(["--ignore-junction-blocker", "soon"])
     assert "expected seconds or 'never', got 'soon'" in capsys.readouterr().err
+
+
+def test_a_summary_from_before_the_junction_blocker_option_reads_as_never(tmp_path) -> None:
+    import json
+
+    from sumo_runtime.metrics import Metrics
+    from sumo_runtime.run_summary import RunSummary
+
+    metrics = Metrics(60.0, 10.0, 0.0, 0.0, 5, 0, 5, 0, 0, 0, 0.0, 0.0)
+    summary = RunSummary("four_way", "normal", "static", 1, 60.0, metrics, 1, 0, 0.0, False,
+                         spec=RunSpec(horizon=60))  # fmt: skip
+    path = summary.write(tmp_path)
+    assert RunSummary.read(path).spec.ignore_junction_blocker == 60.0
+    older = json.loads(path.read_text())
+    del older["spec"]["ignore_junction_blocker"]  # written before 2026-12-17
+    path.write_text(json.dumps(older))
+    assert RunSummary.read(path).spec.ignore_junction_blocker is None
