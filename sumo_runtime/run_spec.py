@@ -18,7 +18,7 @@ MAX_HORIZON = 86400.0  # one simulated day
 MAX_INTERVAL = 600
 MAX_DETECTOR = 1000.0
 DEFAULT_JUNCTION_BLOCKER = 60.0
-NEVER = "never"  # --ignore-junction-blocker's word for no wait limit
+BLOCKER_NEVER = "never"  # --ignore-junction-blocker's word for no wait limit
 
 
 class RunSpecError(ValueError):
@@ -115,7 +115,7 @@ class RunSpec:
         if cfg.max_green is not None:
             argv += ["--max-green", repr(cfg.max_green)]
         blocker = self.ignore_junction_blocker
-        argv += ["--ignore-junction-blocker", NEVER if blocker is None else repr(blocker)]
+        argv += ["--ignore-junction-blocker", BLOCKER_NEVER if blocker is None else repr(blocker)]
         if self.routes:
             argv += ["--routes", ",".join(self.routes)]
         return argv
@@ -157,21 +157,23 @@ def add_run_arguments(
         "--ignore-junction-blocker",
         type=junction_blocker_wait,
         default=DEFAULT_JUNCTION_BLOCKER,
-        metavar="SECONDS",
+        metavar=f"SECONDS|{BLOCKER_NEVER}",
         help="let vehicles drive past one that has stood this long inside a junction "
-        f"(SUMO's option of that name; default {DEFAULT_JUNCTION_BLOCKER:g}, '{NEVER}' for "
-        "never; teleporting stays off either way)",
+        f"(SUMO's option of that name; default {DEFAULT_JUNCTION_BLOCKER:g}; {BLOCKER_NEVER}: "
+        "no limit; teleporting stays off either way)",
     )
 
 
 def junction_blocker_wait(text: str) -> float | None:
     """--ignore-junction-blocker's value: seconds, or 'never' (None)."""
-    if text.strip().lower() == NEVER:
+    if text.strip().lower() == BLOCKER_NEVER:
         return None
     try:
         return float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected seconds or '{NEVER}', got {text!r}") from None
+        raise argparse.ArgumentTypeError(
+            f"expected seconds or '{BLOCKER_NEVER}', got {text!r}"
+        ) from None
 
 
 def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
