@@ -254,16 +254,31 @@ def _derive_junction(
 
     always = set.intersection(*(green_links(s) for s, _ in program))
     permissive = tuple(m.id for m in movements if set(m.links) <= always)
+    greens = [
+        (state, duration)
+        for state, duration in program
+        if not any(ch in "yYu" for ch in state) and green_links(state) - always
+    ]
+    # a phase serves a movement when it greens all of the movement's links; one that greens
+    # only some of its lanes would be credited with the whole queue and starve the others
+    # (ingolstadt21: lane 3 of 104012170 stood red for the whole hour under MaxPressure).
+    # A movement that no phase greens whole is served wherever any of its links is green.
+    whole = {
+        m.id for m in movements if any(set(m.links) - always <= green_links(s) for s, _ in greens)
+    }
     phases: list[Phase] = []
     seen: set[str] = set()
-    for state, duration in program:
-        if any(ch in "yYu" for ch in state) or state in seen:
-            continue
-        served = green_links(state) - always
-        if not served:
+    for state, duration in greens:
+        if state in seen:
             continue
         seen.add(state)
-        given = [m for m in movements if m.id not in permissive and set(m.links) & served]
+        green = green_links(state)
+        given = [
+            m
+            for m in movements
+            if m.id not in permissive
+            and (set(m.links) - always <= green if m.id in whole else set(m.links) & green - always)
+        ]
         phases.append(
             Phase(
                 index=len(phases),
