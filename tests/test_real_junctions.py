@@ -180,3 +180,55 @@ def test_same_seed_same_numbers_under_any_hash_seed(tmp_path: Path) -> None:
         summary = json.loads((out / "summary.json").read_text())
         summaries.append({k: v for k, v in summary.items() if k != "wall_seconds"})
     assert summaries[0] == summaries[1]
+
+
+def partial_green_network(tmp_path: Path, states: tuple[str, ...]):
+    """Approach a (two through lanes, signal links 0 and 1) and approach b (link 2) at light c,
+    with the given green states, each followed by a yellow."""
+    phases = "".join(
+        f'<phase duration="20" state="{s}"/><phase duration="3" state="{s.replace("G", "y")}"/>'
+        for s in states
+    )
+    path = tmp_path / "partial.net.xml"
+    path.write_text(f"""<?xml version="1.0"?>
+<net>
+  <edge id="a" from="n1" to="c"><lane id="a_0" index="0" length="200"/>
+                                <lane id="a_1" index="1" length="200"/></edge>
+  <edge id="b" from="n2" to="c"><lane id="b_0" index="0" length="200"/></edge>
+  <edge id="x" from="c" to="n3"><lane id="x_0" index="0" length="100"/>
+                                <lane id="x_1" index="1" length="100"/></edge>
+  <edge id="y" from="c" to="n4"><lane id="y_0" index="0" length="100"/></edge>
+  <tlLogic id="c" type="static" programID="0" offset="0">{phases}</tlLogic>
+  <junction id="c" type="traffic_light"/>
+  <connection from="a" to="x" fromLane="0" toLane="0" tl="c" linkIndex="0" dir="s"/>
+  <connection from="a" to="x" fromLane="1" toLane="1" tl="c" linkIndex="1" dir="s"/>
+  <connection from="b" to="y" fromLane="0" toLane="0" tl="c" linkIndex="2" dir="s"/>
+</net>
+""")
+    return load_network(path).junctions["c"]
+
+
+def test_a_phase_that_greens_some_lanes_of_a_movement_does_not_serve_it(tmp_path) -> None:
+    """ingolstadt21's cluster_306484187 greens two of 104012170's four lanes in P3, and all
+    four in P2. Credited to P3 as well, the movement's whole queue made P3 win, and a vehicle
+    on lane 3 stood red for the hour under MaxPressure."""
+    junction = partial_green_network(tmp_path, ("GrG", "GGr"))
+    assert [p.movements for p in junction.phases] == [("b-s",), ("a-s",)]
+    obs = JunctionObservation(
+        junction_id="c",
+        time=100.0,
+        movements=(
+            MovementObservation("a-s", "s", ("a_0", "a_1"), 40.0, 8.0, 600.0, 0.0),
+            MovementObservation("b-s", "s", ("b_0",), 20.0, 3.0, 300.0, 0.0),
+        ),
+        phases=tuple(p.movements for p in junction.phases),
+        current_phase=0,
+        phase_age=30.0,
+        in_transition=False,
+    )
+    assert MaxPressure().decide(obs).phase == 1  # the phase that greens all of a's lanes
+
+
+def test_a_movement_no_phase_greens_whole_is_served_where_any_lane_is_green(tmp_path) -> None:
+    junction = partial_green_network(tmp_path, ("GrG", "rGr"))
+    assert [p.movements for p in junction.phases] == [("a-s", "b-s"), ("a-s",)]
