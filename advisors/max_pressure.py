@@ -23,6 +23,10 @@ On real junctions (measured on ingolstadt21, 21 lights, many of them clusters):
   edges and its exits the edges leaving the cluster, so pressure never looks at lanes inside it.
   Queues come from detection zones that reach 150 m upstream across nodes without a signal
   (``sumo_runtime.detection``); the exit queue is what the exit lanes' own detectors see.
+- A phase that greens only some lanes of a movement does not serve it
+  (``sumo_runtime.network_model``): credited with the movement's whole queue, ingolstadt21's
+  cluster_306484187 kept choosing the phase that greens two of approach 104012170's four lanes,
+  and a vehicle on lane 3 stood red for the whole hour in every seed.
 - Partial phases (a protected left after the permitted one, a phase serving a subset of
   another's movements) compete on pressure like any other phase: each is a green state of the
   light's own program. A permitted ('g') movement counts in full; counting it at half weight,
