@@ -300,6 +300,17 @@ def read_csv(path: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+def read_sweeps(paths: Sequence[Path | str]) -> list[dict]:
+    """The runs of several results.csv files, in the order they come. A run (network,
+    scenario, controller, seed) in a later file replaces the same run of an earlier one, so a
+    partial rerun can be laid over a whole sweep."""
+    runs: dict[tuple[str, str, str, str], dict] = {}
+    for path in paths:
+        for row in read_csv(Path(path)):
+            runs[row["network"], row["scenario"], row["controller"], row["seed"]] = row
+    return list(runs.values())
+
+
 def write_outputs(
     rows: list[dict], sweep: dict, wall: float, command: Sequence[str] | None
 ) -> None:

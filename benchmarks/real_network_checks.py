@@ -12,9 +12,10 @@ auxiliary advisor in `emv` (ATT and AEWT). Prints one markdown table; a missing 
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 from pathlib import Path
+
+from .harness import read_sweeps
 
 
 def _mean(rows: list[dict], network: str, scenario: str, controller: str, key: str) -> float:
@@ -91,11 +92,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("results", type=Path, nargs="+", help="results.csv files of sweeps")
     parser.add_argument("--aux", default="unitsa", help="the agent's auxiliary advisor")
     args = parser.parse_args(argv)
-    rows: list[dict] = []
-    for path in args.results:
-        with path.open() as f:
-            rows += list(csv.DictReader(f))
-    print(render(check_rows(rows, args.aux)))
+    print(render(check_rows(read_sweeps(args.results), args.aux)))
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from advisors.registry import RL_ADVISORS
 
-from .harness import read_csv
+from .harness import read_sweeps
 from .real_network_checks import _mean, _num, _ratio
 from .tables import _line
 
@@ -66,7 +66,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results", type=Path, nargs="+", help="results.csv files of sweeps")
     args = parser.parse_args(argv)
-    print(render(check_rows([row for path in args.results for row in read_csv(path)])))
+    print(render(check_rows(read_sweeps(args.results))))
 
 
 if __name__ == "__main__":

@@ -211,18 +211,16 @@ def main(argv: list[str] | None = None) -> None:
     classical sweep and an agent sweep over the same seeds), in the given orders (default:
     as the rows come)."""
     import argparse
-    import csv
     import sys
+
+    from .harness import read_sweeps  # the harness imports these tables
 
     parser = argparse.ArgumentParser(description="tables.md from one or more results.csv")
     parser.add_argument("results", nargs="+", help="results.csv files of sweeps")
     for name in ("networks", "scenarios", "controllers"):
         parser.add_argument(f"--{name}", default=None, help="comma separated, in table order")
     args = parser.parse_args(argv)
-    rows: list[dict] = []
-    for path in args.results:
-        with open(path, newline="") as f:
-            rows += list(csv.DictReader(f))
+    rows = read_sweeps(args.results)
     if not rows:
         parser.error("the results files hold no runs")
     seeds = sorted({int(r["seed"]) for r in rows})

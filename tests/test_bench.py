@@ -384,3 +384,21 @@ def test_tables_of_several_sweeps_render_together(tmp_path: Path, capsys) -> Non
     main([str(a), str(b), "--controllers", "la-light,static"])
     out = capsys.readouterr().out
     assert out.index("| la-light |") < out.index("| static |")  # as asked
+
+
+def test_a_later_results_file_replaces_the_same_runs(tmp_path: Path, capsys) -> None:
+    """A partial rerun laid over a whole sweep: its runs replace the sweep's, the rest stay."""
+    from benchmarks.harness import read_sweeps
+    from benchmarks.tables import main
+
+    header = "network,scenario,controller,seed,horizon,status,att,awt,aett,aewt\n"
+    whole, rerun = tmp_path / "whole.csv", tmp_path / "rerun.csv"
+    whole.write_text(
+        header + "a,normal,static,1,600,ran,50,10,0,0\nb,normal,static,1,600,ran,70,20,0,0\n"
+    )
+    rerun.write_text(header + "b,normal,static,1,600,ran,60,15,0,0\n")
+    rows = read_sweeps([whole, rerun])
+    assert [(r["network"], r["att"]) for r in rows] == [("a", "50"), ("b", "60")]
+    main([str(whole), str(rerun)])
+    out = capsys.readouterr().out
+    assert "| static | **50.0** | **60.0** |" in out and "70.0" not in out  # the overview
