@@ -24,6 +24,8 @@ Simplified against the published method:
   only serves a subset of the current phase's movements (a protected left after the permitted
   one) has no vehicles "waiting" that the current green does not already serve, so it is never
   the next green chosen from its superset phase; it is chosen when its own movements wait at red.
+  A phase that greens only some lanes of a movement does not serve it
+  (``sumo_runtime.network_model``), so the vehicles on its red lanes count as waiting at red.
 
 Defaults for 5 s decisions: theta = 40 veh*s (e.g. 8 vehicles waiting one interval, or 2 waiting
 20 s), phi_min = 10 s, mu = 3 vehicles, max_green = 60 s.
