@@ -32,7 +32,7 @@ from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network, file_sha256
 from advisors.rl.unitsa import WEIGHTS
-from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.run_spec import RunSpec, with_junction_blocker
 from sumo_runtime.sources import network_name, resolve_network
 
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
@@ -363,6 +363,8 @@ class ResumePoint:
         """The saved model on ``vec`` and the saved state, after checking it is the same
         training (advisor, run specification, seed, steps)."""
         state = json.loads(self._file(".json").read_text())
+        if isinstance(state.get("run"), list):
+            state["run"] = with_junction_blocker(state["run"])
         differs = [k for k, v in expected.items() if state.get(k) != v]
         if differs:
             raise ValueError(

@@ -114,11 +114,21 @@ class RunSpec:
         ]  # fmt: skip
         if cfg.max_green is not None:
             argv += ["--max-green", repr(cfg.max_green)]
-        blocker = self.ignore_junction_blocker
-        argv += ["--ignore-junction-blocker", BLOCKER_NEVER if blocker is None else repr(blocker)]
         if self.routes:
             argv += ["--routes", ",".join(self.routes)]
+        # last, so that the argv of a spec from before the option (it meant never) is the old
+        # argv with this pair appended
+        blocker = self.ignore_junction_blocker
+        argv += ["--ignore-junction-blocker", BLOCKER_NEVER if blocker is None else repr(blocker)]
         return argv
+
+
+def with_junction_blocker(argv: list[str]) -> list[str]:
+    """A saved ``to_argv`` as it reads now: one from before --ignore-junction-blocker existed
+    (2026-12-17) left it out, which meant never."""
+    if "--ignore-junction-blocker" in argv:
+        return argv
+    return [*argv, "--ignore-junction-blocker", BLOCKER_NEVER]
 
 
 def add_run_arguments(

@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import json
 import re
 from dataclasses import replace
 from pathlib import Path
@@ -209,7 +210,7 @@ def test_an_interrupted_training_resumes_from_its_last_validation(
 ) -> None:
     from rl_training import train as training
 
-    spec = RunSpec(seed=7, horizon=600)
+    spec = RunSpec(seed=7, horizon=600, ignore_junction_blocker=None)
     saved = training.ResumePoint.save
 
     def save_then_stop(self, *args) -> None:
@@ -221,6 +222,11 @@ def test_an_interrupted_training_resumes_from_its_last_validation(
         train("intellilight", 1_300, 1, spec, out_dir=tmp_path, eval_every=600)
     assert (tmp_path / "intellilight.resume.zip").is_file()
     assert not (tmp_path / "intellilight.pt").exists()  # nothing shipped from half a training
+    point = tmp_path / "intellilight.resume.json"
+    state = json.loads(point.read_text())
+    assert state["run"][-2:] == ["--ignore-junction-blocker", "never"]
+    state["run"] = state["run"][:-2]  # as saved before the option, when leaving it out meant never
+    point.write_text(json.dumps(state))
     monkeypatch.setattr(training.ResumePoint, "save", saved)
     with pytest.raises(ValueError, match="differs in steps"):
         train("intellilight", 2_000, 1, spec, out_dir=tmp_path, eval_every=600, resume=True)
