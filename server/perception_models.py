@@ -69,6 +69,10 @@ class IntersectionLayout(BaseModel):
 class PhaseStructure(BaseModel):
     junction_id: str
     phases: dict[str, list[str]] = Field(description="phase id -> movements it gives green")
+    partly_green: dict[str, list[str]] = Field(
+        default_factory=dict,
+        description="phase id -> movements it greens only some lanes of (not served by it)",
+    )
     permissive_movements: list[str]
     yellow: float
     all_red: float
@@ -80,6 +84,7 @@ class PhaseStructure(BaseModel):
         return cls(
             junction_id=name,
             phases={p.label: list(p.movements) for p in j.phases},
+            partly_green={p.label: list(p.partly) for p in j.phases if p.partly},
             permissive_movements=list(j.permissive),
             yellow=cfg.yellow,
             all_red=cfg.all_red,
@@ -88,7 +93,15 @@ class PhaseStructure(BaseModel):
         )
 
     def to_text(self) -> str:
-        lines = [f"{p}: {' + '.join(ms)}" for p, ms in self.phases.items()]
+        lines = [
+            f"{p}: {' + '.join(ms)}"
+            + (
+                f" (some lanes of {', '.join(self.partly_green[p])} too)"
+                if p in self.partly_green
+                else ""
+            )
+            for p, ms in self.phases.items()
+        ]
         if self.permissive_movements:
             lines.append(f"always permitted: {', '.join(self.permissive_movements)}")
         lines.append(f"yellow {self.yellow:g} s, min green {self.min_green:g} s")

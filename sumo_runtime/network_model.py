@@ -45,6 +45,8 @@ class Phase:
     state: str
     duration: float  # green time in the network's own program
     movements: tuple[str, ...]  # movements given green (permissive ones excluded)
+    # movements with only some of their lanes green here, which this phase does not serve
+    partly: tuple[str, ...] = ()
 
     @property
     def label(self) -> str:
@@ -279,12 +281,18 @@ def _derive_junction(
             if m.id not in permissive
             and (set(m.links) - always <= green if m.id in whole else set(m.links) & green - always)
         ]
+        partly = [
+            m
+            for m in movements
+            if m.id in whole and m not in given and set(m.links) & green - always
+        ]
         phases.append(
             Phase(
                 index=len(phases),
                 state=state,
                 duration=duration,
                 movements=tuple(m.id for m in given),
+                partly=tuple(m.id for m in partly),
             )
         )
     if not phases:

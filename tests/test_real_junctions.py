@@ -212,8 +212,15 @@ def test_a_phase_that_greens_some_lanes_of_a_movement_does_not_serve_it(tmp_path
     """ingolstadt21's cluster_306484187 greens two of 104012170's four lanes in P3, and all
     four in P2. Credited to P3 as well, the movement's whole queue made P3 win, and a vehicle
     on lane 3 stood red for the hour under MaxPressure."""
+    from server.perception_models import PhaseStructure
+    from sumo_runtime.interlock import InterlockConfig
+
     junction = partial_green_network(tmp_path, ("GrG", "GGr"))
     assert [p.movements for p in junction.phases] == [("b-s",), ("a-s",)]
+    assert [p.partly for p in junction.phases] == [("a-s",), ()]
+    # the phase-structure tool says so, rather than leave a green lane unexplained
+    text = PhaseStructure.of(junction, InterlockConfig(), "c").to_text()
+    assert text.startswith("P1: b-s (some lanes of a-s too)\nP2: a-s\n"), text
     obs = JunctionObservation(
         junction_id="c",
         time=100.0,
@@ -232,3 +239,4 @@ def test_a_phase_that_greens_some_lanes_of_a_movement_does_not_serve_it(tmp_path
 def test_a_movement_no_phase_greens_whole_is_served_where_any_lane_is_green(tmp_path) -> None:
     junction = partial_green_network(tmp_path, ("GrG", "rGr"))
     assert [p.movements for p in junction.phases] == [("a-s", "b-s"), ("a-s",)]
+    assert [p.partly for p in junction.phases] == [(), ()]
