@@ -10,7 +10,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -25,7 +25,7 @@ from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
 from server.http_transport import TOKEN_ENV, load_token
-from sumo_runtime.metrics import Metrics, stuck_places
+from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import SERVER_FOLDER, clear_outputs
 from sumo_runtime.run_spec import RunSpec, finite
 from sumo_runtime.run_summary import AgentFigures, RunSummary
@@ -240,10 +240,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         controller=options.mode,
         seed=scenario.get("seed", spec.seed),
         horizon=scenario.get("horizon", spec.horizon),
-        metrics=Metrics(
-            **{f.name: metrics[f.name] for f in fields(Metrics) if f.name != "stuck_at"},
-            stuck_at=stuck_places(metrics.get("stuck_at")),
-        ),
+        metrics=Metrics.from_dict(metrics),
         junctions=len(scenario.get("junctions", [])),
         incidents=scenario.get("events", {}).get("roadblocks", 0),
         sensor_outage_share=scenario.get("sensor_outage_share", 0.0),

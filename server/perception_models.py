@@ -93,15 +93,13 @@ class PhaseStructure(BaseModel):
         )
 
     def to_text(self) -> str:
-        lines = [
-            f"{p}: {' + '.join(ms)}"
-            + (
-                f" (some lanes of {', '.join(self.partly_green[p])} too)"
-                if p in self.partly_green
-                else ""
+        lines = []
+        for p, ms in self.phases.items():
+            also = self.partly_green.get(p)
+            lines.append(
+                f"{p}: {' + '.join(ms)}"
+                + (f" (some lanes of {', '.join(also)} too)" if also else "")
             )
-            for p, ms in self.phases.items()
-        ]
         if self.permissive_movements:
             lines.append(f"always permitted: {', '.join(self.permissive_movements)}")
         lines.append(f"yellow {self.yellow:g} s, min green {self.min_green:g} s")

@@ -10,8 +10,8 @@ and a large unfinished count rather than disappearing.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from collections.abc import Collection
-from dataclasses import asdict, dataclass
+from collections.abc import Callable, Collection, Mapping
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
@@ -56,11 +56,17 @@ class Metrics:
         """The metrics as JSON values (``stuck_at`` as [light, count] lists)."""
         return asdict(self) | {"stuck_at": [[light, n] for light, n in self.stuck_at]}
 
-
-def stuck_places(values: object) -> tuple[tuple[str, int], ...]:
-    """``Metrics.stuck_at`` from its JSON form ([light, count] lists; absent before
-    2026-12-17)."""
-    return tuple((str(light), int(n)) for light, n in (values or []))
+    @classmethod
+    def from_dict(
+        cls,
+        data: Mapping[str, object],
+        number: Callable[[Mapping[str, object], str], float] = lambda data, name: data[name],
+    ) -> Metrics:
+        """The metrics of an ``as_dict`` record; ``number`` reads (and may check) each numeric
+        field. ``stuck_at`` is absent from records before 2026-12-17."""
+        numbers = {f.name: number(data, f.name) for f in fields(cls) if f.name != "stuck_at"}
+        places = tuple((str(light), int(n)) for light, n in (data.get("stuck_at") or []))
+        return cls(**numbers, stuck_at=places)
 
 
 def average(total: float, count: int) -> float:

@@ -274,18 +274,10 @@ def _derive_junction(
         if state in seen:
             continue
         seen.add(state)
-        green = green_links(state)
-        given = [
-            m
-            for m in movements
-            if m.id not in permissive
-            and (set(m.links) - always <= green if m.id in whole else set(m.links) & green - always)
-        ]
-        partly = [
-            m
-            for m in movements
-            if m.id in whole and m not in given and set(m.links) & green - always
-        ]
+        served = green_links(state) - always
+        lit = [m for m in movements if m.id not in permissive and set(m.links) & served]
+        given = [m for m in lit if m.id not in whole or set(m.links) - always <= served]
+        partly = [m for m in lit if m not in given]
         phases.append(
             Phase(
                 index=len(phases),

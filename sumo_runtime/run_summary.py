@@ -7,7 +7,7 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 from .interlock import InterlockConfig
-from .metrics import DEADLOCK_SHARE, Metrics, stuck_places
+from .metrics import DEADLOCK_SHARE, Metrics
 from .run_setup import PreparedRun
 from .run_spec import RunSpec
 
@@ -105,10 +105,7 @@ class RunSummary:
         if not isinstance(data, dict):
             raise ValueError(f"{path}: not a run summary (expected a JSON object)")
         try:
-            numbers = {
-                f.name: _number(data, f.name) for f in fields(Metrics) if f.name != "stuck_at"
-            }
-            metrics = Metrics(**numbers, stuck_at=stuck_places(data.get("stuck_at")))
+            metrics = Metrics.from_dict(data, _number)
             agent = None
             if "llm" in data:
                 agent = AgentFigures(
