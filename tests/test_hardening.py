@@ -27,16 +27,25 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server(tmp_path: Path) -
     server once blocked for good, holding the session lock, and ignored SIGINT."""
     out = tmp_path / "out"
     proc, url = start_http_server("--network", "shanghai", "--horizon", "3600", "--out", str(out))
-    progress: list[float] = []
 
     async def leaver() -> None:
+        under_way = anyio.Event()
+
         async def seen(done: float, total: float | None, message: str | None) -> None:
-            progress.append(done)
+            under_way.set()
 
         http = httpx2.AsyncClient(timeout=60)
         async with http, Client(streamable_http_client(url, http_client=http)) as c:
-            with anyio.move_on_after(1):  # the whole step takes about 3 s here
+
+            async def long_step() -> None:
                 await c.call_tool("step", {"detail": True, "seconds": 3000}, progress_callback=seen)
+
+            # leave at the first progress report (the whole step takes about 3 s here)
+            async with anyio.create_task_group() as tasks:
+                tasks.start_soon(long_step)
+                with anyio.fail_after(60):
+                    await under_way.wait()
+                tasks.cancel_scope.cancel()
 
     async def other() -> float:
         http = httpx2.AsyncClient(timeout=60)
@@ -47,8 +56,7 @@ def test_a_client_leaving_a_long_step_does_not_hang_the_server(tmp_path: Path) -
             return r.structured_content["time"]
 
     try:
-        anyio.run(leaver)
-        assert progress, "the step should have been under way when its client left"
+        anyio.run(leaver)  # fails if the step never reports progress
         now = anyio.run(other)
         # the abandoned step ended at a decision interval, well short of its 3,000 s
         assert now % 5 == 0 and now < 3000
