@@ -4,7 +4,8 @@ It follows the reasoning of the paper's case studies:
 1. an approaching emergency vehicle's phase is served first where a green helps it (see
    ``emergency_choice``: within an ETA of 30 s or standing in its queue, not held by an
    incident or a backed-up exit, not crawling under its green, not stranding a long queue; one
-   on a permissive turn gets the phase that clears its shared lane); otherwise it is left to
+   on a permissive turn gets the phase that clears its shared lane; one standing at the light
+   before a short link only while that link holds a queue); otherwise it is left to
    the auxiliary decision, and the reason is logged either way;
 2. a movement whose lanes are all blocked by an incident cannot discharge, so its queue
    counts for nothing, and a partly blocked one counts in proportion to its open lanes;
@@ -54,13 +55,15 @@ def emergency_choice(
     current: str,
     in_yellow: bool,
     movable: dict[str, float],
+    queued: dict[str, float],
     spillback: set[str],
     affected: set[str],
     mem: JunctionMemory,
 ) -> tuple[str | None, str]:
     """The phase to give an emergency vehicle now, or None to follow the auxiliary decision;
     with the reason either way. ``emergencies`` have a phase and are not fully blocked;
-    ``movable`` is the vehicles able to move per phase."""
+    ``movable`` is the vehicles able to move per phase, ``queued`` per movement. One waiting
+    at the light before (``via``) is served here only to clear the link between."""
     present = {e["vehicle"] for e in emergencies}
     for vid in [v for v in mem.served if v not in present]:
         del mem.served[vid]
@@ -85,6 +88,8 @@ def emergency_choice(
             why = f"the exit of {e['movement']} is backing up: a green would not move it"
         elif stopped and e["movement"] in affected:
             why = f"it stands on {e['movement']}, which an incident partly blocks"
+        elif stopped and e.get("via") and queued.get(e["movement"], 0.0) < 1:
+            why = f"it stands at {e['via']} and the link from there is clear: {e['via']} frees it"
         elif not stopped and e["eta_s"] > SERVE_ETA:
             why = f"ETA {e['eta_s']:.0f} s; it is served from ETA {SERVE_ETA:g} s"
         elif phase != current and e["eta_s"] > IMMINENT:
@@ -119,8 +124,9 @@ def emergency_choice(
                 mem.served[vid] = (now, e["distance_m"])
         how = "keeps its green" if phase == current else "serves it first"
         state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
+        where = f"at {e['via']}, next on" if e.get("via") else "approaches on"
         reason = (
-            f"emergency vehicle {vid} approaches on {e['movement']} ({e['distance_m']:.0f} m, "
+            f"emergency vehicle {vid} {where} {e['movement']} ({e['distance_m']:.0f} m, "
             f"{state}): {phase} {how}"
         )
         return phase, "; ".join([reason, *skipped])
@@ -190,6 +196,7 @@ class RuleReasoner:
                 current,
                 phase["in_yellow"],
                 movable,
+                q,
                 set(situation.get("spillback", [])),
                 {b["movement"] for b in situation["blocked_movements"]},
                 mem,

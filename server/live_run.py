@@ -135,13 +135,15 @@ class LiveRun:
 
     def get_junction_situation(self, junction_id: str) -> sm.JunctionSituation:
         j = self._live(junction_id)
-        return sm.JunctionSituation.of(j, junction_situation(self.sim, j.id), self.name(j))
+        return sm.JunctionSituation.of(j, junction_situation(self.sim, j.id), self.names.name)
 
     def get_network_situation(self) -> cm.NetworkSituation:
         self._running()
         unusual = {}
         for jid, j in self.network.junctions.items():
-            line = sm.JunctionSituation.of(j, junction_situation(self.sim, jid), "").summary()
+            line = sm.JunctionSituation.of(
+                j, junction_situation(self.sim, jid), self.names.name
+            ).summary()
             if line:
                 unusual[self.name(j)] = line
         return cm.NetworkSituation(
@@ -160,7 +162,7 @@ class LiveRun:
             phase=self.get_phase_id(j.id),
             occupancy=self.get_occupancy(j.id).occupancy,
             queues=self.get_queue_length(j.id).queues,
-            situation=sm.JunctionSituation.of(j, facts, self.name(j)),
+            situation=sm.JunctionSituation.of(j, facts, self.names.name),
             actions=self._actions(j, facts),
         )
 
@@ -172,7 +174,7 @@ class LiveRun:
         lanes, marks = junction_drawing(
             j, self.network.lanes, il.state, self.sim.lane_readings(j.id), closed, facts.emergency
         )
-        situation = sm.JunctionSituation.of(j, facts, self.name(j)).summary() or "normal"
+        situation = sm.JunctionSituation.of(j, facts, self.names.name).summary() or "normal"
         state = pm.PhaseState.of(self.name(j), il, self.sim.time).to_text().split(";")[0]
         caption = f"{self.name(j)} t={self.sim.time:g}: {state}; {situation}"
         png = draw_junction(lanes, marks, caption)

@@ -38,7 +38,8 @@ safety interlock: an early request is deferred, never executed early.
 
 ## Attention points
 1. Emergency vehicles first: give green to a phase that frees it ("freed by"), unless an
-   incident holds it (no phase helps) or it is far away and moving.
+   incident holds it (no phase helps) or it is far away and moving. One shown "via" another
+   light waits there: standing, it gains from your green only when its link holds a queue.
 2. Never give green to a phase whose movements are all blocked by an incident: it discharges
    nobody. Prefer phases whose vehicles can actually move.
 3. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the

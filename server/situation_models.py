@@ -4,6 +4,8 @@ with a compact text rendering and a one-line summary for the network overview.""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from pydantic import BaseModel, Field
 
 from sumo_runtime.network_model import Junction
@@ -26,6 +28,9 @@ class EmergencyInfo(BaseModel):
     queued_ahead: int = Field(description="vehicles ahead of it on its lane")
     held_by: str | None = Field(description="incident closing its lane: no phase frees it")
     eta_s: float = Field(description="s to the stop line at the speed limit, or faster")
+    via: str | None = Field(
+        description="light it passes first; the short link from it is this light's to clear"
+    )
 
     def to_text(self) -> str:
         state = (
@@ -41,13 +46,14 @@ class EmergencyInfo(BaseModel):
                 frees += f" (clears its lane shared with {', '.join(self.clears_lane_of)})"
         else:
             frees = "no phase needed"
+        via = f" via {self.via}" if self.via else ""
         return (
-            f"EMERGENCY {self.vehicle} on {self.movement or '?'} {self.distance_m:.0f} m, "
+            f"EMERGENCY {self.vehicle} on {self.movement or '?'} {self.distance_m:.0f} m{via}, "
             f"{state}, ETA {self.eta_s:.0f} s; {frees}"
         )
 
     @classmethod
-    def of(cls, e: ApproachingEmergency, j: Junction) -> EmergencyInfo:
+    def of(cls, e: ApproachingEmergency, j: Junction, names: Mapping[str, str]) -> EmergencyInfo:
         freed_by, sharers = freeing_phases(e, j)
         return cls(
             vehicle=e.vehicle,
@@ -61,6 +67,7 @@ class EmergencyInfo(BaseModel):
             queued_ahead=e.queued_ahead,
             held_by=e.held_by,
             eta_s=e.eta,
+            via=names[e.via] if e.via else None,
         )
 
 
@@ -92,11 +99,12 @@ class JunctionSituation(BaseModel):
     anomaly: bool = Field(description="an emergency vehicle, a blocked movement or a failed sensor")
 
     @classmethod
-    def of(cls, j: Junction, s: SituationFacts, name: str) -> JunctionSituation:
+    def of(cls, j: Junction, s: SituationFacts, names: Mapping[str, str]) -> JunctionSituation:
+        """``names``: each light's name in replies, by SUMO id."""
         return cls(
-            junction_id=name,
+            junction_id=names[j.id],
             time=s.time,
-            emergency_vehicles=[EmergencyInfo.of(e, j) for e in s.emergency],
+            emergency_vehicles=[EmergencyInfo.of(e, j, names) for e in s.emergency],
             blocked_movements=[
                 BlockedInfo(
                     movement=b.movement,

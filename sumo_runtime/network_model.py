@@ -105,6 +105,26 @@ class NetworkModel:
     def fringe_destinations(self) -> list[str]:
         return [e for e, n in self.edge_to.items() if self._is_fringe(n)]
 
+    def edge_length(self, edge: str) -> float:
+        return max(self.lanes[lane].length for lane in self.edge_lanes[edge])
+
+    def links_from_lights(self, within: float) -> dict[str, dict[str, str]]:
+        """Per light, its incoming edges that leave another light directly and are at most
+        ``within`` metres long: light -> {edge: the light it leaves}. A queue on such a link
+        soon reaches back into the light it leaves, which cannot clear it: only the light it
+        leads to can."""
+        leaves = {
+            out: j.id for j in self.junctions.values() for m in j.movements for out in m.out_edges
+        }
+        return {
+            jid: {
+                e: leaves[e]
+                for e in j.incoming_edges
+                if e in leaves and leaves[e] != jid and self.edge_length(e) <= within
+            }
+            for jid, j in self.junctions.items()
+        }
+
     def _is_fringe(self, node: str) -> bool:
         incident = sum(1 for n in self.edge_from.values() if n == node)
         incident += sum(1 for n in self.edge_to.values() if n == node)

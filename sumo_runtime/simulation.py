@@ -152,6 +152,7 @@ class EmergencyPosition:
     speed: float
     speed_limit: float  # of the lane it is on
     ahead_on_lane: int  # vehicles ahead of it on its lane
+    via: str | None = None  # the light it passes first, over a short link to this one
 
 
 @dataclass
@@ -225,6 +226,7 @@ class Simulation:
         self._zone_edges = {
             jid: {self._lane_edge[lane] for lane in lanes} for jid, lanes in self.zone_lanes.items()
         }
+        self._short_links = network.links_from_lights(config.detector_length)
         self._raw_cache_time = -1.0
         self._exit_cache_time = -1.0
         self._exit_cache: dict[str, Reading] = {}
@@ -475,56 +477,81 @@ class Simulation:
 
     def emergency_approaching(self, junction_id: str) -> list[EmergencyPosition]:
         """Emergency vehicles on a junction's approaches, upstream detection zones included
-        (on real maps the stop-line edge is often a few metres long)."""
-        incoming = set(self.network.junctions[junction_id].incoming_edges)
-        watched = self._zone_edges[junction_id]
+        (on real maps the stop-line edge is often a few metres long), and those on the
+        approach of a light that a link no longer than the detectors leads from to this one:
+        the queue on that link, which holds them, is this junction's to clear."""
         out = []
         with SUMO_LOCK:
             self._require_running()
-            vehicle = self.sumo.vehicle
             for vid in sorted(self.emergency_active):
-                road = vehicle.getRoadID(vid)
-                if road not in watched:
+                reach = self._route_to(vid, junction_id)
+                if reach is not None:
+                    out.append(self._emergency_position(vid, *reach, via=None))
                     continue
-                route = vehicle.getRoute(vid)
-                k = vehicle.getRouteIndex(vid)
-                lane = vehicle.getLaneID(vid)
-                position = vehicle.getLanePosition(vid)
-                distance = max(0.0, self.sumo.lane.getLength(lane) - position)
-                # walk the route down to the junction (each edge in between adds its length)
-                while route[k] not in incoming and k + 1 < len(route) and route[k + 1] in watched:
-                    k += 1
-                    distance += self._edge_length(route[k])
-                if route[k] not in incoming:
-                    continue  # it turns off before reaching this junction
-                ahead = sum(
-                    vehicle.getLanePosition(other) > position
-                    for other in self.sumo.lane.getLastStepVehicleIDs(lane)
-                )
-                out.append(
-                    EmergencyPosition(
-                        vehicle=vid,
-                        edge=route[k],
-                        next_edge=route[k + 1] if k + 1 < len(route) else None,
-                        lane=lane,
-                        distance=distance,
-                        speed=vehicle.getSpeed(vid),
-                        speed_limit=self.network.lanes[lane].speed
-                        if lane in self.network.lanes
-                        else vehicle.getAllowedSpeed(vid),
-                        ahead_on_lane=ahead,
-                    )
-                )
+                for link, light in self._short_links[junction_id].items():
+                    reach = self._route_to(vid, light)
+                    if reach is None:
+                        continue
+                    k, distance = reach
+                    route = self._route(vid)
+                    distance += self.network.edge_length(link)
+                    leads_here = k + 1 < len(route) and route[k + 1] == link
+                    if leads_here and distance <= self.config.detector_length:
+                        out.append(self._emergency_position(vid, k + 1, distance, via=light))
+                        break
         return out
+
+    def _route(self, vid: str) -> tuple[str, ...]:
+        return tuple(self.sumo.vehicle.getRoute(vid))
+
+    def _route_to(self, vid: str, junction_id: str) -> tuple[int, float] | None:
+        """Where on its route a vehicle on the junction's detection zone reaches the junction:
+        (route index of the incoming edge, metres to its stop line); None off the zone or when
+        it turns off before."""
+        watched = self._zone_edges[junction_id]
+        if self.sumo.vehicle.getRoadID(vid) not in watched:
+            return None
+        incoming = set(self.network.junctions[junction_id].incoming_edges)
+        route = self._route(vid)
+        k = self.sumo.vehicle.getRouteIndex(vid)
+        lane = self.sumo.vehicle.getLaneID(vid)
+        distance = max(0.0, self.sumo.lane.getLength(lane) - self.sumo.vehicle.getLanePosition(vid))
+        # walk the route down to the junction (each edge in between adds its length)
+        while route[k] not in incoming and k + 1 < len(route) and route[k + 1] in watched:
+            k += 1
+            distance += self.network.edge_length(route[k])
+        return (k, distance) if route[k] in incoming else None
+
+    def _emergency_position(
+        self, vid: str, k: int, distance: float, via: str | None
+    ) -> EmergencyPosition:
+        vehicle = self.sumo.vehicle
+        route = self._route(vid)
+        lane = vehicle.getLaneID(vid)
+        position = vehicle.getLanePosition(vid)
+        ahead = sum(
+            vehicle.getLanePosition(other) > position
+            for other in self.sumo.lane.getLastStepVehicleIDs(lane)
+        )
+        return EmergencyPosition(
+            vehicle=vid,
+            edge=route[k],
+            next_edge=route[k + 1] if k + 1 < len(route) else None,
+            lane=lane,
+            distance=distance,
+            speed=vehicle.getSpeed(vid),
+            speed_limit=self.network.lanes[lane].speed
+            if lane in self.network.lanes
+            else vehicle.getAllowedSpeed(vid),
+            ahead_on_lane=ahead,
+            via=via,
+        )
 
     def emergency_positions(self) -> list[tuple[str, float, float]]:
         """Every emergency vehicle on the road: (id, x, y) in network coordinates."""
         with SUMO_LOCK:
             self._require_running()
             return [(v, *self.sumo.vehicle.getPosition(v)) for v in sorted(self.emergency_active)]
-
-    def _edge_length(self, edge: str) -> float:
-        return max(self.network.lanes[lane].length for lane in self.network.edge_lanes[edge])
 
     def live_metrics(self) -> Metrics:
         """Metrics so far: finished trips plus running ones with the time spent until now.

@@ -32,6 +32,7 @@ class ApproachingEmergency:
     lane: str | None = None  # the lane it is on now
     queued_ahead: int = 0  # vehicles ahead of it on its lane
     held_by: str | None = None  # an incident closing its lane or its movement: no green helps
+    via: str | None = None  # the light it passes first, over a short link to this one
 
     @property
     def stopped(self) -> bool:
@@ -100,6 +101,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
                     lane=p.lane,
                     queued_ahead=p.ahead_on_lane,
                     held_by=held,
+                    via=p.via,
                 )
             )
         emergency.sort(key=lambda e: e.distance)

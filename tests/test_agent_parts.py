@@ -134,6 +134,15 @@ def test_emergency_vehicle_behind_a_backed_up_exit_is_not_chased() -> None:
     assert decision.phase_id == "P1" and "backing up" in decision.explanation
 
 
+def test_emergency_vehicle_at_the_light_before_is_served_only_to_clear_the_link() -> None:
+    # standing at the upstream light, 20 m from here over a short link
+    waiting = [emv("emv1", "E2-s", "P3", 20, 0.0) | {"via": "L7"}]
+    decision, _ = decide(snapshot({"E1-s": 4, "E2-s": 0}, emergency=waiting), aux_phase="P1")
+    assert decision.phase_id == "P1" and "stands at L7" in decision.explanation
+    decision, _ = decide(snapshot({"E1-s": 4, "E2-s": 2}, emergency=waiting), aux_phase="P1")
+    assert decision.phase_id == "P3" and "emv1 at L7, next on E2-s" in decision.explanation
+
+
 def test_switch_that_strands_a_long_queue_waits_until_the_vehicle_is_imminent() -> None:
     queues = {"E1-s": 30, "E3-s": 20}
     early = [emv("emv1", "E2-s", "P3", 250, 10)]

@@ -335,13 +335,18 @@ def test_the_situation_text_names_the_phase_that_frees_each_emergency_vehicle() 
         ApproachingEmergency("emv1", "E2-s", 8.0, 0.0, 0.6, lane="E2-s_0", queued_ahead=0),
         ApproachingEmergency("emv2", "E1-r", 30.0, 0.0, 2.1, lane="E1-s_0", queued_ahead=3),
         ApproachingEmergency("emv3", "E4-s", 46.0, 0.0, 3.3, lane="E4-s_0", held_by="rbi0"),
+        ApproachingEmergency("emv4", "E2-s", 52.0, 0.0, 3.7, lane="up_0", via="cluster_12_34"),
     ]
-    text = JunctionSituation.of(JUNCTION, facts(emergency=tuple(vehicles)), "J").to_text()
+    names = {JUNCTION.id: "J", "cluster_12_34": "L2"}
+    text = JunctionSituation.of(JUNCTION, facts(emergency=tuple(vehicles)), names).to_text()
     lines = text.split("; EMERGENCY ")
     assert "emv1 on E2-s 8 m, stopped behind 0 veh, ETA 1 s; freed by P3" in lines[0]
     assert "emv2 on E1-r 30 m, stopped behind 3 veh" in lines[1]
     assert "freed by P1 (clears its lane shared with E1-s)" in lines[1]
     assert "emv3 on E4-s 46 m" in lines[2] and "held by rbi0: no phase frees it" in lines[2]
+    # one waiting at the light before, named as replies name it
+    assert "emv4 on E2-s 52 m via L2, stopped behind 0 veh" in lines[3]
+    assert "freed by P3" in lines[3]
 
 
 def test_with_no_queue_anywhere_justification_says_any_phase_is_equivalent() -> None:

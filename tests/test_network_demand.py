@@ -112,7 +112,8 @@ def test_emergency_vehicles_are_seen_on_the_whole_approach(tmp_path: Path) -> No
         RunSpec(network=str(shared_config("ingolstadt21")), scenario="emv", horizon=900), tmp_path
     )
     net = prepared.network
-    upstream = []
+    links = net.links_from_lights(150.0)  # the detector length
+    upstream, before = [], []
     with prepared.simulation() as sim:
         while not sim.done:
             sim.step(5)
@@ -120,9 +121,14 @@ def test_emergency_vehicles_are_seen_on_the_whole_approach(tmp_path: Path) -> No
                 for e in junction_situation(sim, jid).emergency:
                     assert e.movement is None or e.movement in {m.id for m in junction.movements}
                     stop_edge = {m.id: m.edge for m in junction.movements}.get(e.movement)
+                    if e.via is not None:  # at the light before, over a short link to this one
+                        assert links[jid][stop_edge] == e.via and e.distance <= 150.0
+                        assert e.lane in sim.zone_lanes[e.via]
+                        before.append(e.vehicle)
                     if stop_edge and e.distance > max(
                         net.lanes[lane].length for lane in net.edge_lanes[stop_edge]
                     ):
                         upstream.append(e.vehicle)
     # on this map most stop-line edges are short: vehicles are seen before they reach them
     assert upstream
+    assert before

@@ -115,3 +115,19 @@ def test_network_errors(tmp_path: Path) -> None:
     wrong.write_text("<routes/>")
     with pytest.raises(NetworkError, match="not a SUMO network"):
         load_network(wrong)
+
+
+def test_links_from_lights_are_the_direct_links_no_longer_than_asked() -> None:
+    grid = load_network(TRAINING["grid2x2"].net_file)  # four lights 200 m apart
+    assert all(not links for links in grid.links_from_lights(150.0).values())
+    links = grid.links_from_lights(250.0)
+    assert links["J00"] == {"J10_J00": "J10", "J01_J00": "J01"}
+    assert all(len(into) == 2 for into in links.values())
+    for light, into in links.items():
+        for edge, upstream in into.items():
+            assert grid.edge_from[edge] == upstream and grid.edge_to[edge] == light
+            assert grid.edge_length(edge) <= 250.0
+    # the bundled maps have none within a detector's reach
+    for name in ("four_way", "three_way", "shanghai"):
+        net = load_network(BUNDLED[name].net_file)
+        assert all(not links for links in net.links_from_lights(150.0).values())
