@@ -91,9 +91,9 @@ class SOTL:
         queue = {
             m.movement_id: share[m.movement_id] * reading_or_zero(m.queue) for m in obs.movements
         }
-        served = set(obs.phases[current])
-        # an ordered list, not a set: the sum of fractional (shared-lane) counts must not
-        # depend on string hashing, or the same seed could switch at another time
+        # ordered, never a set: a sum of fractional (shared-lane) counts must not depend on
+        # string hashing, or the same seed could switch at another time
+        served = obs.phases[current]
         at_red = [
             mid for mid in dict.fromkeys(m for p in obs.phases for m in p) if mid not in served
         ]

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+import textwrap
+
 import pytest
 
 from advisors import ADVISORS, Advisor, Decision, make_advisor
@@ -331,6 +336,41 @@ def test_sotl_keeps_green_while_small_platoon_is_served() -> None:
     # A queue longer than mu on green is no small platoon: the green is cut.
     long_queue = {"E2-s": 10, "E1-s": 4}
     assert advisor.decide(make_obs(queue=long_queue, phase_age=20.0, time=10.0)).phase == 2
+
+
+# three movements on one lane (1/3 each), readings 1, 2, 4: their sum is 2.333333333333333
+# or 2.3333333333333335 by the order it is taken in, and mu is the smaller
+SHARED_LANE_PLATOON = """
+from advisors.sotl import SOTL
+from sumo_runtime.observation import JunctionObservation, MovementObservation
+
+def obs(age, time):
+    movements = tuple(
+        MovementObservation(mid, "s", (lane,), 0.0, queue, 0.0, 0.0, True)
+        for mid, lane, queue in (("a", "L", 1), ("b", "L", 2), ("c", "L", 4), ("d", "M", 50))
+    )
+    return JunctionObservation("J1", time, movements, (("a", "b", "c"), ("d",)), 0, age, False, 5.0)
+
+sotl = SOTL(theta=40.0, phi_min=0.0, mu=2.333333333333333, max_green=60.0)
+sotl.decide(obs(10.0, 0.0))
+print(sotl.decide(obs(15.0, 5.0)).phase)
+"""
+
+
+def test_sotl_decides_alike_whatever_the_string_hashing() -> None:
+    """The same seed once gave two ATTs on ingolstadt21 (234.6 or 234.8 s, SOTL, seed 1) by the
+    process's string hashing: the queue on green was summed over a set of movement ids."""
+    decisions = {
+        subprocess.run(
+            [sys.executable, "-c", textwrap.dedent(SHARED_LANE_PLATOON)],
+            env={**os.environ, "PYTHONHASHSEED": str(seed)},
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+        for seed in range(8)
+    }
+    assert len(decisions) == 1
 
 
 def test_sotl_max_green_overrides_platoon_rule() -> None:
