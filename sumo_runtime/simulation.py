@@ -152,7 +152,7 @@ class EmergencyPosition:
     speed: float
     speed_limit: float  # of the lane it is on
     ahead_on_lane: int  # vehicles ahead of it on its lane
-    via: str | None = None  # the light it passes first, over a short link to this one
+    via: str | None  # the light it passes first, over a short link to this one
 
 
 @dataclass
