@@ -154,8 +154,9 @@ class JunctionSituation(BaseModel):
         parts = []
         for e in self.emergency_vehicles:
             way = "held" if e.held_by else "/".join(e.freed_by) or "no phase"
+            via = f" via {e.via}" if e.via else ""
             parts.append(
-                f"EMERGENCY {e.vehicle} on {e.movement or '?'} {e.distance_m:.0f} m ({way})"
+                f"EMERGENCY {e.vehicle} on {e.movement or '?'} {e.distance_m:.0f} m{via} ({way})"
             )
         for b in self.blocked_movements:
             parts.append(f"{b.movement} {'BLOCKED' if b.fully_blocked else 'partly blocked'}")

@@ -347,6 +347,8 @@ def test_the_situation_text_names_the_phase_that_frees_each_emergency_vehicle() 
     # one waiting at the light before, named as replies name it
     assert "emv4 on E2-s 52 m via L2, stopped behind 0 veh" in lines[3]
     assert "freed by P3" in lines[3]
+    overview = JunctionSituation.of(JUNCTION, facts(emergency=tuple(vehicles)), names).summary()
+    assert "EMERGENCY emv4 on E2-s 52 m via L2 (P3)" in overview
 
 
 def test_with_no_queue_anywhere_justification_says_any_phase_is_equivalent() -> None:
