@@ -480,55 +480,48 @@ class Simulation:
         (on real maps the stop-line edge is often a few metres long), and those on the
         approach of a light that a link no longer than the detectors leads from to this one:
         the queue on that link, which holds them, is this junction's to clear."""
+        watched = self._zone_edges[junction_id]
+        links = self._short_links[junction_id]
         out = []
         with SUMO_LOCK:
             self._require_running()
             for vid in sorted(self.emergency_active):
-                reach = self._route_to(vid, junction_id)
-                if reach is not None:
-                    out.append(self._emergency_position(vid, *reach, via=None))
-                    continue
-                for link, light in self._short_links[junction_id].items():
-                    reach = self._route_to(vid, light)
-                    if reach is None:
-                        continue
-                    k, distance = reach
-                    route = self._route(vid)
-                    distance += self.network.edge_length(link)
-                    leads_here = k + 1 < len(route) and route[k + 1] == link
-                    if leads_here and distance <= self.config.detector_length:
-                        out.append(self._emergency_position(vid, k + 1, distance, via=light))
-                        break
+                road = self.sumo.vehicle.getRoadID(vid)
+                found = self._position_at(vid, junction_id) if road in watched else None
+                for link, light in links.items():
+                    if found is None and road in self._zone_edges[light]:
+                        found = self._position_at(vid, light, then=link)
+                if found is not None:
+                    out.append(found)
         return out
 
-    def _route(self, vid: str) -> tuple[str, ...]:
-        return tuple(self.sumo.vehicle.getRoute(vid))
-
-    def _route_to(self, vid: str, junction_id: str) -> tuple[int, float] | None:
-        """Where on its route a vehicle on the junction's detection zone reaches the junction:
-        (route index of the incoming edge, metres to its stop line); None off the zone or when
-        it turns off before."""
-        watched = self._zone_edges[junction_id]
-        if self.sumo.vehicle.getRoadID(vid) not in watched:
-            return None
-        incoming = set(self.network.junctions[junction_id].incoming_edges)
-        route = self._route(vid)
-        k = self.sumo.vehicle.getRouteIndex(vid)
-        lane = self.sumo.vehicle.getLaneID(vid)
-        distance = max(0.0, self.sumo.lane.getLength(lane) - self.sumo.vehicle.getLanePosition(vid))
+    def _position_at(
+        self, vid: str, light: str, then: str | None = None
+    ) -> EmergencyPosition | None:
+        """A vehicle on ``light``'s detection zone as it approaches that light, or, with
+        ``then``, the light the link ``then`` leads to (via ``light``, within the detector
+        length); None when its route turns off before."""
+        vehicle = self.sumo.vehicle
+        route = vehicle.getRoute(vid)
+        k = vehicle.getRouteIndex(vid)
+        lane = vehicle.getLaneID(vid)
+        position = vehicle.getLanePosition(vid)
+        distance = max(0.0, self.sumo.lane.getLength(lane) - position)
+        incoming = set(self.network.junctions[light].incoming_edges)
+        watched = self._zone_edges[light]
         # walk the route down to the junction (each edge in between adds its length)
         while route[k] not in incoming and k + 1 < len(route) and route[k + 1] in watched:
             k += 1
             distance += self.network.edge_length(route[k])
-        return (k, distance) if route[k] in incoming else None
-
-    def _emergency_position(
-        self, vid: str, k: int, distance: float, via: str | None
-    ) -> EmergencyPosition:
-        vehicle = self.sumo.vehicle
-        route = self._route(vid)
-        lane = vehicle.getLaneID(vid)
-        position = vehicle.getLanePosition(vid)
+        if route[k] not in incoming:
+            return None
+        if then is not None:
+            if k + 1 >= len(route) or route[k + 1] != then:
+                return None
+            k += 1
+            distance += self.network.edge_length(then)
+            if distance > self.config.detector_length:
+                return None
         ahead = sum(
             vehicle.getLanePosition(other) > position
             for other in self.sumo.lane.getLastStepVehicleIDs(lane)
@@ -544,7 +537,7 @@ class Simulation:
             if lane in self.network.lanes
             else vehicle.getAllowedSpeed(vid),
             ahead_on_lane=ahead,
-            via=via,
+            via=None if then is None else light,
         )
 
     def emergency_positions(self) -> list[tuple[str, float, float]]:
