@@ -2,6 +2,22 @@
 the RL ones (UniTSA, IntelliLight, PressLight, AttendLight) with their shipped weights."""
 
 from advisors.base import Advisor, Decision
-from advisors.registry import ADVISORS, check_advisor, make_advisor
+from advisors.registry import (
+    ADVISORS,
+    advisor_names,
+    check_advisor,
+    check_name,
+    controller_advisor_names,
+    make_advisor,
+)
 
-__all__ = ["ADVISORS", "Advisor", "Decision", "check_advisor", "make_advisor"]
+__all__ = [
+    "ADVISORS",
+    "Advisor",
+    "Decision",
+    "advisor_names",
+    "check_advisor",
+    "check_name",
+    "controller_advisor_names",
+    "make_advisor",
+]

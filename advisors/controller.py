@@ -10,7 +10,7 @@ from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
 from sumo_runtime.static_program import StaticProgram
 
-from . import ADVISORS, Advisor, make_advisor
+from . import ADVISORS, Advisor, controller_advisor_names, make_advisor
 from .base import decide_each
 
 
@@ -48,6 +48,7 @@ def signal_controller_names() -> list[str]:
 def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
     if name == "static":
         return StaticProgram(network)
-    if name in ADVISORS:
+    if name in controller_advisor_names():
         return AdvisorController(name, network, interval)
-    raise ValueError(f"unknown controller {name!r}; valid: {', '.join(signal_controller_names())}")
+    valid = ", ".join(["static", *controller_advisor_names()])
+    raise ValueError(f"unknown controller {name!r}; valid: {valid}")

@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from advisors.base import Advisor
+from advisors.calibration import AUTO, resolve
+from advisors.emergency_service import EmergencyAware
 from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
 from advisors.sotl import SOTL
@@ -41,9 +43,36 @@ ADVISORS: dict[str, Callable[..., Advisor]] = {
 }
 
 
+EMERGENCY = "+emergency"  # <advisor>+emergency: that advisor with emergency service
+
+
+def advisor_names() -> list[str]:
+    """What an auxiliary decision can name: the advisors, then ``auto``."""
+    return [*ADVISORS, AUTO]
+
+
+def controller_advisor_names() -> list[str]:
+    """What an autopilot or a whole-run controller can name: the advisors and ``auto``, each
+    also with emergency service."""
+    return [*advisor_names(), *(f"{name}{EMERGENCY}" for name in advisor_names())]
+
+
+def check_name(name: str, kind: str, emergency: bool = True) -> None:
+    """ValueError naming what is valid when ``name`` is no advisor (``kind``: what it is for)."""
+    valid = controller_advisor_names() if emergency else advisor_names()
+    if name not in valid:
+        raise ValueError(f"unknown {kind} {name!r}; valid: {', '.join(valid)}")
+
+
 def make_advisor(name: str, network: NetworkModel | None = None, **params: object) -> Advisor:
     """New advisor ``name`` for a junction of ``network`` (a per-network advisor loads the
-    weights trained on it) built with ``params`` (the class's constructor arguments)."""
+    weights trained on it; ``auto`` runs the one calibrated best on it) built with ``params``
+    (the class's constructor arguments). ``<name>+emergency`` wraps it in emergency service."""
+    if name.endswith(EMERGENCY):
+        inner = make_advisor(name.removesuffix(EMERGENCY), network, **params)
+        return EmergencyAware(inner)
+    if name == AUTO:
+        name = resolve(network)[0]
     try:
         factory = ADVISORS[name]
     except KeyError:
@@ -57,6 +86,10 @@ def make_advisor(name: str, network: NetworkModel | None = None, **params: objec
 def check_advisor(name: str, network: NetworkModel) -> None:
     """ValueError when advisor ``name`` has no weights to run with on ``network`` (the
     message says which exist and how to train them)."""
+    if name.endswith(EMERGENCY):
+        name = name.removesuffix(EMERGENCY)
+    if name == AUTO:
+        name = resolve(network)[0]
     if name == "unitsa":
         from advisors.rl.inference import weights_file
         from advisors.rl.unitsa import WEIGHTS

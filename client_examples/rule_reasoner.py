@@ -1,20 +1,25 @@
 """The offline reasoner: deterministic rules, no LLM, walking the same MCP tools.
 
 It follows the reasoning of the paper's case studies:
-1. an approaching emergency vehicle's phase is served first where a green helps it (see
-   ``emergency_choice``: within an ETA of 30 s or standing in its queue, not held by an
-   incident or a backed-up exit, not crawling under its green, not stranding a long queue; one
-   on a permissive turn gets the phase that clears its shared lane; one standing at the light
-   before a short link only while that link holds a queue); otherwise it is left to
-   the auxiliary decision, and the reason is logged either way;
-2. a movement whose lanes are all blocked by an incident cannot discharge, so its queue
-   counts for nothing, and a partly blocked one counts in proportion to its open lanes;
+1. an approaching emergency vehicle's phase is served where a green helps it, as late as
+   lets it pass without stopping (see ``emergency_choice``: a green serving it is kept, a red
+   one asked for only when the next decision would be too late, by the timing of
+   ``advisors.emergency_service``; not when an incident or a backed-up exit holds it, a green
+   does not move it, or the switch strands a long queue; one on a permissive turn gets the
+   phase that clears its shared lane; one standing at the light before a short link only
+   while that link holds a queue); otherwise it is left to the auxiliary decision, and the
+   reason is logged either way;
+2. a phase whose movements an incident blocks completely cannot discharge: when the
+   auxiliary decision (which sees no incident) asks for one, the phase with the most
+   vehicles able to move is chosen instead, a partly blocked movement counting in proportion
+   to its open lanes;
 3. a failed sensor (-1, shown as -100%) is unknown, not empty: its queue is estimated from
-   the opposite approach's movement in the same phase and from its own last good reading;
-4. otherwise it follows the auxiliary decision (the advisor), which sees downstream queues.
-With an anomaly present it chooses the phase with the most vehicles able to move (the
-repaired queues, no downstream term), holding a choice for at least ``slot`` seconds as the
-max-pressure advisor does.
+   the opposite approach's movement in the same phase and from its own last good reading,
+   and a movement so estimated to hold vehicles is served once it has stood red for
+   ``UNSEEN_RED`` s (an advisor reading the failure as an empty road never would);
+4. otherwise it follows the auxiliary decision (the advisor), which sees downstream queues:
+   measured, the reasoner's own queue-only choice under incidents and outages lost to it
+   (four_way ``so`` 96.3 s against UniTSA's 94.3 s).
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 LABEL = "rule (no LLM)"
-SERVE_ETA = 30.0  # s: a moving emergency vehicle is served once it is this close in time
+UNSEEN_RED = 90.0  # s a movement behind a failed sensor, estimated to hold vehicles, stays red
 STOPPED = 1.0  # m/s: slower than this it is standing in a queue
 CAR_SPACE = 7.5  # m of queue per standing car (5 m car, 2.5 m gap)
 STRAND_SLACK = 8  # vehicles a switch may strand on top of twice what it serves
@@ -34,7 +39,33 @@ PROGRESS = 2 * 7.5  # m it must move in each such window: two standing cars' wor
 RETRY_AFTER = 60.0  # s a vehicle a green did not move is left to the advisor, then reconsidered
 IMMINENT = 8.0  # s: this close it is served even if the switch strands a larger queue
 STRAND_RATIO = 2.0  # a switch that strands this many times the queue it serves waits
+HEADWAY = 2.0  # s for each vehicle ahead of it on its lane to discharge
+STARTUP = 2.0  # s lost when a green starts
 ToolCaller = Callable[[str, dict[str, Any]], Awaitable[dict[str, Any]]]
+
+
+@dataclass(frozen=True)
+class ServiceTiming:
+    """When an emergency vehicle's green is due, from its ETA at the speed limit (the
+    server's ``eta_s``): the same timing as the server's ``+emergency`` autopilot, which
+    this client cannot import (it reaches the server only through MCP)."""
+
+    interval: float  # s between decisions
+    yellow: float
+    all_red: float
+
+    def lead(self, queued_ahead: int) -> float:
+        """A red phase must be asked for this far ahead (s of ETA): at the next decision
+        it would be too late to spare the vehicle a stop."""
+        return self.interval + self.yellow + self.all_red + STARTUP + HEADWAY * queued_ahead
+
+    def switch_needed(self, eta: float, queued_ahead: int) -> bool:
+        return eta <= self.lead(queued_ahead)
+
+    def keep_wanted(self, eta: float, queued_ahead: int) -> bool:
+        """A green serving it is kept from one interval earlier: going away and coming back
+        would cost it two transitions."""
+        return eta <= self.lead(queued_ahead) + self.interval
 
 
 @dataclass
@@ -47,6 +78,9 @@ class JunctionMemory:
     served: dict[str, tuple[float, float]] = field(default_factory=dict)
     # vehicles a green did not move -> until when they are left to the advisor
     futile: dict[str, float] = field(default_factory=dict)
+    yellow: float = 3.0
+    all_red: float = 0.0
+    last_green: dict[str, float] = field(default_factory=dict)  # movement -> time last green
 
 
 def emergency_choice(
@@ -59,6 +93,7 @@ def emergency_choice(
     spillback: set[str],
     affected: set[str],
     mem: JunctionMemory,
+    timing: ServiceTiming,
 ) -> tuple[str | None, str]:
     """The phase to give an emergency vehicle now, or None to follow the auxiliary decision;
     with the reason either way. ``emergencies`` have a phase and are not fully blocked;
@@ -75,8 +110,8 @@ def emergency_choice(
         # the current green may serve its movement too (a permitted turn), not only phase_id
         green_now = e["movement"] in mem.phases.get(current, ())
         phase = current if green_now else e["phase_id"]
-        # its own ETA at its current speed (the server's assumes the speed limit)
-        e = {**e, "phase_id": phase, "eta_s": min(distance / max(e["speed"], 0.1), 999.0)}
+        e = {**e, "phase_id": phase}
+        ahead, eta = e.get("queued_ahead", 0), e["eta_s"]
         stopped = e["speed"] < STOPPED
         why = None
         if vid in mem.futile:
@@ -90,8 +125,14 @@ def emergency_choice(
             why = f"it stands on {e['movement']}, which an incident partly blocks"
         elif stopped and e.get("via") and queued.get(e["movement"], 0.0) < 1:
             why = f"it stands at {e['via']} and the link from there is clear: {e['via']} frees it"
-        elif not stopped and e["eta_s"] > SERVE_ETA:
-            why = f"ETA {e['eta_s']:.0f} s; it is served from ETA {SERVE_ETA:g} s"
+        elif green_now and not timing.keep_wanted(eta, ahead):
+            keep_from = timing.lead(ahead) + timing.interval
+            why = f"ETA {eta:.0f} s: its green is kept from ETA {keep_from:.0f} s"
+        elif not green_now and not timing.switch_needed(eta, ahead):
+            why = (
+                f"ETA {eta:.0f} s: {phase} is asked for from ETA {timing.lead(ahead):.0f} s, "
+                "the latest switch that does not stop it"
+            )
         elif phase != current and e["eta_s"] > IMMINENT:
             stranded, served = movable.get(current, 0.0), movable.get(phase, 0.0)
             if stranded > STRAND_RATIO * (served + 1) + STRAND_SLACK:
@@ -145,7 +186,7 @@ class RuleDecision:
 
 @dataclass
 class RuleReasoner:
-    slot: float = 10.0
+    interval: float = 5.0  # s between its decisions at a junction (the agent sets it)
     memory: dict[str, JunctionMemory] = field(default_factory=dict)
 
     async def _static(self, jid: str, call: ToolCaller) -> JunctionMemory:
@@ -153,7 +194,11 @@ class RuleReasoner:
         if mem is None:
             structure = await call("get_signal_phase_structure", {"junction_id": jid})
             layout = await call("get_intersection_layout", {"junction_id": jid})
-            mem = JunctionMemory(phases=structure["phases"])
+            mem = JunctionMemory(
+                phases=structure["phases"],
+                yellow=structure["yellow"],
+                all_red=structure["all_red"],
+            )
             directions = {mid: mv["direction"] for mid, mv in layout["movements"].items()}
             mem.lanes = {mid: list(mv.get("lanes", [])) for mid, mv in layout["movements"].items()}
             for movements in mem.phases.values():
@@ -176,6 +221,13 @@ class RuleReasoner:
             situation = await call("get_junction_situation", {"junction_id": jid})
             actions = (await call("get_available_actions", {"junction_id": jid}))["actions"]
         current = phase["phase_id"]
+        now = float(phase.get("time", 0.0))
+        # consulted at every decision, so that a stateful advisor (timers, history) keeps in
+        # step with the junction whoever decides
+        aux = await call("get_auxiliary_decision", {"junction_id": jid})
+        if not phase["in_yellow"]:
+            for m in mem.phases.get(current, ()):
+                mem.last_green[m] = now
 
         fully_blocked = {a["phase_id"] for a in actions if a["fully_blocked"]}
         q = self._repaired_queues(mem, queues, situation)
@@ -192,7 +244,7 @@ class RuleReasoner:
         if emergencies:
             chosen, emv_note = emergency_choice(
                 emergencies,
-                float(phase.get("time", 0.0)),
+                now,
                 current,
                 phase["in_yellow"],
                 movable,
@@ -200,6 +252,7 @@ class RuleReasoner:
                 set(situation.get("spillback", [])),
                 {b["movement"] for b in situation["blocked_movements"]},
                 mem,
+                ServiceTiming(self.interval, mem.yellow, mem.all_red),
             )
             if chosen is not None:
                 return RuleDecision(chosen, emv_note)
@@ -207,12 +260,10 @@ class RuleReasoner:
 
         blocked = situation["blocked_movements"]
         failed = [m for m, s in situation["sensor_status"].items() if s != "ok"]
+        advice = f"{aux['advisor']}: {aux['rationale']}"
         if not blocked and not failed:
-            aux = await call("get_auxiliary_decision", {"junction_id": jid})
             kind = "no anomaly to act on" if emv_note else "normal traffic"
-            return RuleDecision(
-                aux["phase_id"], f"{emv_note}{kind}; {aux['advisor']}: {aux['rationale']}"
-            )
+            return RuleDecision(aux["phase_id"], f"{emv_note}{kind}; {advice}")
 
         notes = [emv_note.removesuffix("; ")] if emv_note else []
         if blocked:
@@ -224,20 +275,30 @@ class RuleReasoner:
             )
         if failed:
             notes.append(f"failed sensors estimated: {', '.join(failed)}")
-        age = phase["phase_age"]
-        if not phase["in_yellow"] and age < self.slot and current not in fully_blocked:
-            return RuleDecision(
-                current,
-                f"keeping {current} for its {self.slot:g} s slot "
-                f"(green {age:g} s); " + "; ".join(notes),
-            )
-        candidates = [p for p in mem.phases if p not in fully_blocked] or list(mem.phases)
-        best = max(candidates, key=lambda p: (movable[p], p == current))
         listing = ", ".join(f"{p} {movable[p]:.0f}" for p in mem.phases)
-        return RuleDecision(
-            best,
-            f"{best} has the most vehicles able to move ({listing}); " + "; ".join(notes),
-        )
+        candidates = [p for p in mem.phases if p not in fully_blocked] or list(mem.phases)
+        if aux["phase_id"] in fully_blocked and candidates != list(mem.phases):
+            best = max(candidates, key=lambda p: (movable[p], p == current))
+            return RuleDecision(
+                best,
+                f"{aux['advisor']} asks for {aux['phase_id']}, which an incident blocks; {best} "
+                f"has the most vehicles able to move ({listing}); " + "; ".join(notes),
+            )
+        unseen = [
+            (now - mem.last_green.setdefault(m, now), m)
+            for m in failed
+            if q.get(m, 0.0) >= 1 and any(m in ms for ms in mem.phases.values())
+        ]
+        waited, starved = max(unseen, default=(0.0, ""))
+        if waited >= UNSEEN_RED and not phase["in_yellow"]:
+            serving = [p for p in candidates if starved in mem.phases[p]] or candidates
+            best = max(serving, key=lambda p: (movable[p], p == current))
+            return RuleDecision(
+                best,
+                f"{starved} (failed sensor, about {q[starved]:.0f} veh) has been red for "
+                f"{waited:.0f} s: {best} serves it ({listing}); " + "; ".join(notes),
+            )
+        return RuleDecision(aux["phase_id"], f"{advice}; " + "; ".join(notes))
 
     @staticmethod
     def _phase_that_frees(mem: JunctionMemory, e: dict[str, Any], current: str) -> dict[str, Any]:

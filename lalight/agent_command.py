@@ -18,13 +18,14 @@ import anyio
 from mcp import Client, MCPError, StdioServerParameters
 from mcp.client.stdio import stdio_client
 
-from advisors import ADVISORS
+from advisors import check_name
 from client_examples.agent_loop import MODES, AgentConfig, LaLightAgent, trace_path
 from client_examples.agent_loop import run_agent as run_loop
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
 from server.http_transport import TOKEN_ENV, load_token
+from server.settings import AUTOPILOT
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import SERVER_FOLDER, clear_outputs
 from sumo_runtime.run_spec import RunSpec, finite
@@ -50,7 +51,7 @@ class AgentOptions:
     concurrency: int = 4
     use_snapshot: bool = True
     base_url: str | None = None
-    autopilot: str = "max_pressure"
+    autopilot: str = AUTOPILOT
     images: bool = False  # attach render_junction's picture to the LLM's task
     pictures: int = 0  # pictures of the most interesting decisions kept in OUT/pictures
     gui: bool = False  # our server's simulation in sumo-gui
@@ -69,10 +70,7 @@ class AgentOptions:
             raise ValueError("--view serves a run of its own: it cannot be combined with --url")
         if self.url is not None and self.gui:
             raise ValueError("--gui runs a simulation of its own: it cannot be combined with --url")
-        if self.autopilot not in ADVISORS:
-            raise ValueError(
-                f"unknown autopilot {self.autopilot!r}; valid: {', '.join(sorted(ADVISORS))}"
-            )
+        check_name(self.autopilot, "autopilot")
         deadline = finite("deadline", self.deadline)
         if deadline <= 0:
             raise ValueError(f"deadline must be a positive number of seconds, got {deadline:g}")

@@ -18,6 +18,7 @@ from server.cli_serve import add_arguments as add_serve_arguments
 from server.cli_serve import add_gui_argument, innermost, serve
 from server.host_config import HOSTS, host_config
 from server.live_run import UserError
+from server.settings import AUTOPILOT
 from sumo_runtime.network_model import NetworkError
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import add_run_arguments, from_args
@@ -25,6 +26,8 @@ from sumo_runtime.simulation import SimulationError
 
 from .bench_command import add_parser as add_bench_parser
 from .bench_command import cmd_bench
+from .calibrate_command import add_parser as add_calibrate_parser
+from .calibrate_command import cmd_calibrate
 from .controllers import check_controller, controller_names
 
 
@@ -58,6 +61,7 @@ def build_parser() -> argparse.ArgumentParser:
         "(default: as fast as it goes)",
     )
     add_bench_parser(sub)
+    add_calibrate_parser(sub)
     agent = sub.add_parser("agent", help="run the bundled LA-Light agent over MCP")
     add_run_arguments(agent)
     agent.add_argument(
@@ -82,7 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--no-snapshot", action="store_true", help="hide get_junction_snapshot from the LLM"
     )
     agent.add_argument(
-        "--autopilot", default="max_pressure", help="advisor for junctions the agent leaves alone"
+        "--autopilot", default=AUTOPILOT, help="advisor for junctions the agent leaves alone"
     )
     agent.add_argument(
         "--images",
@@ -296,6 +300,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "run": _cmd_run,
     "bench": cmd_bench,
+    "calibrate": cmd_calibrate,
     "serve": serve,
     "mcp-config": _cmd_mcp_config,
     "agent": _cmd_agent,

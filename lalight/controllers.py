@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from advisors import controller_advisor_names
 from advisors.controller import signal_controller_names
 from client_examples.modes import MODES
 
@@ -13,8 +14,10 @@ def controller_names() -> list[str]:
 
 
 def check_controller(name: str) -> None:
-    if name not in controller_names():
-        raise ValueError(f"unknown controller {name!r}; valid: {', '.join(controller_names())}")
+    """Besides ``controller_names``: ``auto`` and any advisor with ``+emergency``."""
+    if name not in controller_names() and name not in controller_advisor_names():
+        valid = ", ".join(dict.fromkeys([*controller_names(), *controller_advisor_names()]))
+        raise ValueError(f"unknown controller {name!r}; valid: {valid}")
 
 
 def check_weights(networks: Sequence[str], controllers: Sequence[str]) -> None:

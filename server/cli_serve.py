@@ -6,14 +6,14 @@ import argparse
 import logging
 import sys
 
-from advisors import ADVISORS
+from advisors import advisor_names, controller_advisor_names
 from sumo_runtime.run_setup import clear_outputs, output_folder
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
 from sumo_runtime.sources import resolve_network
 
 from .errors import UserError
 from .session import check_network
-from .settings import ServerSettings
+from .settings import ADVISOR, AUTOPILOT, ServerSettings
 
 SERVE_ERROR = "lalight serve: error: "  # the one line python -m server ends with on a mistake
 
@@ -22,15 +22,17 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     add_run_arguments(p, network_default="four_way")
     p.add_argument(
         "--autopilot",
-        default="max_pressure",
-        choices=sorted(ADVISORS),
-        help="advisor driving the junctions no client sets a phase on",
+        default=AUTOPILOT,
+        choices=controller_advisor_names(),
+        help="advisor driving the junctions no client sets a phase on (+emergency: it also "
+        "serves emergency vehicles; auto: the advisor calibrated best on the network)",
     )
     p.add_argument(
         "--advisor",
-        default="unitsa",
-        choices=sorted(ADVISORS),
-        help="default advisor of get_auxiliary_decision",
+        default=ADVISOR,
+        choices=advisor_names(),
+        help="default advisor of get_auxiliary_decision (auto: the one calibrated best on "
+        "the network)",
     )
     p.add_argument("--transport", default="stdio", choices=["stdio", "http"])
     p.add_argument("--host", default="127.0.0.1")

@@ -9,7 +9,7 @@ from mcp.server.mcpserver import Context
 from mcp.types import CallToolResult
 from pydantic import Field
 
-from advisors import ADVISORS
+from advisors import advisor_names
 
 from . import decision_models as dm
 from .live_run import LiveRun
@@ -27,7 +27,7 @@ from .toolkit import (
 )
 
 TOOLS = Toolset()
-AdvisorName = Literal[tuple(ADVISORS)]  # the registry's names, in its order
+AdvisorName = Literal[tuple(advisor_names())]  # the registry's names, in its order
 
 
 @TOOLS.tool(

@@ -12,8 +12,9 @@ import json
 from collections.abc import Callable
 from dataclasses import asdict
 
-from advisors import ADVISORS, Advisor, make_advisor
+from advisors import Advisor, check_name, make_advisor
 from advisors.base import phase_label
+from advisors.calibration import AUTO, resolve
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.network_model import Junction
 from sumo_runtime.run_setup import PreparedRun
@@ -190,8 +191,11 @@ class LiveRun:
     def get_auxiliary_decision(self, junction_id: str, advisor: str | None) -> dm.AuxiliaryDecision:
         j = self._live(junction_id)
         name = advisor or self.settings.default_advisor
-        if name not in ADVISORS:
-            raise UserError(f"unknown advisor {name!r}; valid: {', '.join(sorted(ADVISORS))}")
+        try:
+            check_name(name, "advisor", emergency=False)
+        except ValueError as exc:
+            raise UserError(str(exc)) from None
+        shown = f"{resolve(self.network)[0]} (auto)" if name == AUTO else name
         key = (j.id, name)
         if key not in self.consulted:
             try:
@@ -202,7 +206,7 @@ class LiveRun:
         return dm.AuxiliaryDecision(
             junction_id=self.name(j),
             time=self.sim.time,
-            advisor=name,
+            advisor=shown,
             phase_id=phase_label(decision.phase),
             rationale=decision.rationale,
         )

@@ -28,6 +28,20 @@ class MovementObservation:
 
 
 @dataclass(frozen=True)
+class EmergencyCall:
+    """An emergency vehicle on one of the junction's approaches. Only emergency-aware advisors
+    (``advisors.emergency_service``) read it; the paper's advisors see no emergency vehicles."""
+
+    vehicle: str
+    movement: str  # the movement it will take
+    distance: float  # metres to the stop line
+    speed: float
+    speed_limit: float  # of the lane it is on
+    queued_ahead: int  # vehicles ahead of it on its lane
+    exit_full: bool = False  # its exit is backing up: a green would not move it
+
+
+@dataclass(frozen=True)
 class JunctionObservation:
     """What an advisor sees of one signalised junction at one decision time."""
 
@@ -41,6 +55,7 @@ class JunctionObservation:
     min_green: float = 5.0
     yellow: float = 3.0
     all_red: float = 0.0
+    emergencies: tuple[EmergencyCall, ...] = ()  # filled only while one is on the road
 
     def movement(self, movement_id: str) -> MovementObservation:
         for m in self.movements:

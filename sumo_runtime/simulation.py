@@ -34,11 +34,12 @@ from .events import EventSchedule, Incident
 from .interlock import RequestResult, SignalInterlock, Stage
 from .lane_lights import LaneLights
 from .metrics import STUCK_AFTER, Metrics, average, compute_metrics, read_tripinfo
-from .network_model import Movement, NetworkModel
-from .observation import FAILED, JunctionObservation, MovementObservation
+from .network_model import Junction, Movement, NetworkModel
+from .observation import FAILED, EmergencyCall, JunctionObservation, MovementObservation
 from .run_spec import RunSpec
 
 SUMO_LOCK = threading.RLock()
+SPILLBACK_OCCUPANCY = 70.0  # % on a downstream detector: the exit is backing up
 _open: list[Simulation] = []
 FLOW_SAMPLE = 60.0  # s between snapshots of the cumulative arrival counters
 STUCK_CHECK = 10.0  # s between scans for vehicles standing still
@@ -738,7 +739,33 @@ class Simulation:
                 min_green=cfg.min_green,
                 yellow=cfg.yellow,
                 all_red=cfg.all_red,
+                emergencies=self._emergency_calls(junction) if self.emergency_active else (),
             )
+
+    def _emergency_calls(self, junction: Junction) -> tuple[EmergencyCall, ...]:
+        """The emergency vehicles on ``junction``'s own approaches that take one of its
+        movements (those seen via the light before are that light's to serve)."""
+        by_exit = {(m.edge, out): m for m in junction.movements for out in m.out_edges}
+        readings = self.exit_readings()
+        calls = []
+        for p in self.emergency_approaching(junction.id):
+            movement = by_exit.get((p.edge, p.next_edge))
+            if p.via is not None or movement is None:
+                continue
+            occupancy = [readings[lane][0] for lane in movement.out_lanes if lane in readings]
+            full = bool(occupancy) and max(occupancy) >= SPILLBACK_OCCUPANCY
+            calls.append(
+                EmergencyCall(
+                    p.vehicle,
+                    movement.id,
+                    p.distance,
+                    p.speed,
+                    p.speed_limit,
+                    p.ahead_on_lane,
+                    full,
+                )
+            )
+        return tuple(calls)
 
     def _movement(self, m: Movement, readings, exits, flows) -> MovementObservation:
         if self.sensor_failed(m.edge):

@@ -6,10 +6,7 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from .simulation import SUMO_LOCK, Simulation
-
-SPILLBACK_OCCUPANCY = 70.0  # % on a downstream detector: the exit is backing up
-
+from .simulation import SPILLBACK_OCCUPANCY, SUMO_LOCK, Simulation
 
 STOPPED_SPEED = 1.0  # m/s: slower than this an emergency vehicle is standing, not moving
 MAX_ETA = 999.0

@@ -1,0 +1,97 @@
+"""The ``auto`` advisor: on each network, the candidate with the lowest ATT in a calibration.
+
+No one advisor is best everywhere (MaxPressure on ingolstadt21 and arterial4x4, SOTL on
+cologne1, UniTSA on grid4x4 and the bundled maps; docs/results.md), so ``lalight calibrate``
+runs each candidate on the network's own demand under ``normal``, on seeds that are never
+reported (1001, 1002), and records the one with the lowest mean ATT. The record is kept by the
+network's name and checked against the network file's SHA-256, so another file of the same
+name is not taken for it. Records ship for the bundled and the shared benchmark maps; a user's
+own ``lalight calibrate`` writes to ``$LALIGHT_CALIBRATION_DIR`` (default
+``~/.cache/lalight/calibration``), which is read first. A network with no record runs
+``FALLBACK``, the best on the most maps, and says so.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+from pathlib import Path
+
+from sumo_runtime.network_model import NetworkModel
+
+AUTO = "auto"
+CANDIDATES = ("max_pressure", "sotl", "unitsa")
+SEEDS = (1001, 1002)
+FALLBACK = "max_pressure"
+SHIPPED = Path(__file__).parent / "calibrations"
+FOLDER_ENV = "LALIGHT_CALIBRATION_DIR"
+
+
+def user_folder() -> Path:
+    return Path(os.environ.get(FOLDER_ENV) or Path.home() / ".cache" / "lalight" / "calibration")
+
+
+def file_sha256(path: Path) -> str:
+    stat = path.stat()
+    return _sha256(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=16)
+def _sha256(path: str, mtime_ns: int, size: int) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+@dataclass(frozen=True)
+class Calibration:
+    network: str
+    net_sha256: str
+    chosen: str
+    att: dict[str, float]  # mean ATT of each candidate over the seeds
+    seeds: tuple[int, ...]
+    horizon: int
+    command: str
+
+    def write(self, folder: Path) -> Path:
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / f"{self.network}.json"
+        path.write_text(json.dumps({**asdict(self), "seeds": list(self.seeds)}, indent=1) + "\n")
+        return path
+
+    @classmethod
+    def read(cls, path: Path) -> Calibration:
+        data = json.loads(path.read_text())
+        return cls(**{**data, "seeds": tuple(data["seeds"])})
+
+
+def choose(att: Mapping[str, float]) -> str:
+    """The candidate with the lowest ATT; a tie goes to the earlier one in ``CANDIDATES``."""
+    if not att:
+        raise ValueError("no candidate finished its calibration runs")
+    order = {name: k for k, name in enumerate(CANDIDATES)}
+    return min(att, key=lambda name: (att[name], order.get(name, len(order))))
+
+
+def find(network: NetworkModel) -> Calibration | None:
+    """The calibration of this very network file, the user's before the shipped one."""
+    sha = None
+    for folder in (user_folder(), SHIPPED):
+        path = folder / f"{network.name}.json"
+        if not path.is_file():
+            continue
+        record = Calibration.read(path)
+        sha = sha or file_sha256(network.path)
+        if record.net_sha256 == sha:
+            return record
+    return None
+
+
+def resolve(network: NetworkModel | None) -> tuple[str, str]:
+    """The advisor ``auto`` runs on ``network``, and why, in a few words."""
+    record = find(network) if network is not None else None
+    if record is None:
+        return FALLBACK, f"auto: {FALLBACK}, no calibration for this network (lalight calibrate)"
+    return record.chosen, f"auto: {record.chosen}, best in calibration"

@@ -1,0 +1,153 @@
+"""Emergency service on top of any advisor: ``<advisor>+emergency``.
+
+The inner advisor decides as always (so its own timers and history stay in step); an
+emergency vehicle on one of the junction's approaches overrides it, at the least cost that
+still lets the vehicle through the signal without stopping:
+- a moving vehicle's phase is asked for only when its free-flow ETA is within ``lead``, the
+  yellow and all-red plus the start-up loss of a new green: as late as spares it all but a
+  brief stop; a green that serves it is kept while it is that close, instead of switching
+  away; a standing one (in a queue) is served at once;
+- once it has crossed the stop line it is off the approach, and the inner advisor has the
+  junction back at the next decision;
+- a vehicle whose exit is backing up is left alone: a green would not move it, and held
+  for it the junction's other approaches fill up behind;
+- a green that moved it less than ``PROGRESS`` m in ``FUTILE_AFTER`` s (an incident, a full
+  exit: what holds it is not this signal) is not held for it again until it has moved that
+  far: held again and again, the junction's other approaches would fill up behind it
+  (ingolstadt21 ``emv`` seed 1, retrying every 60 s: a gridlock of 27 vehicles).
+A vehicle on a permissive turn, which no phase lists, gets the phase serving a movement that
+shares its lane. Several at once: the one with the least slack goes first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from sumo_runtime.observation import EmergencyCall, JunctionObservation
+
+from .base import Advisor, Decision, decide_each, phase_label
+
+STARTUP = 2.0  # s lost when a green starts
+STOPPED = 1.0  # m/s: slower than this it stands in a queue
+FUTILE_AFTER = 15.0  # s of green held for one vehicle: it must have made progress by then
+PROGRESS = 15.0  # m it must move in that window (two standing cars' worth)
+
+
+def free_eta(distance: float, speed: float, speed_limit: float) -> float:
+    """Seconds to the stop line at the speed limit (or its own speed when faster): the
+    earliest it can be there, so a green timed by it is never late."""
+    return distance / max(speed, speed_limit, 0.1)
+
+
+@dataclass(frozen=True)
+class ServiceTiming:
+    yellow: float
+    all_red: float
+
+    @property
+    def lead(self) -> float:
+        """s of ETA from which a moving vehicle's phase is asked for (or its green kept)."""
+        return self.yellow + self.all_red + STARTUP
+
+    def due(self, eta: float, speed: float) -> bool:
+        """Its phase is wanted now: it stands in a queue, or it is within ``lead``.
+
+        Measured on four_way ``emv`` (MaxPressure inside, seeds 1-3): asking from one
+        decision interval earlier, or from two seconds more per vehicle queued ahead of it,
+        cut its waiting to 0.5-1.5 s but cost 3-8% ATT; this timing costs 1% for 2.4 s."""
+        return eta <= self.lead
+
+
+def serving_phases(obs: JunctionObservation, movement: str) -> list[int]:
+    """The phases that let a vehicle of ``movement`` go: those that green it, else (a
+    permissive turn) those that green a movement sharing one of its lanes."""
+    direct = [i for i, ms in enumerate(obs.phases) if movement in ms]
+    if direct:
+        return direct
+    lanes = {lane for m in obs.movements if m.movement_id == movement for lane in m.lanes}
+    sharing = {m.movement_id for m in obs.movements if lanes & set(m.lanes)} - {movement}
+    return [i for i, ms in enumerate(obs.phases) if sharing & set(ms)]
+
+
+@dataclass
+class ServiceMemory:
+    # vehicle -> (start of the green held for it, its distance then)
+    held: dict[str, tuple[float, float]] = field(default_factory=dict)
+    # vehicle a green did not move -> its distance then: left alone until it has moved
+    futile: dict[str, float] = field(default_factory=dict)
+
+
+def emergency_override(
+    obs: JunctionObservation, timing: ServiceTiming, memory: ServiceMemory
+) -> Decision | None:
+    """The phase an emergency vehicle needs now, or None to leave the inner advisor's."""
+    where = {c.vehicle: c.distance for c in obs.emergencies}
+    memory.futile = {
+        v: at for v, at in memory.futile.items() if v in where and at - where[v] < PROGRESS
+    }
+    wanted: list[tuple[float, bool, int, EmergencyCall, float]] = []
+    for call in obs.emergencies:
+        phases = serving_phases(obs, call.movement)
+        if not phases or call.exit_full or call.vehicle in memory.futile:
+            continue
+        eta = free_eta(call.distance, call.speed, call.speed_limit)
+        if not timing.due(eta, call.speed):
+            continue
+        on_green = obs.current_phase in phases
+        slack = eta - timing.lead
+        phase = obs.current_phase if on_green else phases[0]
+        wanted.append((slack, not on_green, phase, call, eta))
+    if not wanted:
+        memory.held.clear()
+        return None
+    _, switching, phase, call, eta = min(wanted, key=lambda w: (w[0], w[1]))
+    if switching or obs.in_transition:
+        memory.held.clear()
+    else:
+        memory.held = {call.vehicle: memory.held.get(call.vehicle, (obs.time, call.distance))}
+        start, at = memory.held[call.vehicle]
+        if obs.time - start >= FUTILE_AFTER:
+            del memory.held[call.vehicle]
+            if at - call.distance < PROGRESS:
+                memory.futile[call.vehicle] = call.distance
+                return None
+            memory.held[call.vehicle] = (obs.time, call.distance)
+    how = f"switching to {phase_label(phase)}" if switching else f"keeping {phase_label(phase)}"
+    return Decision(
+        phase,
+        f"emergency vehicle {call.vehicle} on {call.movement} ({call.distance:.0f} m, ETA "
+        f"{eta:.0f} s, {call.queued_ahead} ahead): {how}",
+    )
+
+
+class EmergencyAware:
+    """``inner`` with emergency service (see the module); named ``<inner>+emergency``."""
+
+    def __init__(self, inner: Advisor):
+        self.inner = inner
+        self.name = f"{inner.name}+emergency"
+        self.memory = ServiceMemory()
+
+    def decide(self, obs: JunctionObservation) -> Decision:
+        return self._override(obs, self.inner.decide(obs))
+
+    @staticmethod
+    def decide_all(
+        advisors: Sequence[EmergencyAware], observations: Sequence[JunctionObservation]
+    ) -> list[Decision]:
+        """The inner advisors decide together (the RL advisors' one forward pass)."""
+        decisions = decide_each([a.inner for a in advisors], observations)
+        together = zip(advisors, observations, decisions, strict=True)
+        return [a._override(o, d) for a, o, d in together]
+
+    def _override(self, obs: JunctionObservation, decision: Decision) -> Decision:
+        if not obs.emergencies:
+            self.memory.held.clear()
+            return decision
+        timing = ServiceTiming(obs.yellow, obs.all_red)
+        return emergency_override(obs, timing, self.memory) or decision
+
+    def reset(self) -> None:
+        self.inner.reset()
+        self.memory = ServiceMemory()
