@@ -34,9 +34,8 @@ UNSEEN_RED = 90.0  # s a movement behind a failed sensor, estimated to hold vehi
 STOPPED = 1.0  # m/s: slower than this it is standing in a queue
 CAR_SPACE = 7.5  # m of queue per standing car (5 m car, 2.5 m gap)
 STRAND_SLACK = 8  # vehicles a switch may strand on top of twice what it serves
-FUTILE_AFTER = 30.0  # s of green given to one vehicle: it must have made progress by then
+FUTILE_AFTER = 15.0  # s of green given to one vehicle: it must have made progress by then
 PROGRESS = 2 * 7.5  # m it must move in each such window: two standing cars' worth
-RETRY_AFTER = 60.0  # s a vehicle a green did not move is left to the advisor, then reconsidered
 IMMINENT = 8.0  # s: this close it is served even if the switch strands a larger queue
 STRAND_RATIO = 2.0  # a switch that strands this many times the queue it serves waits
 HEADWAY = 2.0  # s for each vehicle ahead of it on its lane to discharge
@@ -76,7 +75,7 @@ class JunctionMemory:
     lanes: dict[str, list[str]] = field(default_factory=dict)  # movement -> its lanes
     # emergency vehicle -> (start of the current window of green for it, its distance then)
     served: dict[str, tuple[float, float]] = field(default_factory=dict)
-    # vehicles a green did not move -> until when they are left to the advisor
+    # vehicles a green did not move -> their distance then (left alone until they move)
     futile: dict[str, float] = field(default_factory=dict)
     yellow: float = 3.0
     all_red: float = 0.0
@@ -102,7 +101,11 @@ def emergency_choice(
     present = {e["vehicle"] for e in emergencies}
     for vid in [v for v in mem.served if v not in present]:
         del mem.served[vid]
-    mem.futile = {v: until for v, until in mem.futile.items() if v in present and until > now}
+    # one a green did not move is left to the advisor until it has moved: held again and
+    # again, the junction's other approaches fill up behind it (the +emergency autopilot's
+    # lesson on ingolstadt21)
+    where = {e["vehicle"]: e["distance_m"] for e in emergencies}
+    mem.futile = {v: at for v, at in mem.futile.items() if v in where and at - where[v] < PROGRESS}
     serve: list[tuple[int, float, dict[str, Any]]] = []
     skipped = []
     for e in emergencies:
@@ -117,7 +120,7 @@ def emergency_choice(
         if vid in mem.futile:
             why = (
                 f"{FUTILE_AFTER:g} s of green moved it less than {PROGRESS:g} m: "
-                f"left to the advisor until t={mem.futile[vid]:g}"
+                "left to the advisor until it has moved"
             )
         elif e["movement"] in spillback:
             why = f"the exit of {e['movement']} is backing up: a green would not move it"
@@ -156,7 +159,7 @@ def emergency_choice(
             if now - start >= FUTILE_AFTER:
                 del mem.served[vid]
                 if at - e["distance_m"] < PROGRESS:
-                    mem.futile[vid] = now + RETRY_AFTER
+                    mem.futile[vid] = e["distance_m"]
                     skipped.append(
                         f"{vid} moved {at - e['distance_m']:.0f} m in {now - start:.0f} s of "
                         "green: what holds it is not this signal; not held for"
