@@ -158,8 +158,6 @@ class LaLightAgent:
             stepped, text, error = await self._call("step", {})
             if error:
                 raise RuntimeError(f"step failed: {text}")
-            if self.rule is not None and stepped["time"] > self.time and not stepped["done"]:
-                self.rule.interval = stepped["time"] - self.time  # the server's interval
             self.time = stepped["time"]
             if stepped["done"]:
                 break

@@ -1,14 +1,14 @@
 """The offline reasoner: deterministic rules, no LLM, walking the same MCP tools.
 
 It follows the reasoning of the paper's case studies:
-1. an approaching emergency vehicle's phase is served where a green helps it, as late as
-   lets it pass without stopping (see ``emergency_choice``: a green serving it is kept, a red
-   one asked for only when the next decision would be too late, by the timing of
-   ``advisors.emergency_service``; not when an incident or a backed-up exit holds it, a green
-   does not move it, or the switch strands a long queue; one on a permissive turn gets the
-   phase that clears its shared lane; one standing at the light before a short link only
-   while that link holds a queue); otherwise it is left to the auxiliary decision, and the
-   reason is logged either way;
+1. an approaching emergency vehicle's phase is served where a green helps it, late (see
+   ``emergency_choice``: standing in its queue, or moving and within the transition plus the
+   start-up loss of the stop line, by the timing of the server's ``+emergency`` autopilot;
+   a green serving it is kept rather than switched; not when an incident or a backed-up
+   exit holds it, a green does not move it, or the switch strands a long queue; one on a
+   permissive turn gets the phase that clears its shared lane; one standing at the light
+   before a short link only while that link holds a queue); otherwise it is left to the
+   auxiliary decision, and the reason is logged either way;
 2. a phase whose movements an incident blocks completely cannot discharge: when the
    auxiliary decision (which sees no incident) asks for one, the phase with the most
    vehicles able to move is chosen instead, a partly blocked movement counting in proportion
@@ -38,33 +38,16 @@ FUTILE_AFTER = 15.0  # s of green given to one vehicle: it must have made progre
 PROGRESS = 2 * 7.5  # m it must move in each such window: two standing cars' worth
 IMMINENT = 8.0  # s: this close it is served even if the switch strands a larger queue
 STRAND_RATIO = 2.0  # a switch that strands this many times the queue it serves waits
-HEADWAY = 2.0  # s for each vehicle ahead of it on its lane to discharge
 STARTUP = 2.0  # s lost when a green starts
 ToolCaller = Callable[[str, dict[str, Any]], Awaitable[dict[str, Any]]]
 
 
-@dataclass(frozen=True)
-class ServiceTiming:
-    """When an emergency vehicle's green is due, from its ETA at the speed limit (the
-    server's ``eta_s``): the same timing as the server's ``+emergency`` autopilot, which
-    this client cannot import (it reaches the server only through MCP)."""
-
-    interval: float  # s between decisions
-    yellow: float
-    all_red: float
-
-    def lead(self, queued_ahead: int) -> float:
-        """A red phase must be asked for this far ahead (s of ETA): at the next decision
-        it would be too late to spare the vehicle a stop."""
-        return self.interval + self.yellow + self.all_red + STARTUP + HEADWAY * queued_ahead
-
-    def switch_needed(self, eta: float, queued_ahead: int) -> bool:
-        return eta <= self.lead(queued_ahead)
-
-    def keep_wanted(self, eta: float, queued_ahead: int) -> bool:
-        """A green serving it is kept from one interval earlier: going away and coming back
-        would cost it two transitions."""
-        return eta <= self.lead(queued_ahead) + self.interval
+def service_lead(yellow: float, all_red: float) -> float:
+    """s of ETA (at the speed limit: the server's ``eta_s``) from which a moving emergency
+    vehicle's phase is asked for or its green kept: the transition plus the start-up loss.
+    The timing of the server's ``+emergency`` autopilot, which this client cannot import (it
+    reaches the server only through MCP); why this and not earlier is measured there."""
+    return yellow + all_red + STARTUP
 
 
 @dataclass
@@ -92,7 +75,6 @@ def emergency_choice(
     spillback: set[str],
     affected: set[str],
     mem: JunctionMemory,
-    timing: ServiceTiming,
 ) -> tuple[str | None, str]:
     """The phase to give an emergency vehicle now, or None to follow the auxiliary decision;
     with the reason either way. ``emergencies`` have a phase and are not fully blocked;
@@ -114,7 +96,7 @@ def emergency_choice(
         green_now = e["movement"] in mem.phases.get(current, ())
         phase = current if green_now else e["phase_id"]
         e = {**e, "phase_id": phase}
-        ahead, eta = e.get("queued_ahead", 0), e["eta_s"]
+        eta, lead = e["eta_s"], service_lead(mem.yellow, mem.all_red)
         stopped = e["speed"] < STOPPED
         why = None
         if vid in mem.futile:
@@ -128,14 +110,9 @@ def emergency_choice(
             why = f"it stands on {e['movement']}, which an incident partly blocks"
         elif stopped and e.get("via") and queued.get(e["movement"], 0.0) < 1:
             why = f"it stands at {e['via']} and the link from there is clear: {e['via']} frees it"
-        elif green_now and not timing.keep_wanted(eta, ahead):
-            keep_from = timing.lead(ahead) + timing.interval
-            why = f"ETA {eta:.0f} s: its green is kept from ETA {keep_from:.0f} s"
-        elif not green_now and not timing.switch_needed(eta, ahead):
-            why = (
-                f"ETA {eta:.0f} s: {phase} is asked for from ETA {timing.lead(ahead):.0f} s, "
-                "the latest switch that does not stop it"
-            )
+        elif not stopped and eta > lead:
+            how = "its green is kept" if green_now else f"{phase} is asked for"
+            why = f"ETA {eta:.0f} s: {how} from ETA {lead:g} s"
         elif phase != current and e["eta_s"] > IMMINENT:
             stranded, served = movable.get(current, 0.0), movable.get(phase, 0.0)
             if stranded > STRAND_RATIO * (served + 1) + STRAND_SLACK:
@@ -189,7 +166,6 @@ class RuleDecision:
 
 @dataclass
 class RuleReasoner:
-    interval: float = 5.0  # s between its decisions at a junction (the agent sets it)
     memory: dict[str, JunctionMemory] = field(default_factory=dict)
 
     async def _static(self, jid: str, call: ToolCaller) -> JunctionMemory:
@@ -255,7 +231,6 @@ class RuleReasoner:
                 set(situation.get("spillback", [])),
                 {b["movement"] for b in situation["blocked_movements"]},
                 mem,
-                ServiceTiming(self.interval, mem.yellow, mem.all_red),
             )
             if chosen is not None:
                 return RuleDecision(chosen, emv_note)

@@ -60,7 +60,7 @@ def decide(snap: dict, aux_phase: str = "P1", reasoner: RuleReasoner | None = No
     async def call(name: str, args: dict) -> dict:
         calls.append(name)
         if name == "get_signal_phase_structure":
-            return {"phases": PHASES}
+            return {"phases": PHASES, "yellow": 3.0, "all_red": 0.0}
         if name == "get_intersection_layout":
             return {"movements": {m: {"direction": m[-1], "lanes": LANES[m]} for m in MOVES}}
         if name == "get_junction_snapshot":
