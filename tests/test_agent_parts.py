@@ -92,11 +92,21 @@ def emv(vid: str, movement: str, phase: str | None, distance: float, speed: floa
 
 
 def test_emergency_vehicle_first() -> None:
-    vehicles = [emv("emv1", "E2-l", "P4", 80, 10), emv("emv2", "E1-s", "P1", 400, 10)]
+    vehicles = [emv("emv1", "E2-l", "P4", 60, 10), emv("emv2", "E1-s", "P1", 400, 10)]
     decision, calls = decide(snapshot({"E2-s": 30}, emergency=vehicles), aux_phase="P3")
     assert decision.phase_id == "P4" and "emv1" in decision.explanation
-    assert "get_auxiliary_decision" not in calls
-    assert "emv2" in decision.explanation and "ETA 40 s" in decision.explanation  # why not
+    # consulted all the same, so that a stateful advisor keeps in step with the junction
+    assert "get_auxiliary_decision" in calls
+    assert "emv2" in decision.explanation and "ETA 29 s" in decision.explanation  # why not
+
+
+def test_a_moving_emergency_vehicle_is_served_late() -> None:
+    # 4.3 s away it is within yellow (3 s) plus the start-up loss (2 s); 5.8 s away it is not
+    for distance, expected in ((80, "P3"), (60, "P4")):
+        vehicles = [emv("emv1", "E2-l", "P4", distance, 10)]
+        decision, _ = decide(snapshot({"E2-s": 30}, emergency=vehicles), aux_phase="P3")
+        assert decision.phase_id == expected, decision.explanation
+    assert "emv1" in decision.explanation
 
 
 def test_emergency_vehicle_on_a_permissive_turn_gets_the_phase_that_clears_its_lane() -> None:
@@ -145,7 +155,7 @@ def test_emergency_vehicle_at_the_light_before_is_served_only_to_clear_the_link(
 
 def test_switch_that_strands_a_long_queue_waits_until_the_vehicle_is_imminent() -> None:
     queues = {"E1-s": 30, "E3-s": 20}
-    early = [emv("emv1", "E2-s", "P3", 250, 10)]
+    early = [emv("emv1", "E2-s", "P3", 120, 0.0)]  # standing: served at once, but for that
     decision, _ = decide(snapshot(queues, emergency=early), aux_phase="P1")
     assert decision.phase_id == "P1" and "strand 50 vehicles" in decision.explanation
     close = [emv("emv1", "E2-s", "P3", 50, 10)]
@@ -156,21 +166,28 @@ def test_switch_that_strands_a_long_queue_waits_until_the_vehicle_is_imminent() 
 def test_a_green_that_does_not_move_the_vehicle_stops_being_held() -> None:
     reasoner = RuleReasoner()
     standing = [emv("emv1", "E2-s", "P3", 20, 0.0)]
-    for t, expected in ((100.0, "P3"), (115.0, "P3"), (130.0, "P1"), (140.0, "P1")):
+    for t, expected in ((100.0, "P3"), (110.0, "P3"), (115.0, "P1"), (300.0, "P1")):
         decision, _ = decide(
             snapshot({"E1-s": 5}, emergency=standing, phase="P3", time=t),
             aux_phase="P1",
             reasoner=reasoner,
         )
         assert decision.phase_id == expected, (t, decision.explanation)
-    assert "left to the advisor until t=190" in decision.explanation
+    assert "left to the advisor until it has moved" in decision.explanation
+    moved = [emv("emv1", "E2-s", "P3", 4, 0.0)]  # 16 m on: it is served again
+    decision, _ = decide(
+        snapshot({"E1-s": 5}, emergency=moved, phase="P3", time=305.0),
+        aux_phase="P1",
+        reasoner=reasoner,
+    )
+    assert decision.phase_id == "P3", decision.explanation
 
 
 def test_a_crawl_under_green_is_not_held_for_and_is_reconsidered_later() -> None:
     reasoner = RuleReasoner()
-    # it crawls 10 m in every 30 s of green (a queue held further on, not by this signal)
+    # it crawls 10 m in 30 s of green (a queue held further on, not by this signal)
     timeline = [(100.0, 120.0, "P3"), (130.0, 110.0, "P1"), (180.0, 100.0, "P1")]
-    timeline += [(200.0, 60.0, "P3")]  # after a minute it is reconsidered, and served again
+    timeline += [(200.0, 60.0, "P3")]  # once it has moved on, it is reconsidered and served
     for t, distance, expected in timeline:
         vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
         decision, _ = decide(
@@ -219,25 +236,61 @@ def test_partly_blocked_movement_counts_its_open_lanes() -> None:
             "lanes": 2,
             "incident": "rbi0",
             "since": 0,
+        },
+        {
+            "movement": "E1-l",
+            "fully_blocked": True,
+            "lanes_blocked": 1,
+            "lanes": 1,
+            "incident": "rbi0",
+            "since": 0,
+        },
+        {
+            "movement": "E3-l",
+            "fully_blocked": True,
+            "lanes_blocked": 1,
+            "lanes": 1,
+            "incident": "rbi0",
+            "since": 0,
+        },
+    ]
+    # the advisor asks for the blocked P2; of the rest P3 has 8 movable, P1 6 (half of 12)
+    decision, _ = decide(
+        snapshot({"E1-s": 12, "E2-s": 8}, blocked=blocked, phase="P4"), aux_phase="P2"
+    )
+    assert decision.phase_id == "P3" and "P1 6" in decision.explanation
+
+
+def test_under_an_incident_or_outage_the_advisor_is_followed_otherwise() -> None:
+    partly = [
+        {
+            "movement": "E1-s",
+            "fully_blocked": False,
+            "lanes_blocked": 1,
+            "lanes": 2,
+            "incident": "rbi0",
+            "since": 0,
         }
     ]
-    decision, _ = decide(snapshot({"E1-s": 12, "E2-s": 8}, blocked=blocked, phase="P4"))
-    assert decision.phase_id == "P3"  # 6 movable on P1 against 8 on P3
+    decision, _ = decide(snapshot({"E2-s": 20}, blocked=partly), aux_phase="P4")
+    assert decision.phase_id == "P4" and "blocked: E1-s (1/2 lanes)" in decision.explanation
+    decision, _ = decide(snapshot({"E2-s": 20}, failed=("E1-l",)), aux_phase="P4")
+    assert decision.phase_id == "P4" and "estimated: E1-l" in decision.explanation
 
 
-def test_failed_sensor_is_estimated_not_zero() -> None:
+def test_a_movement_behind_a_failed_sensor_is_served_after_90_s_of_red() -> None:
     reasoner = RuleReasoner()
-    decide(snapshot({"E2-s": 10, "E4-s": 10, "E1-s": 2}), aux_phase="P3", reasoner=reasoner)
-    # E2 and E4 fail: max pressure on raw readings would see 0 there and keep P1
-    decision, _ = decide(
-        snapshot({"E1-s": 4}, failed=("E2-s", "E4-s", "E2-l", "E4-l")), reasoner=reasoner
-    )
-    assert decision.phase_id == "P3" and "estimated" in decision.explanation
-
-
-def test_slot_holds_a_fresh_green() -> None:
-    decision, _ = decide(snapshot({"E2-s": 20}, age=4, failed=("E1-l",)))
-    assert decision.phase_id == "P1" and "slot" in decision.explanation
+    decide(snapshot({"E2-s": 10, "E4-s": 10}, phase="P3"), aux_phase="P3", reasoner=reasoner)
+    # E2 and E4 fail at t=110: an advisor reading 0 there keeps P1 green for good
+    failed = ("E2-s", "E4-s", "E2-l", "E4-l")
+    for t, expected in ((110.0, "P1"), (185.0, "P1"), (195.0, "P3")):
+        decision, _ = decide(
+            snapshot({"E1-s": 4}, failed=failed, phase="P1", time=t),
+            aux_phase="P1",
+            reasoner=reasoner,
+        )
+        assert decision.phase_id == expected, (t, decision.explanation)
+    assert "has been red for 95 s" in decision.explanation
 
 
 def test_memory_keeps_the_last_explanation_and_folds_old_cycles() -> None:
