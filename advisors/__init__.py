@@ -8,6 +8,7 @@ from advisors.registry import (
     check_advisor,
     check_name,
     controller_advisor_names,
+    describe,
     make_advisor,
 )
 
@@ -19,5 +20,6 @@ __all__ = [
     "check_advisor",
     "check_name",
     "controller_advisor_names",
+    "describe",
     "make_advisor",
 ]

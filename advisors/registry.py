@@ -64,6 +64,15 @@ def check_name(name: str, kind: str, emergency: bool = True) -> None:
         raise ValueError(f"unknown {kind} {name!r}; valid: {', '.join(valid)}")
 
 
+def describe(name: str, network: NetworkModel | None) -> str:
+    """``name`` as a reader needs it: with ``auto`` spelled out for ``network``
+    ("auto+emergency" -> "sotl+emergency (auto)")."""
+    base = name.removesuffix(EMERGENCY)
+    if base != AUTO:
+        return name
+    return f"{resolve(network)[0]}{name.removeprefix(base)} (auto)"
+
+
 def make_advisor(name: str, network: NetworkModel | None = None, **params: object) -> Advisor:
     """New advisor ``name`` for a junction of ``network`` (a per-network advisor loads the
     weights trained on it; ``auto`` runs the one calibrated best on it) built with ``params``

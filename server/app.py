@@ -145,7 +145,7 @@ def _add_prompt(server: ToolServer, session: Session) -> None:
             return system_prompt(
                 run.get_signal_phase_structure(jid),
                 run.get_intersection_layout(jid),
-                run.settings.autopilot,
+                run.autopilot_name,
             )
 
         try:

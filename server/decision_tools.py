@@ -34,9 +34,9 @@ AdvisorName = Literal[tuple(advisor_names())]  # the registry's names, in its or
     READ,
     dm.AuxiliaryDecision,
     doc(
-        "A conventional controller's choice now, with its rationale; unitsa by default "
-        "(RL: keeps the phase or moves to the next). No advisor sees emergency "
-        "vehicles, incidents or failed sensors.",
+        "A conventional controller's choice now, with its rationale; by default auto, "
+        "the one calibrated best on this network. No advisor sees emergency vehicles, "
+        "incidents or failed sensors.",
         "junction_id, advisor (optional).",
         "phase_id, rationale.",
         "unitsa suggests P2: UniTSA moves on to P2 (p=0.83)",

@@ -12,9 +12,8 @@ import json
 from collections.abc import Callable
 from dataclasses import asdict
 
-from advisors import Advisor, check_name, make_advisor
+from advisors import Advisor, check_name, describe, make_advisor
 from advisors.base import phase_label
-from advisors.calibration import AUTO, resolve
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.network_model import Junction
 from sumo_runtime.run_setup import PreparedRun
@@ -54,7 +53,8 @@ class LiveRun:
         self.sim.start()  # SimulationError when SUMO cannot load it
         self.log = DecisionLog()
         self.names = JunctionNames(list(self.network.junctions))
-        self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, settings.autopilot)
+        self.autopilot_name = describe(settings.autopilot, self.network)
+        self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, self.autopilot_name)
         self.consulted: dict[tuple[str, str], Advisor] = {}
         self.final: Metrics | None = None
 
@@ -100,10 +100,10 @@ class LiveRun:
 
     # session -------------------------------------------------------------------------
     def describe(self) -> cm.ScenarioLoaded:
-        return cm.ScenarioLoaded.of(self.prepared, self.names, self.settings.autopilot)
+        return cm.ScenarioLoaded.of(self.prepared, self.names, self.autopilot_name)
 
     def list_junctions(self) -> cm.JunctionList:
-        return cm.JunctionList.of(self.prepared, self.sim.time, self.names, self.settings.autopilot)
+        return cm.JunctionList.of(self.prepared, self.sim.time, self.names, self.autopilot_name)
 
     # perception ----------------------------------------------------------------------
     def get_intersection_layout(self, junction_id: str) -> pm.IntersectionLayout:
@@ -149,7 +149,7 @@ class LiveRun:
                 unusual[self.name(j)] = line
         return cm.NetworkSituation(
             time=self.sim.time,
-            autopilot=self.settings.autopilot,
+            autopilot=self.autopilot_name,
             junctions=len(self.network.junctions),
             unusual=unusual,
         )
@@ -195,7 +195,7 @@ class LiveRun:
             check_name(name, "advisor", emergency=False)
         except ValueError as exc:
             raise UserError(str(exc)) from None
-        shown = f"{resolve(self.network)[0]} (auto)" if name == AUTO else name
+        shown = describe(name, self.network)
         key = (j.id, name)
         if key not in self.consulted:
             try:
@@ -279,7 +279,7 @@ class LiveRun:
             green_at=result.green_at,
             reason=result.reason,
             holds=f"{name} is yours until your next step ends, then autopilot "
-            f"{self.settings.autopilot} drives it unless you set it again",
+            f"{self.autopilot_name} drives it unless you set it again",
         )
 
     def step(

@@ -124,7 +124,7 @@ CASES = [
     (["serve", "--out", "{file}"], "is a file, not a folder"),
     (["agent", "--network", "atlantis"], "unknown network 'atlantis'; valid"),
     (["agent", "--network", "four_way", "--scenario", "fog"], "valid: normal, emv, rbi, so"),
-    (["agent", "--network", "four_way", "--autopilot", "magic"], "valid: attendlight"),
+    (["agent", "--network", "four_way", "--autopilot", "magic"], "valid: fixed_time, webster"),
     (["agent", "--network", "four_way", "--url", UNREACHABLE], "cannot reach the MCP server"),
     (["agent", "--network", "four_way", "--url", "localhost:8765"], "--url must be an http://"),
     (["agent", "--network", "four_way", "--mode", "vanilla-llm"], "vanilla-llm needs an LLM"),

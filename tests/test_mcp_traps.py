@@ -99,9 +99,12 @@ def test_a_set_phase_holds_through_a_long_step_and_the_autopilot_resumes_after(c
     # before: the autopilot took J over after the first 5 s interval of the step
     assert not [e for e in log if e["source"] == "autopilot" and 10 <= e["time"] < 130]
     assert state["phase_id"] == "P3"
-    assert "J is yours until your next step ends, then autopilot max_pressure" in held["holds"]
+    assert (
+        "J is yours until your next step ends, then autopilot sotl+emergency (auto)"
+        in held["holds"]
+    )
     assert long["autopilot_drove"] == [] and long["autopilot_switches"] == []
-    assert after["autopilot_drove"] == ["J"] and after["autopilot"] == "max_pressure"
+    assert after["autopilot_drove"] == ["J"] and after["autopilot"] == "sotl+emergency (auto)"
 
 
 @pytest.mark.parametrize("connect", TRANSPORTS, indirect=True)
@@ -113,9 +116,9 @@ def test_the_autopilot_is_named_in_the_listing_the_resource_and_the_prompt(conne
         return listing, json.loads(scenario), prompt
 
     listing, scenario, prompt = run(connect, script)
-    assert "autopilot max_pressure drives every junction not set before a step" in listing
-    assert scenario["scenario"]["autopilot"] == "max_pressure"
-    assert "driven by the autopilot (max_pressure)" in prompt
+    assert "autopilot sotl+emergency (auto) drives every junction not set before a step" in listing
+    assert scenario["scenario"]["autopilot"] == "sotl+emergency (auto)"
+    assert "driven by the autopilot (sotl+emergency (auto))" in prompt
     assert "no advisor sees emergency vehicles or incidents" in prompt
     assert "a failed sensor looks like an empty road to the pressure advisors" in prompt
 
