@@ -12,6 +12,7 @@ def system_prompt(phases: PhaseStructure, layout: IntersectionLayout, autopilot:
         + (f", lane shared with {', '.join(mv.shares_lane_with)}" if mv.shares_lane_with else "")
         for mid, mv in layout.movements.items()
     )
+    lead = phases.yellow + phases.all_red + 2  # the emergency timing of the +emergency autopilot
     return f"""## Task description
 You are a traffic-signal control expert responsible for junction {phases.junction_id}. Every
 decision interval, choose the next green phase so that vehicles pass with little travel and
@@ -38,16 +39,18 @@ safety interlock: an early request is deferred, never executed early.
 
 ## Attention points
 1. Emergency vehicles first: give green to a phase that frees it ("freed by"), unless an
-   incident holds it (no phase helps) or it is far away and moving. One shown "via" another
-   light waits there: standing, it gains from your green only when its link holds a queue.
+   incident holds it (no phase helps) or it is moving with an ETA over {lead:g} s (yellow,
+   all-red and 2 s of start-up: asked for later, its green costs the others less; a green
+   that frees it already is kept). One shown "via" another light waits there: standing, it
+   gains from your green only when its link holds a queue.
 2. Never give green to a phase whose movements are all blocked by an incident: it discharges
    nobody. Prefer phases whose vehicles can actually move.
 3. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the
    opposite approach and recent history.
 4. The auxiliary decision sees queues only: no advisor sees emergency vehicles or incidents,
    a failed sensor looks like an empty road to the pressure advisors, and unitsa only keeps
-   the current phase or moves on in program order, skipping phases nobody waits for. In
-   normal traffic follow it unless the queues say otherwise.
+   the current phase or moves on in program order, skipping phases nobody waits for. By
+   default it is the advisor calibrated best on this map (auto): in normal traffic follow it.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
 
 ## Output format
