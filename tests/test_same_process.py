@@ -47,7 +47,8 @@ def test_reloaded_scenario_repeats_a_fresh_run(
     network: str, scenario: str, seed: int, horizon: float, tmp_path: Path
 ) -> None:
     spec = RunSpec(network=network, scenario=scenario, seed=seed, horizon=horizon)
-    server = build_server(spec, ServerSettings(out_dir=tmp_path / "served"), log_level="WARNING")
+    settings = ServerSettings(autopilot="max_pressure", out_dir=tmp_path / "served")
+    server = build_server(spec, settings, log_level="WARNING")
     load = {"network": network, "scenario": scenario, "seed": seed, "horizon": horizon}
 
     async def run_to_end(c: Client) -> dict:
