@@ -13,15 +13,14 @@ own ``lalight calibrate`` writes to ``$LALIGHT_CALIBRATION_DIR`` (default
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass
-from functools import lru_cache
 from pathlib import Path
 
 from sumo_runtime.network_model import NetworkModel
+from sumo_runtime.sources import file_sha256
 
 AUTO = "auto"
 CANDIDATES = ("max_pressure", "sotl", "unitsa")
@@ -33,16 +32,6 @@ FOLDER_ENV = "LALIGHT_CALIBRATION_DIR"
 
 def user_folder() -> Path:
     return Path(os.environ.get(FOLDER_ENV) or Path.home() / ".cache" / "lalight" / "calibration")
-
-
-def file_sha256(path: Path) -> str:
-    stat = path.stat()
-    return _sha256(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
-
-
-@lru_cache(maxsize=16)
-def _sha256(path: str, mtime_ns: int, size: int) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 @dataclass(frozen=True)

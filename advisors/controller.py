@@ -12,6 +12,7 @@ from sumo_runtime.static_program import StaticProgram
 
 from . import ADVISORS, Advisor, controller_advisor_names, make_advisor
 from .base import decide_each
+from .registry import reads_emergencies
 
 
 class AdvisorController:
@@ -30,10 +31,11 @@ class AdvisorController:
             jid: make_advisor(name, network, **(params or {})) for jid in network.junctions
         }
         self.rationale: dict[str, str] = {}  # each junction's latest reason (the live view)
+        self.emergencies = reads_emergencies(name)
 
     def act(self, sim: Simulation) -> None:
         junctions = list(self.advisors)
-        observations = [sim.observe(jid) for jid in junctions]
+        observations = [sim.observe(jid, self.emergencies) for jid in junctions]
         decisions = decide_each([self.advisors[j] for j in junctions], observations)
         for jid, decision in zip(junctions, decisions, strict=True):
             self.rationale[jid] = decision.rationale

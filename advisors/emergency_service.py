@@ -3,10 +3,10 @@
 The inner advisor decides as always (so its own timers and history stay in step); an
 emergency vehicle on one of the junction's approaches overrides it, at the least cost that
 still lets the vehicle through the signal without stopping:
-- a moving vehicle's phase is asked for only when its free-flow ETA is within ``lead``, the
-  yellow and all-red plus the start-up loss of a new green: as late as spares it all but a
-  brief stop; a green that serves it is kept while it is that close, instead of switching
-  away; a standing one (in a queue) is served at once;
+- its phase is asked for only when its ETA at the speed limit (moving or standing) is within
+  ``lead``, the yellow and all-red plus the start-up loss of a new green: as late as spares
+  it all but a brief stop; a green that serves it is kept while it is that close, instead of
+  switching away;
 - once it has crossed the stop line it is off the approach, and the inner advisor has the
   junction back at the next decision;
 - a vehicle whose exit is backing up is left alone: a green would not move it, and held
@@ -16,7 +16,8 @@ still lets the vehicle through the signal without stopping:
   far: held again and again, the junction's other approaches would fill up behind it
   (ingolstadt21 ``emv`` seed 1, retrying every 60 s: a gridlock of 27 vehicles).
 A vehicle on a permissive turn, which no phase lists, gets the phase serving a movement that
-shares its lane. Several at once: the one with the least slack goes first.
+shares its lane. Several at once: the nearest in time goes first, a kept green before a
+switch.
 """
 
 from __future__ import annotations
@@ -24,20 +25,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from sumo_runtime.observation import EmergencyCall, JunctionObservation
+from sumo_runtime.observation import JunctionObservation, free_eta
 
 from .base import Advisor, Decision, decide_each, phase_label
 
 STARTUP = 2.0  # s lost when a green starts
-STOPPED = 1.0  # m/s: slower than this it stands in a queue
 FUTILE_AFTER = 15.0  # s of green held for one vehicle: it must have made progress by then
 PROGRESS = 15.0  # m it must move in that window (two standing cars' worth)
-
-
-def free_eta(distance: float, speed: float, speed_limit: float) -> float:
-    """Seconds to the stop line at the speed limit (or its own speed when faster): the
-    earliest it can be there, so a green timed by it is never late."""
-    return distance / max(speed, speed_limit, 0.1)
 
 
 @dataclass(frozen=True)
@@ -47,16 +41,12 @@ class ServiceTiming:
 
     @property
     def lead(self) -> float:
-        """s of ETA from which a moving vehicle's phase is asked for (or its green kept)."""
-        return self.yellow + self.all_red + STARTUP
-
-    def due(self, eta: float, speed: float) -> bool:
-        """Its phase is wanted now: it stands in a queue, or it is within ``lead``.
+        """s of ETA from which a vehicle's phase is asked for (or its green kept).
 
         Measured on four_way ``emv`` (MaxPressure inside, seeds 1-3): asking from one
         decision interval earlier, or from two seconds more per vehicle queued ahead of it,
         cut its waiting to 0.5-1.5 s but cost 3-8% ATT; this timing costs 1% for 2.4 s."""
-        return eta <= self.lead
+        return self.yellow + self.all_red + STARTUP
 
 
 def serving_phases(obs: JunctionObservation, movement: str) -> list[int]:
@@ -72,8 +62,8 @@ def serving_phases(obs: JunctionObservation, movement: str) -> list[int]:
 
 @dataclass
 class ServiceMemory:
-    # vehicle -> (start of the green held for it, its distance then)
-    held: dict[str, tuple[float, float]] = field(default_factory=dict)
+    # the vehicle a green is held for, when that green started, its distance then
+    held: tuple[str, float, float] | None = None
     # vehicle a green did not move -> its distance then: left alone until it has moved
     futile: dict[str, float] = field(default_factory=dict)
 
@@ -86,33 +76,32 @@ def emergency_override(
     memory.futile = {
         v: at for v, at in memory.futile.items() if v in where and at - where[v] < PROGRESS
     }
-    wanted: list[tuple[float, bool, int, EmergencyCall, float]] = []
+    wanted = []  # (ETA, whether it needs a switch, the phase, the vehicle)
     for call in obs.emergencies:
         phases = serving_phases(obs, call.movement)
         if not phases or call.exit_full or call.vehicle in memory.futile:
             continue
         eta = free_eta(call.distance, call.speed, call.speed_limit)
-        if not timing.due(eta, call.speed):
+        if eta > timing.lead:
             continue
         on_green = obs.current_phase in phases
-        slack = eta - timing.lead
-        phase = obs.current_phase if on_green else phases[0]
-        wanted.append((slack, not on_green, phase, call, eta))
+        wanted.append((eta, not on_green, obs.current_phase if on_green else phases[0], call))
     if not wanted:
-        memory.held.clear()
+        memory.held = None
         return None
-    _, switching, phase, call, eta = min(wanted, key=lambda w: (w[0], w[1]))
+    eta, switching, phase, call = min(wanted, key=lambda w: (w[0], w[1]))
     if switching or obs.in_transition:
-        memory.held.clear()
+        memory.held = None
     else:
-        memory.held = {call.vehicle: memory.held.get(call.vehicle, (obs.time, call.distance))}
-        start, at = memory.held[call.vehicle]
+        if memory.held is None or memory.held[0] != call.vehicle:
+            memory.held = (call.vehicle, obs.time, call.distance)
+        _, start, at = memory.held
         if obs.time - start >= FUTILE_AFTER:
-            del memory.held[call.vehicle]
             if at - call.distance < PROGRESS:
+                memory.held = None
                 memory.futile[call.vehicle] = call.distance
                 return None
-            memory.held[call.vehicle] = (obs.time, call.distance)
+            memory.held = (call.vehicle, obs.time, call.distance)
     how = f"switching to {phase_label(phase)}" if switching else f"keeping {phase_label(phase)}"
     return Decision(
         phase,
@@ -143,7 +132,7 @@ class EmergencyAware:
 
     def _override(self, obs: JunctionObservation, decision: Decision) -> Decision:
         if not obs.emergencies:
-            self.memory.held.clear()
+            self.memory.held = None
             return decision
         timing = ServiceTiming(obs.yellow, obs.all_red)
         return emergency_override(obs, timing, self.memory) or decision

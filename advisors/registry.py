@@ -64,24 +64,34 @@ def check_name(name: str, kind: str, emergency: bool = True) -> None:
         raise ValueError(f"unknown {kind} {name!r}; valid: {', '.join(valid)}")
 
 
+def reads_emergencies(name: str) -> bool:
+    """Whether advisor ``name`` needs the emergency vehicles in its observations."""
+    return name.endswith(EMERGENCY)
+
+
+def plain_advisor(name: str, network: NetworkModel | None) -> str:
+    """The registry advisor ``name`` runs on ``network``: without ``+emergency``, and with
+    ``auto`` resolved."""
+    base = name.removesuffix(EMERGENCY)
+    return resolve(network)[0] if base == AUTO else base
+
+
 def describe(name: str, network: NetworkModel | None) -> str:
     """``name`` as a reader needs it: with ``auto`` spelled out for ``network``
     ("auto+emergency" -> "sotl+emergency (auto)")."""
-    base = name.removesuffix(EMERGENCY)
-    if base != AUTO:
+    if name.removesuffix(EMERGENCY) != AUTO:
         return name
-    return f"{resolve(network)[0]}{name.removeprefix(base)} (auto)"
+    suffix = EMERGENCY if name.endswith(EMERGENCY) else ""
+    return f"{plain_advisor(name, network)}{suffix} (auto)"
 
 
 def make_advisor(name: str, network: NetworkModel | None = None, **params: object) -> Advisor:
     """New advisor ``name`` for a junction of ``network`` (a per-network advisor loads the
     weights trained on it; ``auto`` runs the one calibrated best on it) built with ``params``
     (the class's constructor arguments). ``<name>+emergency`` wraps it in emergency service."""
-    if name.endswith(EMERGENCY):
-        inner = make_advisor(name.removesuffix(EMERGENCY), network, **params)
-        return EmergencyAware(inner)
-    if name == AUTO:
-        name = resolve(network)[0]
+    if reads_emergencies(name):
+        return EmergencyAware(make_advisor(plain_advisor(name, network), network, **params))
+    name = plain_advisor(name, network)
     try:
         factory = ADVISORS[name]
     except KeyError:
@@ -95,10 +105,7 @@ def make_advisor(name: str, network: NetworkModel | None = None, **params: objec
 def check_advisor(name: str, network: NetworkModel) -> None:
     """ValueError when advisor ``name`` has no weights to run with on ``network`` (the
     message says which exist and how to train them)."""
-    if name.endswith(EMERGENCY):
-        name = name.removesuffix(EMERGENCY)
-    if name == AUTO:
-        name = resolve(network)[0]
+    name = plain_advisor(name, network)
     if name == "unitsa":
         from advisors.rl.inference import weights_file
         from advisors.rl.unitsa import WEIGHTS

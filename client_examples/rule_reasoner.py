@@ -80,13 +80,12 @@ def emergency_choice(
     with the reason either way. ``emergencies`` have a phase and are not fully blocked;
     ``movable`` is the vehicles able to move per phase, ``queued`` per movement. One waiting
     at the light before (``via``) is served here only to clear the link between."""
-    present = {e["vehicle"] for e in emergencies}
-    for vid in [v for v in mem.served if v not in present]:
+    where = {e["vehicle"]: e["distance_m"] for e in emergencies}
+    for vid in [v for v in mem.served if v not in where]:
         del mem.served[vid]
     # one a green did not move is left to the advisor until it has moved: held again and
     # again, the junction's other approaches fill up behind it (the +emergency autopilot's
     # lesson on ingolstadt21)
-    where = {e["vehicle"]: e["distance_m"] for e in emergencies}
     mem.futile = {v: at for v, at in mem.futile.items() if v in where and at - where[v] < PROGRESS}
     serve: list[tuple[int, float, dict[str, Any]]] = []
     skipped = []
@@ -255,8 +254,12 @@ class RuleReasoner:
             notes.append(f"failed sensors estimated: {', '.join(failed)}")
         listing = ", ".join(f"{p} {movable[p]:.0f}" for p in mem.phases)
         candidates = [p for p in mem.phases if p not in fully_blocked] or list(mem.phases)
+
+        def most_movable(phases: list[str]) -> str:
+            return max(phases, key=lambda p: (movable[p], p == current))
+
         if aux["phase_id"] in fully_blocked and candidates != list(mem.phases):
-            best = max(candidates, key=lambda p: (movable[p], p == current))
+            best = most_movable(candidates)
             return RuleDecision(
                 best,
                 f"{aux['advisor']} asks for {aux['phase_id']}, which an incident blocks; {best} "
@@ -269,8 +272,7 @@ class RuleReasoner:
         ]
         waited, starved = max(unseen, default=(0.0, ""))
         if waited >= UNSEEN_RED and not phase["in_yellow"]:
-            serving = [p for p in candidates if starved in mem.phases[p]] or candidates
-            best = max(serving, key=lambda p: (movable[p], p == current))
+            best = most_movable([p for p in candidates if starved in mem.phases[p]] or candidates)
             return RuleDecision(
                 best,
                 f"{starved} (failed sensor, about {q[starved]:.0f} veh) has been red for "

@@ -9,10 +9,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from statistics import mean
 
-from advisors.calibration import CANDIDATES, SEEDS, Calibration, choose, file_sha256, user_folder
+from advisors.calibration import CANDIDATES, SEEDS, Calibration, choose, user_folder
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import add_run_arguments, from_args
-from sumo_runtime.sources import network_name, resolve_network
+from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -63,12 +63,11 @@ def cmd_calibrate(args: argparse.Namespace, argv: Sequence[str] | None = None) -
     )  # fmt: skip
     for r in failed_rows(rows):
         print(f"  FAILED {r['controller']}/seed{r['seed']}: {r['error']}", file=sys.stderr)
-    att = {
-        name: round(mean(float(r["att"]) for r in runs), 3)
-        for name in CANDIDATES
-        if len(runs := [r for r in rows if r["controller"] == name and r["status"] != "failed"])
-        == len(seeds)
-    }
+    att = {}  # a candidate counts only with every seed finished
+    for name in CANDIDATES:
+        runs = [r for r in rows if r["controller"] == name and r["status"] != "failed"]
+        if len(runs) == len(seeds):
+            att[name] = round(mean(float(r["att"]) for r in runs), 3)
     record = Calibration(
         network=network.name,
         net_sha256=file_sha256(network.path),

@@ -30,10 +30,10 @@ from torch import nn
 from advisors import ADVISORS
 from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
-from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network, file_sha256
+from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
 from advisors.rl.unitsa import WEIGHTS
 from sumo_runtime.run_spec import RunSpec, with_junction_blocker
-from sumo_runtime.sources import network_name, resolve_network
+from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 from .evaluation import VALIDATION_SEEDS, mean_att

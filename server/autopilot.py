@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from advisors import Advisor, Decision, make_advisor
 from advisors.base import decide_each
+from advisors.registry import reads_emergencies
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
 
@@ -18,6 +19,7 @@ class Autopilot:
         self.advisors: dict[str, Advisor] = {
             jid: make_advisor(advisor, network) for jid in network.junctions
         }
+        self.emergencies = reads_emergencies(advisor)
         self.manual: set[str] = set()  # junctions a client set a phase on before this step
         self.held: set[str] = set()  # junctions whose client request is still deferred
 
@@ -47,7 +49,8 @@ class Autopilot:
         """Request every free junction's advisor choice: the junctions driven, and the
         decisions the interlock applied."""
         free = self.free(sim)
-        decisions = decide_each([self.advisors[j] for j in free], [sim.observe(j) for j in free])
+        observations = [sim.observe(j, self.emergencies) for j in free]
+        decisions = decide_each([self.advisors[j] for j in free], observations)
         applied = []
         for jid, decision in zip(free, decisions, strict=True):
             if sim.request_phase(jid, decision.phase).status == "applied":

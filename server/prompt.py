@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from advisors.emergency_service import ServiceTiming
+
 from .perception_models import IntersectionLayout, PhaseStructure
 
 
@@ -12,7 +14,7 @@ def system_prompt(phases: PhaseStructure, layout: IntersectionLayout, autopilot:
         + (f", lane shared with {', '.join(mv.shares_lane_with)}" if mv.shares_lane_with else "")
         for mid, mv in layout.movements.items()
     )
-    lead = phases.yellow + phases.all_red + 2  # the emergency timing of the +emergency autopilot
+    lead = ServiceTiming(phases.yellow, phases.all_red).lead  # as the +emergency autopilot
     return f"""## Task description
 You are a traffic-signal control expert responsible for junction {phases.junction_id}. Every
 decision interval, choose the next green phase so that vehicles pass with little travel and

@@ -11,6 +11,13 @@ from dataclasses import dataclass
 FAILED = -1.0
 
 
+def free_eta(distance: float, speed: float, speed_limit: float) -> float:
+    """Seconds to the stop line at the speed limit (or its own speed when faster): the
+    earliest a vehicle can be there once its way is clear, so a green timed by it is never
+    late; it shrinks as the vehicle comes closer and does not grow when it stops."""
+    return distance / max(speed, speed_limit, 0.1)
+
+
 @dataclass(frozen=True)
 class MovementObservation:
     """Dynamic state of one movement (incoming edge + direction), e.g. ``E1-s``."""

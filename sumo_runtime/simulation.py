@@ -228,6 +228,10 @@ class Simulation:
             jid: {self._lane_edge[lane] for lane in lanes} for jid, lanes in self.zone_lanes.items()
         }
         self._short_links = network.links_from_lights(config.detector_length)
+        self._by_exit = {  # (incoming edge, edge after it) -> the movement that takes it
+            jid: {(m.edge, out): m for m in j.movements for out in m.out_edges}
+            for jid, j in network.junctions.items()
+        }
         self._raw_cache_time = -1.0
         self._exit_cache_time = -1.0
         self._exit_cache: dict[str, Reading] = {}
@@ -718,7 +722,9 @@ class Simulation:
                 self._exit_cache_time = self.time
             return self._exit_cache
 
-    def observe(self, junction_id: str) -> JunctionObservation:
+    def observe(self, junction_id: str, emergencies: bool = False) -> JunctionObservation:
+        """The junction now; ``emergencies``: with the emergency vehicles on its approaches
+        (read from SUMO only for the advisors that use them)."""
         with SUMO_LOCK:
             self._require_running()
             junction = self.network.junctions[junction_id]
@@ -739,21 +745,31 @@ class Simulation:
                 min_green=cfg.min_green,
                 yellow=cfg.yellow,
                 all_red=cfg.all_red,
-                emergencies=self._emergency_calls(junction) if self.emergency_active else (),
+                emergencies=self._emergency_calls(junction)
+                if emergencies and self.emergency_active
+                else (),
             )
+
+    def movement_of(self, junction_id: str, p: EmergencyPosition) -> Movement | None:
+        """The movement of ``junction_id`` an approaching vehicle takes (None when its next
+        edge is none of the junction's exits)."""
+        return self._by_exit[junction_id].get((p.edge, p.next_edge))
+
+    def backing_up(self, movement: Movement) -> bool:
+        """Whether one of the lanes ``movement`` feeds is backing up (spillback)."""
+        readings = self.exit_readings()
+        occupancy = [readings[lane][0] for lane in movement.out_lanes if lane in readings]
+        return bool(occupancy) and max(occupancy) >= SPILLBACK_OCCUPANCY
 
     def _emergency_calls(self, junction: Junction) -> tuple[EmergencyCall, ...]:
         """The emergency vehicles on ``junction``'s own approaches that take one of its
         movements (those seen via the light before are that light's to serve)."""
-        by_exit = {(m.edge, out): m for m in junction.movements for out in m.out_edges}
-        readings = self.exit_readings()
         calls = []
         for p in self.emergency_approaching(junction.id):
-            movement = by_exit.get((p.edge, p.next_edge))
+            movement = self.movement_of(junction.id, p)
             if p.via is not None or movement is None:
                 continue
-            occupancy = [readings[lane][0] for lane in movement.out_lanes if lane in readings]
-            full = bool(occupancy) and max(occupancy) >= SPILLBACK_OCCUPANCY
+            full = self.backing_up(movement)
             calls.append(
                 EmergencyCall(
                     p.vehicle,

@@ -6,17 +6,17 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from .simulation import SPILLBACK_OCCUPANCY, SUMO_LOCK, Simulation
+from .observation import free_eta
+from .simulation import SUMO_LOCK, Simulation
 
 STOPPED_SPEED = 1.0  # m/s: slower than this an emergency vehicle is standing, not moving
 MAX_ETA = 999.0
 
 
 def eta(distance: float, speed: float, speed_limit: float) -> float:
-    """Seconds to the stop line at the speed limit (or its own speed when faster): when it
-    can be at the line once the way is clear. It shrinks as the vehicle comes closer and does
-    not grow when it stops; ``stopped`` and ``queued_ahead`` say what holds it."""
-    return round(min(distance / max(speed, speed_limit, 0.1), MAX_ETA), 1)
+    """``free_eta`` as the situation tools show it; ``stopped`` and ``queued_ahead`` say what
+    holds the vehicle."""
+    return round(min(free_eta(distance, speed, speed_limit), MAX_ETA), 1)
 
 
 @dataclass(frozen=True)
@@ -77,9 +77,9 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
             i for i in sim.schedule.active_incidents(sim.time) if i.junction == junction_id
         ]
         emergency = []
-        movement_by = {(m.edge, out): m.id for m in junction.movements for out in m.out_edges}
         for p in sim.emergency_approaching(junction_id):
-            movement = movement_by.get((p.edge, p.next_edge)) if p.next_edge else None
+            taken = sim.movement_of(junction_id, p)
+            movement = taken.id if taken is not None else None
             held = next(
                 (
                     i.id
@@ -110,12 +110,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
                 full = mid in inc.blocked_movements
                 blocked.append(BlockedMovement(mid, inc.id, inc.start, full, closed, len(lanes)))
         failed = [m.id for m in junction.movements if sim.sensor_failed(m.edge)]
-        readings = sim.exit_readings()
-        spill = []
-        for m in junction.movements:
-            occ = [readings[lane][0] for lane in m.out_lanes if lane in readings]
-            if occ and max(occ) >= SPILLBACK_OCCUPANCY:
-                spill.append(m.id)
+        spill = [m.id for m in junction.movements if sim.backing_up(m)]
         stuck = []
         # a vehicle on a lane of one movement is that movement's; upstream or shared: unknown
         users = Counter(lane for m in junction.movements for lane in m.lanes)

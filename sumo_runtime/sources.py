@@ -3,8 +3,10 @@ or a .net.xml plus route files."""
 
 from __future__ import annotations
 
+import hashlib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 from .network_model import NetworkError, NetworkModel, load_network
@@ -109,3 +111,15 @@ def _from_sumocfg(path: Path) -> NetworkSource:
         if not f.is_file():
             raise NetworkError(f"{path} names {kind} file {f}, which does not exist")
     return source
+
+
+def file_sha256(path: Path) -> str:
+    """The file's SHA-256, which records of weights and calibrations keep to name the very
+    network file they were made on (computed once per file version)."""
+    stat = path.stat()
+    return _sha256(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=16)
+def _sha256(path: str, mtime_ns: int, size: int) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()

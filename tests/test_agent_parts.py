@@ -53,6 +53,18 @@ def snapshot(
     }
 
 
+def closed(movement: str, lanes_blocked: int, lanes: int) -> dict:
+    """A blocked movement as the situation reports it (roadblock rbi0 since t=0)."""
+    return {
+        "movement": movement,
+        "fully_blocked": lanes_blocked == lanes,
+        "lanes_blocked": lanes_blocked,
+        "lanes": lanes,
+        "incident": "rbi0",
+        "since": 0,
+    }
+
+
 def decide(snap: dict, aux_phase: str = "P1", reasoner: RuleReasoner | None = None):
     reasoner = reasoner or RuleReasoner()
     calls: list[str] = []
@@ -209,17 +221,7 @@ def test_a_crawl_under_green_is_not_held_for_and_is_reconsidered_later() -> None
 
 
 def test_fully_blocked_phase_is_never_chosen() -> None:
-    blocked = [
-        {
-            "movement": m,
-            "fully_blocked": True,
-            "lanes_blocked": 1,
-            "lanes": 1,
-            "incident": "rbi0",
-            "since": 0,
-        }
-        for m in ("E1-l", "E3-l")
-    ]
+    blocked = [closed(m, 1, 1) for m in ("E1-l", "E3-l")]
     decision, _ = decide(
         snapshot({"E1-l": 25, "E3-l": 5, "E2-s": 3}, blocked=blocked, phase="P2", age=40),
         aux_phase="P2",
@@ -228,32 +230,7 @@ def test_fully_blocked_phase_is_never_chosen() -> None:
 
 
 def test_partly_blocked_movement_counts_its_open_lanes() -> None:
-    blocked = [
-        {
-            "movement": "E1-s",
-            "fully_blocked": False,
-            "lanes_blocked": 1,
-            "lanes": 2,
-            "incident": "rbi0",
-            "since": 0,
-        },
-        {
-            "movement": "E1-l",
-            "fully_blocked": True,
-            "lanes_blocked": 1,
-            "lanes": 1,
-            "incident": "rbi0",
-            "since": 0,
-        },
-        {
-            "movement": "E3-l",
-            "fully_blocked": True,
-            "lanes_blocked": 1,
-            "lanes": 1,
-            "incident": "rbi0",
-            "since": 0,
-        },
-    ]
+    blocked = [closed("E1-s", 1, 2), closed("E1-l", 1, 1), closed("E3-l", 1, 1)]
     # the advisor asks for the blocked P2; of the rest P3 has 8 movable, P1 6 (half of 12)
     decision, _ = decide(
         snapshot({"E1-s": 12, "E2-s": 8}, blocked=blocked, phase="P4"), aux_phase="P2"
@@ -262,16 +239,7 @@ def test_partly_blocked_movement_counts_its_open_lanes() -> None:
 
 
 def test_under_an_incident_or_outage_the_advisor_is_followed_otherwise() -> None:
-    partly = [
-        {
-            "movement": "E1-s",
-            "fully_blocked": False,
-            "lanes_blocked": 1,
-            "lanes": 2,
-            "incident": "rbi0",
-            "since": 0,
-        }
-    ]
+    partly = [closed("E1-s", 1, 2)]
     decision, _ = decide(snapshot({"E2-s": 20}, blocked=partly), aux_phase="P4")
     assert decision.phase_id == "P4" and "blocked: E1-s (1/2 lanes)" in decision.explanation
     decision, _ = decide(snapshot({"E2-s": 20}, failed=("E1-l",)), aux_phase="P4")

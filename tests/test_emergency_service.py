@@ -16,7 +16,6 @@ from advisors.calibration import (
     SHIPPED,
     Calibration,
     choose,
-    file_sha256,
     find,
     resolve,
 )
@@ -24,6 +23,7 @@ from advisors.emergency_service import EmergencyAware
 from lalight.cli import main
 from sumo_runtime.network_model import load_network
 from sumo_runtime.observation import EmergencyCall
+from sumo_runtime.sources import file_sha256
 
 from .conftest import REAL_NETWORKS, SHARED, bundled_model, shared_config
 from .test_advisors_baselines import make_obs

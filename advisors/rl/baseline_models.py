@@ -29,7 +29,6 @@ both gridlocked four_way, ATT over 400 s, within their training budget).
 
 from __future__ import annotations
 
-import hashlib
 import json
 from functools import lru_cache
 from pathlib import Path
@@ -42,6 +41,7 @@ from advisors.base import Decision, hold_during_transition, phase_label
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.scenarios import BUNDLED
+from sumo_runtime.sources import file_sha256
 
 from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MAX_MOVEMENTS, rows_of
@@ -227,16 +227,6 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
             f"it with lalight train --advisor {name} --network <that .sumocfg>"
         )
     return path
-
-
-def file_sha256(path: Path) -> str:
-    stat = path.stat()
-    return _sha256(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
-
-
-@lru_cache(maxsize=16)
-def _sha256(path: str, mtime_ns: int, size: int) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 @lru_cache(maxsize=8)
