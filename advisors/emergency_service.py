@@ -11,6 +11,8 @@ still lets the vehicle through the signal without stopping:
   junction back at the next decision;
 - a vehicle whose exit is backing up is left alone: a green would not move it, and held
   for it the junction's other approaches fill up behind;
+- one standing at the light before a short link to this one (``via``) is served here only
+  while the link holds a queue: then this light's red holds it, otherwise that light's;
 - a green that moved it less than ``PROGRESS`` m in ``FUTILE_AFTER`` s (an incident, a full
   exit: what holds it is not this signal) is not held for it again until it has moved that
   far: held again and again, the junction's other approaches would fill up behind it
@@ -30,6 +32,7 @@ from sumo_runtime.observation import JunctionObservation, free_eta
 from .base import Advisor, Decision, decide_each, phase_label
 
 STARTUP = 2.0  # s lost when a green starts
+STOPPED = 1.0  # m/s: slower than this it stands
 FUTILE_AFTER = 15.0  # s of green held for one vehicle: it must have made progress by then
 PROGRESS = 15.0  # m it must move in that window (two standing cars' worth)
 
@@ -80,6 +83,8 @@ def emergency_override(
     for call in obs.emergencies:
         phases = serving_phases(obs, call.movement)
         if not phases or call.exit_full or call.vehicle in memory.futile:
+            continue
+        if call.via and call.speed < STOPPED and obs.movement(call.movement).queue < 1:
             continue
         eta = free_eta(call.distance, call.speed, call.speed_limit)
         if eta > timing.lead:

@@ -46,6 +46,7 @@ class EmergencyCall:
     speed_limit: float  # of the lane it is on
     queued_ahead: int  # vehicles ahead of it on its lane
     exit_full: bool = False  # its exit is backing up: a green would not move it
+    via: str | None = None  # the light it waits at first, over a short link to this one
 
 
 @dataclass(frozen=True)

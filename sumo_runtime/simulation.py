@@ -762,14 +762,14 @@ class Simulation:
         return bool(occupancy) and max(occupancy) >= SPILLBACK_OCCUPANCY
 
     def _emergency_calls(self, junction: Junction) -> tuple[EmergencyCall, ...]:
-        """The emergency vehicles on ``junction``'s own approaches that take one of its
-        movements (those seen via the light before are that light's to serve)."""
+        """The emergency vehicles on ``junction``'s approaches, and those via the light
+        before a short link to it (``emergency_approaching``), that take one of its
+        movements."""
         calls = []
         for p in self.emergency_approaching(junction.id):
             movement = self.movement_of(junction.id, p)
-            if p.via is not None or movement is None:
+            if movement is None:
                 continue
-            full = self.backing_up(movement)
             calls.append(
                 EmergencyCall(
                     p.vehicle,
@@ -778,7 +778,8 @@ class Simulation:
                     p.speed,
                     p.speed_limit,
                     p.ahead_on_lane,
-                    full,
+                    self.backing_up(movement),
+                    p.via,
                 )
             )
         return tuple(calls)

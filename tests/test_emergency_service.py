@@ -82,6 +82,13 @@ def test_an_exit_backing_up_or_a_futile_green_leaves_it_to_the_inner_advisor() -
     assert advisor.decide(observed(moved, current=2, time=405.0)).phase == 2
 
 
+def test_one_standing_at_the_light_before_is_served_only_while_the_link_holds_a_queue() -> None:
+    waiting = call(20.0, speed=0.0, via="L7")  # at the upstream light, 20 m through the link
+    assert EmergencyAware(Always(0)).decide(observed(waiting)).phase == 0  # L7 frees it
+    queued = observed(waiting, queue={"E2-s": 2})
+    assert EmergencyAware(Always(0)).decide(queued).phase == 2  # this red holds the link
+
+
 def test_a_permissive_turn_gets_the_phase_that_clears_its_shared_lane() -> None:
     obs = make_obs()
     shared = obs.movement("E2-s").lanes
