@@ -65,6 +65,13 @@ def test_a_red_phase_is_asked_for_only_within_the_transition_and_start_up() -> N
     assert advisor.inner.calls == 2  # the inner advisor decides every time, kept in step
 
 
+def test_one_standing_in_a_queue_is_served_wherever_it_stands() -> None:
+    advisor = EmergencyAware(Always(0))
+    # 200 m back at 13.9 m/s is 14 s away, but its queue moves only on its green
+    assert advisor.decide(observed(call(200.0, speed=0.0))).phase == 2
+    assert advisor.decide(observed(call(200.0, speed=5.0))).phase == 0  # moving: not yet due
+
+
 def test_a_green_that_serves_it_is_kept_and_given_back_once_it_has_crossed() -> None:
     advisor = EmergencyAware(Always(0))
     kept = advisor.decide(observed(call(30.0), current=2))
