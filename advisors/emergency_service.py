@@ -19,9 +19,10 @@ still lets the vehicle through the signal without stopping:
   exit: what holds it is not this signal) is not held for it again until it has moved that
   far: held again and again, the junction's other approaches would fill up behind it
   (ingolstadt21 ``emv`` seed 1, retrying every 60 s: a gridlock of 27 vehicles).
-A vehicle on a permissive turn, which no phase lists, gets the phase serving a movement that
-shares its lane. Several at once: the nearest in time goes first, a kept green before a
-switch.
+One standing on a give-way green (a permitted left) gets the phase giving it right of way
+(``serving_phases``). A vehicle on a permissive turn, which no phase lists, gets the phase
+serving a movement that shares its lane. Several at once: the nearest in time goes first, a
+kept green before a switch.
 """
 
 from __future__ import annotations
@@ -54,12 +55,16 @@ class ServiceTiming:
         return self.yellow + self.all_red + STARTUP
 
 
-def serving_phases(obs: JunctionObservation, movement: str) -> list[int]:
-    """The phases that let a vehicle of ``movement`` go: those that green it, else (a
-    permissive turn) those that green a movement sharing one of its lanes."""
+def serving_phases(obs: JunctionObservation, movement: str, standing: bool) -> list[int]:
+    """The phases that let a vehicle of ``movement`` go: those that green it, and for one
+    standing only those giving it right of way if any do (on a give-way green it waits for a
+    gap in the conflicting flow); else (a permissive turn) those that green a movement
+    sharing one of its lanes."""
     direct = [i for i, ms in enumerate(obs.phases) if movement in ms]
     if direct:
-        return direct
+        if not standing or not obs.yielding:
+            return direct
+        return [i for i in direct if movement not in obs.yielding[i]] or direct
     lanes = {lane for m in obs.movements if m.movement_id == movement for lane in m.lanes}
     sharing = {m.movement_id for m in obs.movements if lanes & set(m.lanes)} - {movement}
     return [i for i, ms in enumerate(obs.phases) if sharing & set(ms)]
@@ -83,7 +88,7 @@ def emergency_override(
     }
     wanted = []  # (ETA, whether it needs a switch, the phase, the vehicle)
     for call in obs.emergencies:
-        phases = serving_phases(obs, call.movement)
+        phases = serving_phases(obs, call.movement, call.speed < STOPPED)
         if not phases or call.exit_full or call.vehicle in memory.futile:
             continue
         if call.via and call.speed < STOPPED and obs.movement(call.movement).queue < 1:

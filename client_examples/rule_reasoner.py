@@ -91,8 +91,10 @@ def emergency_choice(
     skipped = []
     for e in emergencies:
         vid, distance = e["vehicle"], e["distance_m"]
-        # the current green may serve its movement too (a permitted turn), not only phase_id
-        green_now = e["movement"] in mem.phases.get(current, ())
+        # the current green may serve it too, not only phase_id: any phase that frees it (a
+        # give-way green does not, where a phase gives its movement right of way)
+        freed_by = e.get("freed_by") or [p for p, ms in mem.phases.items() if e["movement"] in ms]
+        green_now = current in freed_by
         phase = current if green_now else e["phase_id"]
         e = {**e, "phase_id": phase}
         eta, lead = e["eta_s"], service_lead(mem.yellow, mem.all_red)

@@ -12,7 +12,7 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from sumo_runtime.network_model import Junction, Phase
+from sumo_runtime.network_model import Junction, Phase, serving_phases
 from sumo_runtime.situation import ApproachingEmergency, SituationFacts
 
 from .errors import UserError
@@ -49,9 +49,12 @@ def parse_decision(text: str) -> dict:
         raise UserError(f"JSON nested too deeply; {DECISION_FORMAT}") from None
 
 
-def serving_phase(movement: str | None, phases: Sequence[Phase]) -> str | None:
-    """The first phase that gives ``movement`` green; None for permissive or unknown ones."""
-    return next((p.label for p in phases if movement in p.movements), None)
+def serving_phase(
+    movement: str | None, phases: Sequence[Phase], standing: bool = False
+) -> str | None:
+    """The first phase that serves ``movement`` (``serving_phases``); None for permissive or
+    unknown ones."""
+    return next((p.label for p in serving_phases(movement, phases, standing)), None)
 
 
 def lane_sharers(movement: str | None, lanes: Sequence[str], junction: Junction) -> list[str]:
@@ -63,12 +66,12 @@ def lane_sharers(movement: str | None, lanes: Sequence[str], junction: Junction)
 
 def freeing_phases(e: ApproachingEmergency, junction: Junction) -> tuple[list[str], list[str]]:
     """The phases whose green lets emergency vehicle ``e`` move now, and the movements whose
-    shared lane they clear. Those giving its movement green; for a movement no phase lists
-    (a permissive turn) those serving a movement it shares its lane with, which has to move
-    first. None while an incident holds it."""
+    shared lane they clear. Those giving its movement green (``serving_phases``); for a
+    movement no phase lists (a permissive turn) those serving a movement it shares its lane
+    with, which has to move first. None while an incident holds it."""
     if e.held_by is not None:
         return [], []
-    own = [p.label for p in junction.phases if e.movement in p.movements]
+    own = [p.label for p in serving_phases(e.movement, junction.phases, e.stopped)]
     if own:
         return own, []
     mine = next((m.lanes for m in junction.movements if m.id == e.movement), ())
@@ -239,8 +242,8 @@ def justification(
     supporting: list[str] = []
     contradicting: list[str] = []
     for e in situation.emergency:
-        needs = serving_phase(e.movement, phases)
-        if e.movement in phase.movements:
+        needs = serving_phase(e.movement, phases, e.stopped)
+        if phase in serving_phases(e.movement, phases, e.stopped):
             supporting.append(
                 f"serves emergency vehicle {e.vehicle} on {e.movement} (ETA {e.eta:.0f} s)"
             )

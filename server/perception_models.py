@@ -73,6 +73,10 @@ class PhaseStructure(BaseModel):
         default_factory=dict,
         description="phase id -> movements it greens only some lanes of (not served by it)",
     )
+    gives_way: dict[str, list[str]] = Field(
+        default_factory=dict,
+        description="phase id -> movements whose green there yields to a conflicting flow",
+    )
     permissive_movements: list[str]
     yellow: float
     all_red: float
@@ -85,6 +89,7 @@ class PhaseStructure(BaseModel):
             junction_id=name,
             phases={p.label: list(p.movements) for p in j.phases},
             partly_green={p.label: list(p.partly) for p in j.phases if p.partly},
+            gives_way={p.label: list(p.yielding) for p in j.phases if p.yielding},
             permissive_movements=list(j.permissive),
             yellow=cfg.yellow,
             all_red=cfg.all_red,
@@ -95,9 +100,10 @@ class PhaseStructure(BaseModel):
     def to_text(self) -> str:
         lines = []
         for p, ms in self.phases.items():
-            also = self.partly_green.get(p)
+            also, yields = self.partly_green.get(p), self.gives_way.get(p)
             lines.append(
                 f"{p}: {' + '.join(ms)}"
+                + (f" ({', '.join(yields)} giving way)" if yields else "")
                 + (f" (some lanes of {', '.join(also)} too)" if also else "")
             )
         if self.permissive_movements:

@@ -17,7 +17,9 @@ from .evaluation import freeing_phases, serving_phase
 class EmergencyInfo(BaseModel):
     vehicle: str
     movement: str | None
-    phase_id: str | None = Field(description="a phase that gives its movement green")
+    phase_id: str | None = Field(
+        description="a phase that gives its movement green (right of way, while it stands)"
+    )
     freed_by: list[str] = Field(description="phases whose green lets it move now")
     clears_lane_of: list[str] = Field(
         description="movements sharing its lane that those phases serve (they go first)"
@@ -58,7 +60,7 @@ class EmergencyInfo(BaseModel):
         return cls(
             vehicle=e.vehicle,
             movement=e.movement,
-            phase_id=serving_phase(e.movement, j.phases),
+            phase_id=serving_phase(e.movement, j.phases, e.stopped),
             freed_by=freed_by,
             clears_lane_of=sharers,
             distance_m=e.distance,

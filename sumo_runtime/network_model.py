@@ -9,6 +9,7 @@ right turns) are kept as permissive movements and do not define phases.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -47,10 +48,29 @@ class Phase:
     movements: tuple[str, ...]  # movements given green (permissive ones excluded)
     # movements with only some of their lanes green here, which this phase does not serve
     partly: tuple[str, ...] = ()
+    # movements it gives only a give-way green (SUMO's lowercase g): they yield to a
+    # conflicting flow, a permitted left turn against oncoming traffic
+    yielding: tuple[str, ...] = ()
 
     @property
     def label(self) -> str:
         return f"P{self.index + 1}"
+
+
+def serving_phases(
+    movement: str | None, phases: Sequence[Phase], standing: bool = False
+) -> list[Phase]:
+    """The phases that give ``movement`` green; for a vehicle standing, only those where it
+    has right of way when there are any: on a give-way green it waits for a gap in the
+    conflicting flow. A moving one keeps any of them (a switch to a turn-only phase would
+    stop the rest of its approach). Measured under ``emv``, seeds 1-3, max_pressure+emergency:
+    ingolstadt21 AEWT 14.5 -> 10.0 s (at gneJ257 a standing emergency vehicle's give-way left
+    waited for the oncoming stream), cologne1 4.7 -> 3.9 s; right of way for moving ones too
+    cost cologne1 4.5% ATT, and asking first for it from a red 21.3 s on ingolstadt21."""
+    own = [p for p in phases if movement in p.movements]
+    if not standing:
+        return own
+    return [p for p in own if movement not in p.yielding] or own
 
 
 @dataclass(frozen=True)
@@ -298,6 +318,7 @@ def _derive_junction(
         lit = [m for m in movements if m.id not in permissive and set(m.links) & served]
         given = [m for m in lit if m.id not in whole or set(m.links) - always <= served]
         partly = [m for m in lit if m not in given]
+        yielding = [m for m in given if all(state[i] == "g" for i in set(m.links) - always)]
         phases.append(
             Phase(
                 index=len(phases),
@@ -305,6 +326,7 @@ def _derive_junction(
                 duration=duration,
                 movements=tuple(m.id for m in given),
                 partly=tuple(m.id for m in partly),
+                yielding=tuple(m.id for m in yielding),
             )
         )
     if not phases:

@@ -64,6 +64,8 @@ class JunctionObservation:
     yellow: float = 3.0
     all_red: float = 0.0
     emergencies: tuple[EmergencyCall, ...] = ()  # filled only while one is on the road
+    # per phase, the movements it greens only with give-way (Phase.yielding)
+    yielding: tuple[tuple[str, ...], ...] = ()
 
     def movement(self, movement_id: str) -> MovementObservation:
         for m in self.movements:

@@ -739,6 +739,7 @@ class Simulation:
                 time=self.time,
                 movements=movements,
                 phases=tuple(p.movements for p in junction.phases),
+                yielding=tuple(p.yielding for p in junction.phases),
                 current_phase=il.phase,
                 phase_age=il.phase_age(self.time),
                 in_transition=il.stage is not Stage.GREEN,

@@ -104,6 +104,20 @@ def test_a_permissive_turn_gets_the_phase_that_clears_its_shared_lane() -> None:
     assert EmergencyAware(Always(0)).decide(obs).phase == 2
 
 
+def test_one_standing_on_a_give_way_green_gets_the_phase_giving_it_right_of_way() -> None:
+    advisor = EmergencyAware(Always(0))
+    # E1-l is in P1 too, but only giving way to E3-s; P2 gives it right of way
+    phases = (("E1-s", "E3-s", "E1-l"), ("E1-l", "E3-l"), ("E2-s", "E4-s"), ("E2-l", "E4-l"))
+    yielding = (("E1-l",), (), (), ())
+    standing = replace(observed(call(10.0, speed=0.0, movement="E1-l")), phases=phases)
+    assert advisor.decide(standing).phase == 0  # without the give-way fact P1 serves it
+    switched = advisor.decide(replace(standing, yielding=yielding))
+    assert switched.phase == 1 and "switching to P2" in switched.rationale
+    # moving, it keeps P1: a turn-only phase would stop the rest of its approach
+    moving = replace(observed(call(30.0, movement="E1-l")), phases=phases, yielding=yielding)
+    assert advisor.decide(moving).phase == 0 and "keeping P1" in advisor.decide(moving).rationale
+
+
 def test_names() -> None:
     network = bundled_model("four_way")
     assert make_advisor("max_pressure+emergency", network).name == "max_pressure+emergency"

@@ -274,6 +274,21 @@ def test_several_emergency_vehicles_each_get_their_own_phases() -> None:
     assert freeing_phases(at(None, None), JUNCTION) == ([], [])
 
 
+def test_a_give_way_green_does_not_free_one_standing_where_a_phase_gives_right_of_way() -> None:
+    # P1 also lets E1-l turn, giving way to E3-s; P2 gives E1-l the junction
+    p1 = Phase(0, "GGrr", 30, ("E1-s", "E3-s", "E1-l"), yielding=("E1-l",))
+    junction = Junction("J", JUNCTION.movements, (p1, P2, P3, P4), ("E1-r",))
+    assert freeing_phases(at("E1-l", "E1-l_0"), junction) == (["P2"], [])  # standing
+    assert serving_phase("E1-l", junction.phases, standing=True) == "P2"
+    # moving, the give-way green serves it too
+    assert freeing_phases(at("E1-l", "E1-l_0", speed=9.0), junction) == (["P1", "P2"], [])
+    # E3-s has right of way on P1: nothing changes for it
+    assert freeing_phases(at("E3-s", "E3-s_0"), junction) == (["P1"], [])
+    standing = facts((at("E1-l", "E1-l_0"),))
+    reasons = justification(p1, junction.phases, standing, dict.fromkeys(MOVEMENTS, 0.0))
+    assert reasons.contradicting[0].startswith("emergency vehicle emv1 on E1-l needs P2")
+
+
 def test_minimum_green_warns_when_the_green_comes_later_than_the_clearance() -> None:
     late = check('{"phase_id": "P3", "explanation": "x"}', options(p3_green=NOW + CLEARANCE + 2))
     assert late.feasible and late.warnings == ["minimum green: P3 would start at t=105"]

@@ -9,7 +9,7 @@ import pytest
 from advisors.max_pressure import MaxPressure
 from advisors.sotl import SOTL
 from sumo_runtime.detection import detection_layout
-from sumo_runtime.network_model import load_network
+from sumo_runtime.network_model import load_network, serving_phases
 from sumo_runtime.observation import JunctionObservation, MovementObservation
 
 from .conftest import needs_shared, shared_config
@@ -240,3 +240,29 @@ def test_a_movement_no_phase_greens_whole_is_served_where_any_lane_is_green(tmp_
     junction = partial_green_network(tmp_path, ("GrG", "rGr"))
     assert [p.movements for p in junction.phases] == [("a-s", "b-s"), ("a-s",)]
     assert [p.partly for p in junction.phases] == [(), ()]
+
+
+@needs_shared("ingolstadt21")
+def test_a_give_way_left_turn_standing_is_served_by_the_phase_giving_it_right_of_way() -> None:
+    # gneJ257: P1 (GGrrrrGg) lets -174800513-l turn only through gaps in 201238718#1-s;
+    # P2 (rrrrrrGG) gives it the junction
+    junction = load_network(shared_config("ingolstadt21").with_suffix(".net.xml")).junctions[
+        "gneJ257"
+    ]
+    p1, p2 = junction.phases[0], junction.phases[1]
+    assert "-174800513-l" in p1.movements and p1.yielding == ("-174800513-l",)
+    assert p2.yielding == ()
+    assert serving_phases("-174800513-l", junction.phases, standing=True) == [p2]
+    assert serving_phases("-174800513-l", junction.phases) == [p1, p2]  # moving: either
+    assert serving_phases("-174800513-s", junction.phases, standing=True) == [p1, p2]
+
+
+def test_the_phase_structure_says_which_green_gives_way(tmp_path) -> None:
+    from server.perception_models import PhaseStructure
+    from sumo_runtime.interlock import InterlockConfig
+
+    # P1 gives b-s a give-way green (g) beside a-s; P2 gives b-s the junction
+    junction = partial_green_network(tmp_path, ("GGg", "rrG"))
+    assert [p.yielding for p in junction.phases] == [("b-s",), ()]
+    text = PhaseStructure.of(junction, InterlockConfig(), "c").to_text()
+    assert text.startswith("P1: a-s + b-s (b-s giving way)\nP2: b-s\n"), text
