@@ -15,10 +15,15 @@ still lets the vehicle through the signal without stopping:
   for it the junction's other approaches fill up behind;
 - one standing at the light before a short link to this one (``via``) is served here only
   while the link holds a queue: then this light's red holds it, otherwise that light's;
-- a green that moved it less than ``PROGRESS`` m in ``FUTILE_AFTER`` s (an incident, a full
-  exit: what holds it is not this signal) is not held for it again until it has moved that
-  far: held again and again, the junction's other approaches would fill up behind it
-  (ingolstadt21 ``emv`` seed 1, retrying every 60 s: a gridlock of 27 vehicles).
+- a green that in ``FUTILE_AFTER`` s moved it less than ``PROGRESS`` m and let none of the
+  vehicles ahead of it leave its lane (an incident, a full exit: what holds it is not this
+  signal) is not held for it again until it has moved that far: held again and again, the
+  junction's other approaches would fill up behind it (ingolstadt21 ``emv`` seed 1,
+  retrying every 60 s: a gridlock of 27 vehicles). Deep in a queue it stands until the
+  start of the green reaches it, so the queue ahead shrinking is progress too (arterial4x4,
+  seeds 1-3: waiting from entering 82.3 -> 70.8 s, ATT 790.7 -> 784.2 s; ingolstadt21
+  10.0 -> 11.8 s, ATT 205.6 -> 209.2 s; requiring five or more ahead for that, or a window
+  1.5 s longer per vehicle ahead, did worse on both).
 One standing on a give-way green (a permitted left) gets the phase giving it right of way
 (``serving_phases``). A vehicle on a permissive turn, which no phase lists, gets the phase
 serving a movement that shares its lane. Several at once: the nearest in time goes first, a
@@ -72,8 +77,9 @@ def serving_phases(obs: JunctionObservation, movement: str, standing: bool) -> l
 
 @dataclass
 class ServiceMemory:
-    # the vehicle a green is held for, when that green started, its distance then
-    held: tuple[str, float, float] | None = None
+    # the vehicle a green is held for, when that green started, its distance and the
+    # vehicles ahead of it then
+    held: tuple[str, float, float, int] | None = None
     # vehicle a green did not move -> its distance then: left alone until it has moved
     futile: dict[str, float] = field(default_factory=dict)
 
@@ -105,15 +111,16 @@ def emergency_override(
     if switching or obs.in_transition:
         memory.held = None
     else:
+        now = (call.vehicle, obs.time, call.distance, call.queued_ahead)
         if memory.held is None or memory.held[0] != call.vehicle:
-            memory.held = (call.vehicle, obs.time, call.distance)
-        _, start, at = memory.held
+            memory.held = now
+        _, start, at, ahead = memory.held
         if obs.time - start >= FUTILE_AFTER:
-            if at - call.distance < PROGRESS:
+            if at - call.distance < PROGRESS and call.queued_ahead >= ahead:
                 memory.held = None
                 memory.futile[call.vehicle] = call.distance
                 return None
-            memory.held = (call.vehicle, obs.time, call.distance)
+            memory.held = now
     how = f"switching to {phase_label(phase)}" if switching else f"keeping {phase_label(phase)}"
     return Decision(
         phase,

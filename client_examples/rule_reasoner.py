@@ -56,8 +56,9 @@ class JunctionMemory:
     partners: dict[str, str] = field(default_factory=dict)
     phases: dict[str, list[str]] = field(default_factory=dict)
     lanes: dict[str, list[str]] = field(default_factory=dict)  # movement -> its lanes
-    # emergency vehicle -> (start of the current window of green for it, its distance then)
-    served: dict[str, tuple[float, float]] = field(default_factory=dict)
+    # emergency vehicle -> (start of the current window of green for it, its distance and
+    # the vehicles ahead of it then)
+    served: dict[str, tuple[float, float, int]] = field(default_factory=dict)
     # vehicles a green did not move -> their distance then (left alone until they move)
     futile: dict[str, float] = field(default_factory=dict)
     yellow: float = 3.0
@@ -132,18 +133,21 @@ def emergency_choice(
         for other in [v for v in mem.served if v != vid or not held]:
             del mem.served[other]
         if held:
-            # a crawl is no better than a standstill: each window of green must move it
-            start, at = mem.served.setdefault(vid, (now, e["distance_m"]))
+            # a crawl is no better than a standstill: each window of green must move it, or
+            # (deep in a queue, which the green's start takes a while to reach) the queue
+            # ahead of it
+            ahead_now = e["queued_ahead"]
+            start, at, ahead = mem.served.setdefault(vid, (now, e["distance_m"], ahead_now))
             if now - start >= FUTILE_AFTER:
                 del mem.served[vid]
-                if at - e["distance_m"] < PROGRESS:
+                if at - e["distance_m"] < PROGRESS and ahead_now >= ahead:
                     mem.futile[vid] = e["distance_m"]
                     skipped.append(
                         f"{vid} moved {at - e['distance_m']:.0f} m in {now - start:.0f} s of "
                         "green: what holds it is not this signal; not held for"
                     )
                     continue  # the next vehicle, if any, may still be served
-                mem.served[vid] = (now, e["distance_m"])
+                mem.served[vid] = (now, e["distance_m"], ahead_now)
         how = "keeps its green" if phase == current else "serves it first"
         state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
         where = f"at {e['via']}, next on" if e.get("via") else "approaches on"
