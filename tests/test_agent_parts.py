@@ -90,15 +90,19 @@ def test_normal_traffic_follows_the_advisor() -> None:
     assert decision.phase_id == "P3" and "get_auxiliary_decision" in calls
 
 
-def emv(vid: str, movement: str, phase: str | None, distance: float, speed: float) -> dict:
+def emv(
+    vid: str, movement: str, phase: str | None, distance: float, speed: float, ahead: int = 0
+) -> dict:
     # the server's ETA, at the speed limit (13.9 m/s); the reasoner uses its own, at its speed
     eta = min(distance / max(speed, 13.9), 999.0)
     return {
         "vehicle": vid,
         "movement": movement,
         "phase_id": phase,
+        "freed_by": [phase] if phase else [],
         "distance_m": distance,
         "speed": speed,
+        "queued_ahead": ahead,
         "eta_s": eta,
     }
 
@@ -306,6 +310,27 @@ def test_only_green_time_counts_towards_the_progress_window() -> None:
             reasoner=reasoner,
         )
         assert decision.phase_id == "P3", (t, decision.explanation)
+
+
+def test_deep_in_a_queue_the_queue_ahead_leaving_is_progress() -> None:
+    reasoner = RuleReasoner()
+    # 170 m back it stands while the start of P3's green works back to it
+    for t, ahead in ((100.0, 22), (115.0, 18), (130.0, 12)):
+        vehicles = [emv("emv1", "E2-s", "P3", 170.0, 0.0, ahead=ahead)]
+        decision, _ = decide(
+            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
+            aux_phase="P1",
+            reasoner=reasoner,
+        )
+        assert decision.phase_id == "P3", (t, decision.explanation)
+    # a window in which nothing ahead of it left: given up
+    vehicles = [emv("emv1", "E2-s", "P3", 170.0, 0.0, ahead=12)]
+    decision, _ = decide(
+        snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=145.0),
+        aux_phase="P1",
+        reasoner=reasoner,
+    )
+    assert decision.phase_id == "P1" and "emv1 moved 0 m in 15 s" in decision.explanation
 
 
 def test_when_one_vehicle_is_given_up_the_next_is_still_served() -> None:

@@ -89,6 +89,13 @@ def test_an_exit_backing_up_or_a_futile_green_leaves_it_to_the_inner_advisor() -
     assert advisor.decide(observed(moved, current=2, time=405.0)).phase == 2
 
 
+def test_deep_in_a_queue_the_queue_ahead_leaving_is_progress() -> None:
+    advisor = EmergencyAware(Always(0))
+    for t, ahead, expected in ((100.0, 22, 2), (115.0, 18, 2), (130.0, 12, 2), (145.0, 12, 0)):
+        deep = EmergencyCall("emv1", "E2-s", 170.0, 0.0, 13.9, ahead)
+        assert advisor.decide(observed(deep, current=2, time=t)).phase == expected, t
+
+
 def test_one_standing_at_the_light_before_is_served_only_while_the_link_holds_a_queue() -> None:
     waiting = call(20.0, speed=0.0, via="L7")  # at the upstream light, 20 m through the link
     assert EmergencyAware(Always(0)).decide(observed(waiting)).phase == 0  # L7 frees it
