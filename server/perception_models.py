@@ -75,7 +75,7 @@ class PhaseStructure(BaseModel):
     )
     gives_way: dict[str, list[str]] = Field(
         default_factory=dict,
-        description="phase id -> movements whose green there yields to a conflicting flow",
+        description="phase id -> movements it greens with give-way (they yield)",
     )
     permissive_movements: list[str]
     yellow: float

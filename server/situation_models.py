@@ -17,9 +17,7 @@ from .evaluation import freeing_phases, serving_phase
 class EmergencyInfo(BaseModel):
     vehicle: str
     movement: str | None
-    phase_id: str | None = Field(
-        description="a phase that gives its movement green (right of way, while it stands)"
-    )
+    phase_id: str | None = Field(description="a phase that gives its movement green")
     freed_by: list[str] = Field(description="phases whose green lets it move now")
     clears_lane_of: list[str] = Field(
         description="movements sharing its lane that those phases serve (they go first)"
