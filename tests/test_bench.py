@@ -402,3 +402,40 @@ def test_a_later_results_file_replaces_the_same_runs(tmp_path: Path, capsys) -> 
     main([str(whole), str(rerun)])
     out = capsys.readouterr().out
     assert "| static | **50.0** | **60.0** |" in out and "70.0" not in out  # the overview
+
+
+def test_agent_bars_take_the_best_plain_controller_per_cell(tmp_path: Path) -> None:
+    from benchmarks.agent_bars import Means, agent_table, autopilot_table
+    from benchmarks.harness import write_csv
+
+    rows = [
+        row("max_pressure", 1, 100.0, aewt=40.0, scenario="emv", emv=1),
+        row("sotl", 1, 90.0, aewt=60.0, scenario="emv", emv=1),
+        row("la-light", 1, 99.0, aewt=10.0, scenario="emv", emv=1),
+        row("max_pressure+emergency", 1, 101.0, aewt=20.0, scenario="emv", emv=1),
+        row("static", 1, 80.0),
+        row("la-light", 1, 84.0),
+    ]
+    sweep = tmp_path / "sweep"
+    sweep.mkdir()
+    write_csv(rows, sweep / "results.csv")
+    # the agent's emergency vehicle waited 6 s on the road after 30 s in the insertion queue
+    run = sweep / "runs/four_way/emv/la-light/seed1"
+    run.mkdir(parents=True)
+    (run / "summary.json").write_text("{}")
+    (run / "events.json").write_text(json.dumps({"emergency_vehicles": [{"id": "e1"}]}))
+    (run / "tripinfo.xml").write_text(
+        '<tripinfos><tripinfo id="e1" depart="30" departDelay="30" waitingTime="6"/>'
+        '<tripinfo id="c1" depart="0" departDelay="0" waitingTime="50"/></tripinfos>'
+    )
+    means = Means([sweep])
+    assert means.best("four_way", "emv", "att") == (90.0, "sotl")
+    assert means.best("four_way", "emv", "aewt") == (40.0, "max_pressure")
+    _, agent = parse(agent_table(means, "la-light").replace("| four_way | ", "| "))
+    emv_row, normal_row = agent["emv"], agent["normal"]
+    assert emv_row[:3] == ["99.0", "90.0 (sotl)", "1.100"]
+    assert emv_row[3:6] == ["10.0", "40.0 (max_pressure)", "0.250"]
+    assert emv_row[6] == "6.0 / n/a, n/a"  # no plain run's trips here to count from entry
+    assert normal_row[:3] == ["84.0", "80.0 (static)", "1.050"]
+    _, autopilot = parse(autopilot_table(means, "max_pressure+emergency"))
+    assert autopilot["four_way"][:4] == ["100.0 / 40.0", "101.0 / 20.0", "1.010", "0.500"]
