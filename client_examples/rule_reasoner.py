@@ -32,7 +32,6 @@ from typing import Any
 LABEL = "rule (no LLM)"
 UNSEEN_RED = 90.0  # s a movement behind a failed sensor, estimated to hold vehicles, stays red
 STOPPED = 1.0  # m/s: slower than this it is standing in a queue
-CAR_SPACE = 7.5  # m of queue per standing car (5 m car, 2.5 m gap)
 STRAND_SLACK = 8  # vehicles a switch may strand on top of twice what it serves
 FUTILE_AFTER = 15.0  # s of green given to one vehicle: it must have made progress by then
 PROGRESS = 2 * 7.5  # m it must move in each such window: two standing cars' worth
@@ -124,8 +123,10 @@ def emergency_choice(
                 f"{vid} on {e['movement']} ({phase}, {distance:.0f} m) not served: {why}"
             )
             continue
-        urgency = distance / CAR_SPACE if stopped else e["eta_s"]
-        serve.append((0 if phase == current else 1, urgency, e))
+        # the nearest in time first (the +emergency autopilot's order), a kept green before
+        # a switch: kept greens first held one vehicle's green while a nearer one stood
+        # (arterial4x4 emv seeds 1-3: waiting from entering 81.6 -> 70.3 s)
+        serve.append((e["eta_s"], 0 if phase == current else 1, e))
     for _, _, e in sorted(serve, key=lambda x: (x[0], x[1])):
         vid, phase = e["vehicle"], e["phase_id"]
         held = phase == current and not in_yellow

@@ -146,10 +146,14 @@ def test_standing_emergency_vehicle_is_served_with_its_queue() -> None:
     assert decision.phase_id == "P4" and "standing" in decision.explanation
 
 
-def test_emergency_vehicle_on_a_green_movement_keeps_the_green() -> None:
-    vehicles = [emv("emv1", "E1-s", "P1", 60, 10), emv("emv2", "E2-s", "P3", 40, 10)]
+def test_the_nearest_in_time_goes_first_and_a_green_that_serves_it_is_kept() -> None:
+    vehicles = [emv("emv1", "E1-s", "P1", 60, 10), emv("emv2", "E2-s", "P3", 60, 10)]
     decision, _ = decide(snapshot({}, emergency=vehicles, phase="P1"), aux_phase="P3")
     assert decision.phase_id == "P1" and "keeps its green" in decision.explanation
+    # nearer, emv2 goes first, although P1's green serves emv1
+    vehicles[1] = emv("emv2", "E2-s", "P3", 40, 10)
+    decision, _ = decide(snapshot({}, emergency=vehicles, phase="P1"), aux_phase="P1")
+    assert decision.phase_id == "P3" and "emv2" in decision.explanation.split(";")[0]
 
 
 def test_emergency_vehicle_behind_a_backed_up_exit_is_not_chased() -> None:
@@ -335,10 +339,10 @@ def test_deep_in_a_queue_the_queue_ahead_leaving_is_progress() -> None:
 
 def test_when_one_vehicle_is_given_up_the_next_is_still_served() -> None:
     reasoner = RuleReasoner()
-    for t, distance in ((100.0, 120.0), (130.0, 118.0)):
+    for t, distance in ((100.0, 12.0), (130.0, 10.0)):
         vehicles = [
             emv("emv1", "E2-s", "P3", distance, 0.3),  # crawls under P3's green
-            emv("emv2", "E2-l", "P4", 20.0, 10.0),  # arrives in 2 s
+            emv("emv2", "E2-l", "P4", 40.0, 10.0),  # arrives in 3 s, after emv1's ETA
         ]
         decision, _ = decide(
             snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
