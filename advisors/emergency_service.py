@@ -35,12 +35,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from sumo_runtime.network_model import serving_indices
 from sumo_runtime.observation import JunctionObservation, free_eta
 
 from .base import Advisor, Decision, decide_each, phase_label
 
 STARTUP = 2.0  # s lost when a green starts
-STOPPED = 1.0  # m/s: slower than this it stands
 FUTILE_AFTER = 15.0  # s of green held for one vehicle: it must have made progress by then
 PROGRESS = 15.0  # m it must move in that window (two standing cars' worth)
 
@@ -65,11 +65,9 @@ def serving_phases(obs: JunctionObservation, movement: str, standing: bool) -> l
     standing only those giving it right of way if any do (on a give-way green it waits for a
     gap in the conflicting flow); else (a permissive turn) those that green a movement
     sharing one of its lanes."""
-    direct = [i for i, ms in enumerate(obs.phases) if movement in ms]
+    direct = serving_indices(movement, obs.phases, obs.yielding, standing)
     if direct:
-        if not standing or not obs.yielding:
-            return direct
-        return [i for i in direct if movement not in obs.yielding[i]] or direct
+        return direct
     lanes = {lane for m in obs.movements if m.movement_id == movement for lane in m.lanes}
     sharing = {m.movement_id for m in obs.movements if lanes & set(m.lanes)} - {movement}
     return [i for i, ms in enumerate(obs.phases) if sharing & set(ms)]
@@ -94,13 +92,13 @@ def emergency_override(
     }
     wanted = []  # (ETA, whether it needs a switch, the phase, the vehicle)
     for call in obs.emergencies:
-        phases = serving_phases(obs, call.movement, call.speed < STOPPED)
+        phases = serving_phases(obs, call.movement, call.stopped)
         if not phases or call.exit_full or call.vehicle in memory.futile:
             continue
-        if call.via and call.speed < STOPPED and obs.movement(call.movement).queue < 1:
+        if call.via and call.stopped and obs.movement(call.movement).queue < 1:
             continue
         eta = free_eta(call.distance, call.speed, call.speed_limit)
-        if eta > timing.lead and call.speed >= STOPPED:
+        if eta > timing.lead and not call.stopped:
             continue
         on_green = obs.current_phase in phases
         wanted.append((eta, not on_green, obs.current_phase if on_green else phases[0], call))

@@ -19,20 +19,13 @@ from pathlib import Path
 
 from .emergency_waiting import run_waiting
 from .harness import read_sweeps
+from .real_network_checks import _num, _ratio
 
 PLAIN = ("static", "sotl", "max_pressure", "unitsa")
 
 
 def _mean(values: list[float]) -> float:
     return math.fsum(values) / len(values) if values else math.nan
-
-
-def _ratio(a: float, b: float) -> str:
-    return "n/a" if math.isnan(a) or math.isnan(b) or b == 0 else f"{a / b:.3f}"
-
-
-def _num(x: float) -> str:
-    return "n/a" if math.isnan(x) else f"{x:.1f}"
 
 
 class Means:

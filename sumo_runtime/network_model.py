@@ -67,10 +67,21 @@ def serving_phases(
     ingolstadt21 AEWT 14.5 -> 10.0 s (at gneJ257 a standing emergency vehicle's give-way left
     waited for the oncoming stream), cologne1 4.7 -> 3.9 s; right of way for moving ones too
     cost cologne1 4.5% ATT, and asking first for it from a red 21.3 s on ingolstadt21."""
-    own = [p for p in phases if movement in p.movements]
-    if not standing:
+    movements, yielding = [p.movements for p in phases], [p.yielding for p in phases]
+    return [phases[i] for i in serving_indices(movement, movements, yielding, standing)]
+
+
+def serving_indices(
+    movement: str | None,
+    movements: Sequence[tuple[str, ...]],
+    yielding: Sequence[tuple[str, ...]],
+    standing: bool = False,
+) -> list[int]:
+    """``serving_phases`` on plain per-phase tuples (an observation's), as phase indices."""
+    own = [i for i, ms in enumerate(movements) if movement in ms]
+    if not standing or not yielding:
         return own
-    return [p for p in own if movement not in p.yielding] or own
+    return [i for i in own if movement not in yielding[i]] or own
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,9 @@ from dataclasses import dataclass
 FAILED = -1.0
 
 
+STOPPED_SPEED = 1.0  # m/s: slower than this an emergency vehicle is standing, not moving
+
+
 def free_eta(distance: float, speed: float, speed_limit: float) -> float:
     """Seconds to the stop line at the speed limit (or its own speed when faster): the
     earliest a vehicle can be there once its way is clear, so a green timed by it is never
@@ -47,6 +50,10 @@ class EmergencyCall:
     queued_ahead: int  # vehicles ahead of it on its lane
     exit_full: bool = False  # its exit is backing up: a green would not move it
     via: str | None = None  # the light it waits at first, over a short link to this one
+
+    @property
+    def stopped(self) -> bool:
+        return self.speed < STOPPED_SPEED
 
 
 @dataclass(frozen=True)

@@ -6,10 +6,9 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from .observation import free_eta
+from .observation import STOPPED_SPEED, free_eta
 from .simulation import SUMO_LOCK, Simulation
 
-STOPPED_SPEED = 1.0  # m/s: slower than this an emergency vehicle is standing, not moving
 MAX_ETA = 999.0
 
 
