@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 
 from advisors.base import Advisor
 from advisors.calibration import AUTO, resolve
@@ -49,6 +50,21 @@ EMERGENCY = "+emergency"  # <advisor>+emergency: that advisor with emergency ser
 def advisor_names() -> list[str]:
     """What an auxiliary decision can name: the advisors, then ``auto``."""
     return [*ADVISORS, AUTO]
+
+
+# where the RL advisors' weights are shipped (advisors.rl.baseline_models: one folder a network)
+RL_WEIGHTS = Path(__file__).resolve().parent / "rl" / "weights"
+
+
+def usable_advisor_names(network: str) -> list[str]:
+    """``advisor_names`` less the per-network advisors shipped with no weights for the network
+    named ``network``. Told without PyTorch (the server lists these at start); making one
+    still checks that its weights were trained on that very network file."""
+    return [
+        name
+        for name in advisor_names()
+        if name not in PER_NETWORK or (RL_WEIGHTS / network / f"{name}.pt").is_file()
+    ]
 
 
 def controller_advisor_names() -> list[str]:

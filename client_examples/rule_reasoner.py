@@ -42,8 +42,9 @@ ToolCaller = Callable[[str, dict[str, Any]], Awaitable[dict[str, Any]]]
 
 
 def service_lead(yellow: float, all_red: float) -> float:
-    """s of ETA (at the speed limit: the server's ``eta_s``) from which a moving emergency
-    vehicle's phase is asked for or its green kept: the transition plus the start-up loss.
+    """s to the stop line (at the speed limit, its way clear: the server's ``clear_s``) from
+    which a moving emergency vehicle's phase is asked for or its green kept: the transition
+    plus the start-up loss.
     The timing of the server's ``+emergency`` autopilot, which this client cannot import (it
     reaches the server only through MCP); why this and not earlier is measured there."""
     return yellow + all_red + STARTUP
@@ -97,7 +98,7 @@ def emergency_choice(
         green_now = current in freed_by
         phase = current if green_now else e["phase_id"]
         e = {**e, "phase_id": phase}
-        eta, lead = e["eta_s"], service_lead(mem.yellow, mem.all_red)
+        eta, lead = e["clear_s"], service_lead(mem.yellow, mem.all_red)
         stopped = e["speed"] < STOPPED
         why = None
         if vid in mem.futile:
@@ -113,8 +114,8 @@ def emergency_choice(
             why = f"it stands at {e['via']} and the link from there is clear: {e['via']} frees it"
         elif not stopped and eta > lead:
             how = "its green is kept" if green_now else f"{phase} is asked for"
-            why = f"ETA {eta:.0f} s: {how} from ETA {lead:g} s"
-        elif phase != current and e["eta_s"] > IMMINENT:
+            why = f"{eta:.0f} s away: {how} from {lead:g} s"
+        elif phase != current and e["clear_s"] > IMMINENT:
             stranded, served = movable.get(current, 0.0), movable.get(phase, 0.0)
             if stranded > STRAND_RATIO * (served + 1) + STRAND_SLACK:
                 why = f"switching would strand {stranded:.0f} vehicles on {current}"
@@ -126,7 +127,7 @@ def emergency_choice(
         # the nearest in time first (the +emergency autopilot's order), a kept green before
         # a switch: kept greens first held one vehicle's green while a nearer one stood
         # (arterial4x4 emv seeds 1-3: waiting from entering 81.6 -> 70.3 s)
-        serve.append((e["eta_s"], 0 if phase == current else 1, e))
+        serve.append((e["clear_s"], 0 if phase == current else 1, e))
     for _, _, e in sorted(serve, key=lambda x: (x[0], x[1])):
         vid, phase = e["vehicle"], e["phase_id"]
         held = phase == current and not in_yellow
@@ -150,7 +151,7 @@ def emergency_choice(
                     continue  # the next vehicle, if any, may still be served
                 mem.served[vid] = (now, e["distance_m"], ahead_now)
         how = "keeps its green" if phase == current else "serves it first"
-        state = "standing" if e["speed"] < STOPPED else f"ETA {e['eta_s']:.0f} s"
+        state = "standing" if e["speed"] < STOPPED else f"{e['clear_s']:.0f} s away"
         where = f"at {e['via']}, next on" if e.get("via") else "approaches on"
         reason = (
             f"emergency vehicle {vid} {where} {e['movement']} ({e['distance_m']:.0f} m, "

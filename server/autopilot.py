@@ -3,17 +3,54 @@ so a client can drive one junction of many, or only those in trouble."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from advisors import Advisor, Decision, make_advisor
-from advisors.base import decide_each
+from advisors.base import decide_each, phase_label
 from advisors.registry import reads_emergencies
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
 
+MAX_HOLD_S = 3600  # s a hold may last
+VEHICLE_HOLD_S = 600  # s a hold until an emergency vehicle has left lasts at the latest
+
+
+@dataclass(frozen=True)
+class Hold:
+    """A client's set_phase that keeps the autopilot off a junction past the next step:
+    until ``until`` (simulation time) or, with ``vehicle``, once that emergency vehicle has
+    left the junction, whichever comes first."""
+
+    phase: int
+    until: float
+    vehicle: str | None = None
+    client: str = ""
+
+    @property
+    def label(self) -> str:
+        return phase_label(self.phase)
+
+    def over(self, sim: Simulation, junction_id: str) -> str | None:
+        """Why the hold has ended, or None while it lasts."""
+        if self.vehicle is not None and sim.emergency_route.has_left(self.vehicle, junction_id):
+            return f"{self.vehicle} left"
+        if sim.time >= self.until:
+            return f"t={self.until:g} reached"
+        return None
+
+    def ends(self) -> str:
+        """Until when it lasts, in words."""
+        if self.vehicle is None:
+            return f"until t={self.until:g}"
+        return f"until {self.vehicle} has left (t={self.until:g} at the latest)"
+
 
 class Autopilot:
     """One advisor per junction. A client's set_phase holds it off that junction until the
-    end of the next step (however long), and a deferred client request is kept until the
-    interlock has executed it."""
+    end of the next step (however long), or as long as its ``Hold``, and a deferred client
+    request is kept until the interlock has executed it. Holds on one junction stack: the
+    newest that lasts decides its phase, and when it ends the one before takes over (a hold
+    for each emergency vehicle at a light, none lost to the next)."""
 
     def __init__(self, advisor: str, network: NetworkModel):
         self.advisors: dict[str, Advisor] = {
@@ -22,20 +59,47 @@ class Autopilot:
         self.emergencies = reads_emergencies(advisor)
         self.manual: set[str] = set()  # junctions a client set a phase on before this step
         self.held: set[str] = set()  # junctions whose client request is still deferred
+        self.holds: dict[str, list[Hold]] = {}  # per junction, oldest first
+        self.ended: list[tuple[str, str]] = []  # holds ended since the last drain: (jid, why)
 
-    def client_set(self, junction_id: str, status: str) -> None:
-        """A client's set_phase on ``junction_id`` was answered with ``status``."""
+    def client_set(self, junction_id: str, status: str, hold: Hold | None = None) -> None:
+        """A client's set_phase on ``junction_id`` was answered with ``status``: without a
+        hold it ends the junction's holds, with one it goes on top of them (replacing one
+        for the same vehicle)."""
         self.manual.add(junction_id)
+        if hold is None:
+            self.holds.pop(junction_id, None)
+        else:
+            kept = [h for h in self.holds.get(junction_id, []) if h.vehicle != hold.vehicle]
+            self.holds[junction_id] = [*kept, hold]
         if status == "deferred":
             self.held.add(junction_id)
         else:
             self.held.discard(junction_id)
 
+    def holding(self, sim: Simulation, junction_id: str) -> Hold | None:
+        """The hold that decides ``junction_id``'s phase now, once the ended ones are gone."""
+        holds = self.holds.get(junction_id)
+        if not holds:
+            return None
+        top = holds[-1]
+        for h in list(holds):
+            why = h.over(sim, junction_id)
+            if why is not None:
+                holds.remove(h)
+                self.ended.append((junction_id, why))
+        if not holds:
+            del self.holds[junction_id]
+            return None
+        if holds[-1] is not top:  # the one below takes over
+            sim.request_phase(junction_id, holds[-1].phase)
+        return holds[-1]
+
     def free(self, sim: Simulation) -> list[str]:
         """The junctions the autopilot drives now."""
         free = []
         for jid in self.advisors:
-            if jid in self.manual:
+            if jid in self.manual or self.holding(sim, jid) is not None:
                 continue
             if jid in self.held:
                 # a client's deferred request still waits for its minimum green: keep it

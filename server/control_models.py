@@ -3,13 +3,17 @@ with a compact text rendering each (``to_text``)."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+
 from pydantic import BaseModel, Field
 
 from sumo_runtime.run_setup import PreparedRun
 
+from .autopilot import Hold
 from .junction_names import JunctionNames
 
-SWITCHES_SHOWN = 6  # autopilot switches named in a step's text
+EVENTS_SHOWN = 12  # events named in a step's text
+SPILLBACK_SHOWN = 6  # exits backing up named in get_network_situation's text
 
 
 class JunctionSummary(BaseModel):
@@ -18,6 +22,8 @@ class JunctionSummary(BaseModel):
     approaches: int
     movements: int
     phases: list[str]
+    feeds: list[str] = Field(description="the lights its vehicles reach next")
+    held: str | None = Field(default=None, description="a client's hold on it, and its end")
 
 
 class JunctionList(BaseModel):
@@ -29,7 +35,13 @@ class JunctionList(BaseModel):
 
     @classmethod
     def of(
-        cls, run: PreparedRun, time: float, names: JunctionNames, autopilot: str
+        cls,
+        run: PreparedRun,
+        time: float,
+        names: JunctionNames,
+        autopilot: str,
+        holds: Mapping[str, Sequence[Hold]],
+        fed: Mapping[str, Mapping[str, tuple[str, ...]]],
     ) -> JunctionList:
         return cls(
             network=run.source.label,
@@ -43,6 +55,11 @@ class JunctionList(BaseModel):
                     approaches=len(j.incoming_edges),
                     movements=len(j.movements),
                     phases=[p.label for p in j.phases],
+                    feeds=[
+                        names.name[x]
+                        for x in sorted({x for xs in fed[j.id].values() for x in xs} - {j.id})
+                    ],
+                    held=_held(holds.get(j.id, ())),
                 )
                 for j in run.network.junctions.values()
             ],
@@ -52,12 +69,24 @@ class JunctionList(BaseModel):
         rows = [
             f"{j.junction_id}: {j.approaches} approaches, phases {', '.join(j.phases)}"
             + (f" (SUMO id {j.sumo_id})" if j.sumo_id != j.junction_id else "")
+            + (f"; feeds {', '.join(j.feeds)}" if j.feeds else "")
+            + (f"; held {j.held}" if j.held else "")
             for j in self.junctions
         ]
         return (
             f"{self.network} / {self.scenario} at t={self.time:g} s; autopilot {self.autopilot} "
             "drives every junction not set before a step\n" + "\n".join(rows)
         )
+
+
+def _held(holds: Sequence[Hold]) -> str | None:
+    """The hold that decides, and how many wait below it."""
+    if not holds:
+        return None
+    top = holds[-1]
+    by = f" by {top.client}" if top.client else ""
+    below = f", then {len(holds) - 1} earlier hold(s)" if len(holds) > 1 else ""
+    return f"{top.label}{by} {top.ends()}{below}"
 
 
 class ScenarioLoaded(BaseModel):
@@ -132,18 +161,19 @@ class StepResult(BaseModel):
     done: bool
 
     def to_text(self) -> str:
-        ev = f"; events: {', '.join(self.new_events)}" if self.new_events else ""
+        events = self.new_events[:EVENTS_SHOWN]
+        if len(self.new_events) > EVENTS_SHOWN:  # a long step: the rest with detail=true
+            events.append(f"{len(self.new_events) - EVENTS_SHOWN} more")
+        ev = f"; events: {', '.join(events)}" if events else ""
         end = " (horizon reached)" if self.done else ""
         if not self.autopilot_drove:
             auto = "autopilot drove no junction"
         else:
             drove = self.autopilot_drove
-            shown = ", ".join(drove) if len(drove) <= 4 else f"{len(drove)} junctions"
-            switches = self.autopilot_switches
-            switched = ", ".join(switches[:SWITCHES_SHOWN]) or "no switch"
-            if len(switches) > SWITCHES_SHOWN:  # a long step: the rest with detail=true
-                switched += f" and {len(switches) - SWITCHES_SHOWN} more"
-            auto = f"autopilot {self.autopilot} drove {shown}: {switched}"
+            shown = ", ".join(drove) if len(drove) <= 3 else f"{len(drove)} junctions"
+            auto = (
+                f"autopilot {self.autopilot} drove {shown}, {len(self.autopilot_switches)} switches"
+            )
         return (
             f"t={self.time:g} s{end}: +{self.arrived} arrived, {self.vehicles_running} running"
             f"{ev}; {auto}"
@@ -171,16 +201,24 @@ class MetricsReport(BaseModel):
     )
 
     def to_text(self) -> str:
-        stuck = (
-            f"; {self.stuck_vehicles} stuck (longest stop {self.longest_stop:.0f} s)"
-            if self.stuck_vehicles
-            else ""
-        )
+        if self.final:
+            head, rest = "final (SUMO trip records)", "unfinished"
+        else:  # until the horizon the vehicles not yet arrived are those still driving
+            head, rest = "so far (final at the horizon)", "running"
+        stuck = ""
+        if self.stuck_vehicles:
+            emergency = f"{self.stuck_emergency} emergency; " if self.stuck_emergency else ""
+            stuck = (
+                f"; {self.stuck_vehicles} stuck ({emergency}longest stop "
+                f"{self.longest_stop:.0f} s, {self.stuck_share:.0%} of all waiting)"
+            )
         if self.stuck_at:
             stuck += ", most at " + ", ".join(f"{light} ({n})" for light, n in self.stuck_at)
         return (
-            f"t={self.time:g}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s, AETT "
-            f"{self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.vehicles} vehicles{stuck}"
+            f"t={self.time:g} {head}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s over "
+            f"{self.vehicles} vehicles ({self.finished} finished, {self.unfinished} {rest}); "
+            f"AETT {self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.emergency_vehicles} "
+            f"emergency vehicles{stuck}"
         )
 
 
@@ -189,13 +227,25 @@ class NetworkSituation(BaseModel):
     autopilot: str
     junctions: int
     unusual: dict[str, str] = Field(description="junction -> what is unusual there, one line")
+    longest_queues: list[str] = Field(description='"J E1-s 12 veh", longest first')
+    spillback: list[str] = Field(
+        description='"J E1-s (queue of K)": its exit is backing up, from the light it feeds'
+    )
 
     def to_text(self) -> str:
-        if not self.unusual:
-            return (
+        if self.unusual:
+            head = (
+                f"t={self.time:g}: {len(self.unusual)} of {self.junctions} junctions need attention"
+            )
+        else:
+            head = (
                 f"t={self.time:g}: all {self.junctions} junctions normal "
                 f"(autopilot {self.autopilot} drives those you do not set)"
             )
-        rows = [f"{j}: {line}" for j, line in self.unusual.items()]
-        head = f"t={self.time:g}: {len(rows)} of {self.junctions} junctions need attention"
-        return "\n".join([head, *rows])
+        rows = [head, *(f"{j}: {line}" for j, line in self.unusual.items())]
+        rows.append(f"longest queues: {', '.join(self.longest_queues) or 'none'}")
+        if self.spillback:
+            shown = ", ".join(self.spillback[:SPILLBACK_SHOWN])
+            more = len(self.spillback) - SPILLBACK_SHOWN
+            rows.append(f"spillback at {shown}" + (f" and {more} more" if more > 0 else ""))
+        return "\n".join(rows)

@@ -19,6 +19,7 @@ from mcp.types import CallToolResult
 from pydantic import Field
 
 from . import control_models as cm
+from .autopilot import MAX_HOLD_S
 from .live_run import LiveRun
 from .stepping import MAX_STEP
 from .toolkit import (
@@ -64,19 +65,21 @@ SESSION.run_tool(
     RESET,
     cm.ScenarioLoaded,
     doc(
-        "Start a new simulation, discarding the current one. Networks: three_way, "
-        "four_way, shanghai (synthetic 18-junction grid), the served one.",
-        "network, scenario (normal, emv, rbi, so or joined: emv+so), seed, horizon (s).",
+        "Start a new simulation, discarding the current one. Networks: the served one "
+        "(default; by name or path), three_way, four_way, shanghai (synthetic 18-junction grid).",
+        "network, scenario (normal, emv, rbi, so or joined: emv+so), seed, horizon (s; "
+        "default: served).",
         "what was loaded, scheduled events.",
-        '{"network": "four_way", "scenario": "emv"}',
+        '{"scenario": "emv"}',
     ),
 )
 async def load_scenario(
     ctx: Context,
-    network: Annotated[str, Field(min_length=1, max_length=500)] = "four_way",
+    # no length bound in the schema (bytes in every listing): an unknown one's echo is cut
+    network: str | None = None,
     scenario: Annotated[str, Field(min_length=1, max_length=40)] = "normal",
     seed: Annotated[int, Field(strict=True, ge=0, le=2**31 - 1)] = 1,
-    horizon: Annotated[float, Field(strict=True, ge=1, le=86400)] = 3600.0,
+    horizon: Annotated[float, Field(strict=True, ge=1, le=86400)] | None = None,
     detail: Detail = False,
 ) -> CallToolResult:
     session = session_of(ctx)
@@ -91,8 +94,9 @@ async def load_scenario(
     doc(
         "Request the next green. The interlock runs yellow, all-red and minimum green; "
         "an early request is deferred (a newer one replaces it). The junction is yours "
-        "until your next step ends, then the autopilot's unless you set it again.",
-        "junction_id, phase_id, explanation (optional, logged).",
+        "until your next step ends, or hold_s seconds, or until emergency vehicle "
+        "until_left has left it.",
+        "junction_id, phase_id, explanation (logged), hold_s, until_left (optional).",
         "applied | kept | deferred, green_at, reason, hold.",
         "P2 applied (green at t=308)",
     ),
@@ -102,11 +106,21 @@ async def set_phase(
     junction_id: JunctionId,
     phase_id: PhaseId,
     explanation: Explanation = "",
+    hold_s: Annotated[int | None, Field(strict=True, ge=1, le=MAX_HOLD_S)] = None,
+    until_left: str | None = None,
     detail: Detail = False,
 ) -> CallToolResult:
     client = client_name(ctx)
     return await call_run(
-        ctx, LiveRun.set_phase, junction_id, str(phase_id), explanation, client, detail=detail
+        ctx,
+        LiveRun.set_phase,
+        junction_id,
+        str(phase_id),
+        explanation,
+        client,
+        hold_s,
+        until_left,
+        detail=detail,
     )
 
 

@@ -25,6 +25,17 @@ class ActionOption(BaseModel):
     earliest_green: float = Field(description="simulation time its green could start")
     current: bool
 
+    def to_text(self) -> str:
+        # ALL BLOCKED already names every movement as blocked: the list is for a partial block
+        partly = self.blocked_movements and not self.fully_blocked
+        blocked = f"; blocked: {', '.join(self.blocked_movements)}" if partly else ""
+        flags = " CURRENT" if self.current else ""
+        flags += " ALL BLOCKED" if self.fully_blocked else ""
+        return (
+            f"{self.phase_id} ({' + '.join(self.movements)}{blocked}) "
+            f"from t={self.earliest_green:g}{flags}"
+        )
+
 
 class AvailableActions(BaseModel):
     junction_id: str
@@ -32,14 +43,7 @@ class AvailableActions(BaseModel):
     actions: list[ActionOption]
 
     def to_text(self) -> str:
-        rows = []
-        for a in self.actions:
-            flags = " CURRENT" if a.current else ""
-            flags += " ALL BLOCKED" if a.fully_blocked else ""
-            rows.append(
-                f"{a.phase_id} ({' + '.join(a.movements)}) from t={a.earliest_green:g}{flags}"
-            )
-        return "\n".join(rows)
+        return "\n".join(a.to_text() for a in self.actions)
 
 
 class Feasibility(BaseModel):

@@ -1,15 +1,14 @@
 """Decision support and evaluation tools: a conventional controller's opinion, the phases
 that can be chosen, and the paper's checks of a decision before and after it is made."""
 
-from __future__ import annotations
-
+# no ``from __future__ import annotations``: get_auxiliary_decision's advisor type is built
+# per server, and read from its signature as defined
+from collections.abc import Sequence
 from typing import Annotated, Any, Literal
 
 from mcp.server.mcpserver import Context
 from mcp.types import CallToolResult
 from pydantic import Field
-
-from advisors import advisor_names
 
 from . import decision_models as dm
 from .live_run import LiveRun
@@ -26,30 +25,39 @@ from .toolkit import (
     doc,
 )
 
-TOOLS = Toolset()
-AdvisorName = Literal[tuple(advisor_names())]  # the registry's names, in its order
+
+def advice(advisors: Sequence[str]) -> Toolset:
+    """get_auxiliary_decision, offering ``advisors`` only (those usable on the served
+    network: its schema names none that has no weights for it)."""
+    tools = Toolset()
+
+    @tools.tool(
+        READ,
+        dm.AuxiliaryDecision,
+        doc(
+            "A conventional controller's choice now and why; by default auto, the one "
+            "calibrated best on this network. No advisor sees emergency vehicles, incidents "
+            "or failed sensors.",
+            "junction_id, advisor (optional).",
+            "phase_id, rationale.",
+            "unitsa suggests P2: UniTSA moves on to P2 (p=0.83)",
+        ),
+    )
+    async def get_auxiliary_decision(
+        ctx: Context,
+        junction_id: JunctionId,
+        advisor: Literal[tuple(advisors)] | None = None,
+        detail: Detail = False,
+    ) -> CallToolResult:
+        # advisors keep per-junction timers, but consulting one changes nothing in the run
+        return await call_run(
+            ctx, LiveRun.get_auxiliary_decision, junction_id, advisor, detail=detail
+        )
+
+    return tools
 
 
-@TOOLS.tool(
-    READ,
-    dm.AuxiliaryDecision,
-    doc(
-        "A conventional controller's choice now, with its rationale; by default auto, "
-        "the one calibrated best on this network. No advisor sees emergency vehicles, "
-        "incidents or failed sensors.",
-        "junction_id, advisor (optional).",
-        "phase_id, rationale.",
-        "unitsa suggests P2: UniTSA moves on to P2 (p=0.83)",
-    ),
-)
-async def get_auxiliary_decision(
-    ctx: Context,
-    junction_id: JunctionId,
-    advisor: AdvisorName | None = None,
-    detail: Detail = False,
-) -> CallToolResult:
-    # advisors keep per-junction timers, but consulting one changes nothing in the simulation
-    return await call_run(ctx, LiveRun.get_auxiliary_decision, junction_id, advisor, detail=detail)
+TOOLS = Toolset()  # the decision tools after get_auxiliary_decision, as clients list them
 
 
 TOOLS.junction_tool(
@@ -70,9 +78,9 @@ TOOLS.junction_tool(
     READ,
     dm.Feasibility,
     doc(
-        "Check a decision before set_phase (a phase id, JSON text or object {phase_id, "
-        "explanation}): what is wrong, or when its green starts, the queue it leaves on"
-        " red, the emergency vehicles it leaves waiting.",
+        "Check a decision (a phase id, JSON text or object {phase_id, explanation}) before "
+        "set_phase: what is wrong, or when its green starts, the queue and emergency "
+        "vehicles it leaves on red.",
         "junction_id, decision.",
         "feasible, problems or consequences.",
         "feasible: P3 green at t=308, leaves 6 veh queued on red",
@@ -97,8 +105,8 @@ async def evaluate_action_feasibility(
     WRITE,
     dm.Justification,
     doc(
-        "Log the reasoning behind a decision; returns the facts for and against it "
-        "(emergency vehicles, blocks, failed sensors, queues against other phases).",
+        "Log why a decision is made; returns the facts for and against it (emergency "
+        "vehicles, blocks, failed sensors, queues of other phases).",
         "junction_id, phase_id, explanation.",
         "serves, supporting, contradicting.",
         "P3 serves E2-s, E4-s. For: serves emergency vehicle emv3. Against: none.",

@@ -244,9 +244,8 @@ def justification(
     for e in situation.emergency:
         needs = serving_phase(e.movement, phases, e.stopped)
         if phase in serving_phases(e.movement, phases, e.stopped):
-            supporting.append(
-                f"serves emergency vehicle {e.vehicle} on {e.movement} (ETA {e.eta:.0f} s)"
-            )
+            eta = "ETA unknown" if e.eta is None else f"ETA {e.eta:.0f} s"
+            supporting.append(f"serves emergency vehicle {e.vehicle} on {e.movement} ({eta})")
         elif needs:  # an emergency vehicle on a permissive movement needs no phase
             contradicting.append(
                 f"emergency vehicle {e.vehicle} on {e.movement} needs {needs}, "

@@ -24,7 +24,7 @@ from . import control_models as cm
 from . import decision_models as dm
 from . import perception_models as pm
 from . import situation_models as sm
-from .autopilot import Autopilot
+from .autopilot import VEHICLE_HOLD_S, Autopilot, Hold
 from .decision_log import DecisionLog, LogEntry
 from .errors import UserError
 from .evaluation import (
@@ -41,6 +41,9 @@ from .junction_picture import draw_junction, junction_drawing
 from .settings import ServerSettings
 from .stepping import Stepper
 
+QUEUES_SHOWN = 3  # longest queues in get_network_situation
+FED_WITHIN = 500.0  # m through unsignalised junctions within which a light feeds the next
+
 
 class LiveRun:
     def __init__(self, prepared: PreparedRun, settings: ServerSettings):
@@ -56,6 +59,8 @@ class LiveRun:
         self.autopilot_name = describe(settings.autopilot, self.network)
         self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, self.autopilot_name)
         self.consulted: dict[tuple[str, str], Advisor] = {}
+        # per light and movement, the lights its vehicles reach next
+        self.fed = self.network.lights_fed(FED_WITHIN)
         self.final: Metrics | None = None
 
     # helpers --------------------------------------------------------------------
@@ -95,6 +100,9 @@ class LiveRun:
         greens = [il.earliest_green(p.index, self.sim.time) for p in j.phases]
         return phase_options(j.phases, facts, greens, il.phase)
 
+    def _situation(self, j: Junction, facts: SituationFacts) -> sm.JunctionSituation:
+        return sm.JunctionSituation.of(j, facts, self.names.name)
+
     def _actions(self, j: Junction, facts: SituationFacts) -> list[dm.ActionOption]:
         return [dm.ActionOption(**asdict(o)) for o in self._options(j, facts)]
 
@@ -103,7 +111,14 @@ class LiveRun:
         return cm.ScenarioLoaded.of(self.prepared, self.names, self.autopilot_name)
 
     def list_junctions(self) -> cm.JunctionList:
-        return cm.JunctionList.of(self.prepared, self.sim.time, self.names, self.autopilot_name)
+        holds = {
+            jid: live
+            for jid, stack in self.autopilot.holds.items()
+            if (live := [h for h in stack if h.over(self.sim, jid) is None])
+        }
+        return cm.JunctionList.of(
+            self.prepared, self.sim.time, self.names, self.autopilot_name, holds, self.fed
+        )
 
     # perception ----------------------------------------------------------------------
     def get_intersection_layout(self, junction_id: str) -> pm.IntersectionLayout:
@@ -136,22 +151,34 @@ class LiveRun:
 
     def get_junction_situation(self, junction_id: str) -> sm.JunctionSituation:
         j = self._live(junction_id)
-        return sm.JunctionSituation.of(j, junction_situation(self.sim, j.id), self.names.name)
+        return self._situation(j, junction_situation(self.sim, j.id))
 
     def get_network_situation(self) -> cm.NetworkSituation:
         self._running()
-        unusual = {}
+        unusual, spillback = {}, []
         for jid, j in self.network.junctions.items():
-            line = sm.JunctionSituation.of(
-                j, junction_situation(self.sim, jid), self.names.name
-            ).summary()
+            facts = junction_situation(self.sim, jid)
+            line = self._situation(j, facts).summary(spillback=False)
             if line:
                 unusual[self.name(j)] = line
+            for mid in facts.spillback:
+                into = "/".join(self.name(self.network.junctions[x]) for x in self.fed[jid][mid])
+                spillback.append(f"{self.name(j)} {mid}" + (f" (queue of {into})" if into else ""))
+        readings = self.sim.lane_readings_all()
+        queues = []
+        for j in self.network.junctions.values():
+            for m in j.movements:
+                halting = [readings[lane][1] for lane in m.lanes]
+                if min(halting) >= 0 and sum(halting) >= 1:  # a failed sensor reads -1
+                    queues.append((sum(halting), self.name(j), m.id))
+        queues.sort(key=lambda q: (-q[0], q[1], q[2]))
         return cm.NetworkSituation(
             time=self.sim.time,
             autopilot=self.autopilot_name,
             junctions=len(self.network.junctions),
             unusual=unusual,
+            longest_queues=[f"{name} {mid} {n:.0f} veh" for n, name, mid in queues[:QUEUES_SHOWN]],
+            spillback=spillback,
         )
 
     def get_junction_snapshot(self, junction_id: str) -> pm.JunctionSnapshot:
@@ -163,7 +190,7 @@ class LiveRun:
             phase=self.get_phase_id(j.id),
             occupancy=self.get_occupancy(j.id).occupancy,
             queues=self.get_queue_length(j.id).queues,
-            situation=sm.JunctionSituation.of(j, facts, self.names.name),
+            situation=self._situation(j, facts),
             actions=self._actions(j, facts),
         )
 
@@ -175,7 +202,7 @@ class LiveRun:
         lanes, marks = junction_drawing(
             j, self.network.lanes, il.state, self.sim.lane_readings(j.id), closed, facts.emergency
         )
-        situation = sm.JunctionSituation.of(j, facts, self.names.name).summary() or "normal"
+        situation = self._situation(j, facts).summary() or "normal"
         state = pm.PhaseState.of(self.name(j), il, self.sim.time).to_text().split(";")[0]
         caption = f"{self.name(j)} t={self.sim.time:g}: {state}; {situation}"
         png = draw_junction(lanes, marks, caption)
@@ -260,16 +287,30 @@ class LiveRun:
 
     # control ---------------------------------------------------------------------------
     def set_phase(
-        self, junction_id: str, phase_id: str, explanation: str = "", client: str = ""
+        self,
+        junction_id: str,
+        phase_id: str,
+        explanation: str = "",
+        client: str = "",
+        hold_s: int | None = None,
+        until_left: str | None = None,
     ) -> cm.SetPhaseResult:
         j = self._live(junction_id)
         index = self._phase(j, phase_id)
         label = phase_label(index)
-        result = self.sim.request_phase(j.id, index)
-        self.autopilot.client_set(j.id, result.status)
         name = self.name(j)
+        hold = self._hold(j, index, hold_s, until_left, client)
+        result = self.sim.request_phase(j.id, index)
+        self.autopilot.client_set(j.id, result.status, hold)
         self.log.record(
             LogEntry(self.sim.time, name, "set_phase", label, result.status, explanation, client)
+        )
+        yours = hold.ends() if hold else "until your next step ends"
+        below = len(self.autopilot.holds.get(j.id, [])) - 1
+        then = (
+            f"then its {below} earlier hold(s)"
+            if below > 0
+            else f"then autopilot {self.autopilot_name} drives it unless you set it again"
         )
         return cm.SetPhaseResult(
             junction_id=name,
@@ -278,9 +319,25 @@ class LiveRun:
             status=result.status,
             green_at=result.green_at,
             reason=result.reason,
-            holds=f"{name} is yours until your next step ends, then autopilot "
-            f"{self.autopilot_name} drives it unless you set it again",
+            holds=f"{name} is yours {yours}, {then}",
         )
+
+    def _hold(
+        self, j: Junction, phase: int, hold_s: int | None, vehicle: str | None, client: str
+    ) -> Hold | None:
+        if hold_s is None and vehicle is None:
+            return None
+        if vehicle is not None:
+            tracker = self.sim.emergency_route
+            if not tracker.on_road(vehicle) or tracker.has_left(vehicle, j.id):
+                coming = [v for v in sorted(tracker.followed) if not tracker.has_left(v, j.id)]
+                shown = vehicle if len(vehicle) <= 60 else vehicle[:60] + "..."
+                raise UserError(
+                    f"until_left: {shown!r} is no emergency vehicle with {self.name(j)} ahead "
+                    f"on its route; those that have: {', '.join(coming) or 'none'}"
+                )
+        seconds = hold_s if hold_s is not None else VEHICLE_HOLD_S
+        return Hold(phase, self.sim.time + seconds, vehicle, client)
 
     def step(
         self,

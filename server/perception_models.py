@@ -60,6 +60,7 @@ class IntersectionLayout(BaseModel):
     def to_text(self) -> str:
         return "\n".join(
             f"{mid}: {m.direction}, {m.number_of_lanes} lane(s)"
+            + (f" to {', '.join(m.feeds)}" if m.feeds else "")
             + (" (permissive)" if m.permissive else "")
             + (f", lane shared with {', '.join(m.shares_lane_with)}" if m.shares_lane_with else "")
             for mid, m in self.movements.items()
@@ -175,10 +176,24 @@ class PhaseState(BaseModel):
     phase_age: float = Field(description="seconds the current green has been shown")
     in_yellow: bool = Field(description="a transition is running: true in yellow and all-red")
     pending_phase: str | None = Field(description="a deferred request waiting for min green")
-    earliest_switch: float = Field(description="simulation time a new switch may start")
+    green_at: float = Field(
+        description="simulation time the green of phase_id started, or starts after the "
+        "yellow/all-red: set_phase's green_at for it"
+    )
+    earliest_switch: float = Field(
+        description="simulation time the yellow towards another phase may start at the "
+        "earliest (minimum green over)"
+    )
+    next_green_at: float | None = Field(
+        description="the soonest another phase asked for now shows green (earliest_switch "
+        "plus yellow and all-red): set_phase's green_at for it; null with one phase"
+    )
 
     @classmethod
     def of(cls, junction_id: str, il: SignalInterlock, now: float) -> PhaseState:
+        # the interlock's own answers, so these are the times set_phase reports; every
+        # phase but the current one has the same earliest green
+        other = (il.phase + 1) % il.num_phases
         return cls(
             junction_id=junction_id,
             time=now,
@@ -186,16 +201,21 @@ class PhaseState(BaseModel):
             phase_age=il.phase_age(now),
             in_yellow=il.stage is not Stage.GREEN,
             pending_phase=None if il.pending is None else phase_label(il.pending),
+            green_at=il.earliest_green(il.phase, now),
             earliest_switch=il.earliest_switch(now),
+            next_green_at=None if other == il.phase else il.earliest_green(other, now),
         )
 
     def to_text(self) -> str:
         if self.in_yellow:
-            head = f"changing to {self.phase_id} (yellow/all-red)"
+            head = f"changing to {self.phase_id} (yellow/all-red), green at t={self.green_at:g}"
         else:
             head = f"{self.phase_id} green for {self.phase_age:g} s"
         pending = f", {self.pending_phase} queued" if self.pending_phase else ""
-        return f"{head}{pending}; earliest switch t={self.earliest_switch:g}"
+        text = f"{head}{pending}; earliest switch t={self.earliest_switch:g}"
+        if self.next_green_at is not None:
+            text += f" (another phase green at t={self.next_green_at:g})"
+        return text
 
 
 class JunctionSnapshot(BaseModel):

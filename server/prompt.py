@@ -1,10 +1,32 @@
-"""The LA-Light system prompt with the paper's five components."""
+"""The LA-Light system prompts with the paper's five components: one for a junction, one
+for a model supervising the whole network beside the autopilot."""
 
 from __future__ import annotations
 
+from advisors.calibration import AUTO
 from advisors.emergency_service import ServiceTiming
+from advisors.registry import EMERGENCY
+from sumo_runtime.interlock import InterlockConfig
 
 from .perception_models import IntersectionLayout, PhaseStructure
+
+# the limits of every advisor, which a model must not take for the autopilot's
+ADVISOR_LIMITS = (
+    "The auxiliary decision sees queues only: no advisor sees emergency vehicles or incidents,\n"
+    "   a failed sensor looks like an empty road to the pressure advisors, and unitsa only keeps\n"
+    "   the current phase or moves on in program order, skipping phases nobody waits for."
+)
+
+
+def autopilot_words(autopilot: str) -> str:
+    """The autopilot as a model needs it: its name (as ``describe`` gives it) and, when it
+    is auto or +emergency, what that means."""
+    does = []
+    if f"({AUTO})" in autopilot:
+        does.append("calibrated best on this map")
+    if EMERGENCY in autopilot:
+        does.append("with emergency service")
+    return ", ".join([autopilot, *does])
 
 
 def system_prompt(phases: PhaseStructure, layout: IntersectionLayout, autopilot: str) -> str:
@@ -41,20 +63,67 @@ safety interlock: an early request is deferred, never executed early.
 
 ## Attention points
 1. Emergency vehicles first: give green to a phase that frees it ("freed by"), unless an
-   incident holds it (no phase helps) or it is moving with an ETA over {lead:g} s (yellow,
-   all-red and 2 s of start-up: asked for later, its green costs the others less; a green
-   that frees it already is kept). One shown "via" another light waits there: standing, it
-   gains from your green only when its link holds a queue.
+   incident holds it (no phase helps) or it is moving more than {lead:g} s from the stop line
+   with its way clear ("N s clear": yellow, all-red and 2 s of start-up; asked for later,
+   its green costs the others less; a green that frees it already is kept). One shown "via"
+   another light waits there: standing, it gains from your green only when its link holds a
+   queue.
 2. Never give green to a phase whose movements are all blocked by an incident: it discharges
    nobody. Prefer phases whose vehicles can actually move.
 3. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the
    opposite approach and recent history.
-4. The auxiliary decision sees queues only: no advisor sees emergency vehicles or incidents,
-   a failed sensor looks like an empty road to the pressure advisors, and unitsa only keeps
-   the current phase or moves on in program order, skipping phases nobody waits for. By
-   default it is the advisor calibrated best on this map (auto): in normal traffic follow it.
+4. {ADVISOR_LIMITS}
+   Never follow one over the autopilot: in normal traffic leave the junction to it (do not
+   set_phase it); it runs {autopilot_words(autopilot)}.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
 
 ## Output format
 Answer with JSON only: {{"phase_id": "P<n>", "explanation": "<one or two sentences why>"}}
+"""
+
+
+def network_prompt(junctions: list[str], interlock: InterlockConfig, autopilot: str) -> str:
+    """The prompt for a model supervising every light of the network, the autopilot driving
+    those it leaves alone."""
+    lead = ServiceTiming(interlock.yellow, interlock.all_red).lead
+    return f"""## Task description
+You supervise the {len(junctions)} traffic lights of this network. A light you do not set is
+driven by the autopilot: {autopilot_words(autopilot)}.
+Act only on lights in trouble (an emergency vehicle, a blocked movement, a failed sensor,
+spillback), as an experienced traffic engineer would, so that emergency vehicles are never
+delayed and the others pass with little travel and waiting time; leave normal lights to the
+autopilot.
+
+## Tools synopsis
+Watch: get_network_situation (the lights that need you, one line each); step (one decision
+interval; its events name emergency vehicles "approaching" or "left" a light, and roadblocks);
+get_metrics. A light in trouble: get_junction_situation or get_junction_snapshot,
+get_available_actions, evaluate_action_feasibility (check a decision before set_phase).
+Act: set_phase holds a light until your next step ends; set_phase(..., hold_s=N) or
+until_left=<vehicle> holds it N s or until that emergency vehicle has left the junction.
+justify_decision_logic records your reasoning.
+
+## Observations
+Lights: {", ".join(junctions)}.
+Their phases and movements: resource lalight://scenario (or get_signal_phase_structure).
+Yellow {interlock.yellow:g} s and minimum green {interlock.min_green:g} s are enforced by the
+safety interlock: an early request is deferred, never executed early.
+
+## Attention points
+1. Every step: read get_network_situation and the step's events; a light they do not name is
+   normal: do not set_phase it.
+2. Emergency vehicles first: when one is approaching, give green to a phase that frees it
+   ("freed by") once it is {lead:g} s from the stop line with its way clear ("N s clear";
+   a standing one at once; a green that frees it already is kept), held
+   until_left=<vehicle>; one an incident holds ("held") is helped by no phase.
+3. Never give green to a phase whose movements are all blocked: it discharges nobody. On
+   spillback, prefer movements whose exits have room.
+4. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the
+   opposite approach and recent history.
+5. {ADVISOR_LIMITS}
+   Never follow one over the autopilot.
+
+## Output format
+After each step, one JSON line per decision (none when every light is normal):
+{{"junction_id": "<name>", "phase_id": "P<n>", "explanation": "<one or two sentences why>"}}
 """

@@ -21,7 +21,7 @@ from sumo_runtime.run_spec import RunSpec, RunSpecError
 from sumo_runtime.scenarios import bundled_names
 from sumo_runtime.simulation import SimulationError
 from sumo_runtime.simulation_thread import SimulationThread, release_memory
-from sumo_runtime.sources import resolve_network
+from sumo_runtime.sources import network_name, resolve_network
 
 from .control_models import ScenarioLoaded
 from .errors import UserError
@@ -88,18 +88,29 @@ class Session:
         return self.run
 
     def load_scenario(
-        self, network: str, scenario: str, seed: int, horizon: float
+        self, network: str | None, scenario: str, seed: int, horizon: float | None
     ) -> ScenarioLoaded:
-        """The load_scenario tool: a bundled network or the served one, with a new scenario,
-        seed and horizon (runs on the current run's thread via ``call``)."""
-        allowed = {*bundled_names(), self.served.network}
-        if network not in allowed:
-            raise UserError(
-                f"network {network!r} is not available; valid: {', '.join(sorted(allowed))}"
-            )
-        routes = self.served.routes if network == self.served.network else ()
+        """The load_scenario tool: a bundled network or the served one (by its path or its
+        name, as runs report it), with a new scenario, seed and horizon; the served network
+        and horizon unless others are given (runs on the current run's thread via ``call``)."""
+        served = self.served.network
+        bundled = bundled_names()
+        name = network_name(served)  # it names the served network unless a bundled one has it
+        if network is None or (network == name and name not in bundled):
+            network = served
+        if network not in {*bundled, served}:
+            valid = sorted({*bundled, name})
+            if served != name:
+                valid.append(served)
+            shown = network if len(network) <= 60 else network[:60] + "..."
+            raise UserError(f"network {shown!r} is not available; valid: {', '.join(valid)}")
+        routes = self.served.routes if network == served else ()
         run = self.load(
-            network=network, routes=routes, scenario=scenario, seed=seed, horizon=horizon
+            network=network,
+            routes=routes,
+            scenario=scenario,
+            seed=seed,
+            horizon=self.served.horizon if horizon is None else horizon,
         )
         return run.describe()
 

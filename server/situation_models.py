@@ -14,6 +14,12 @@ from sumo_runtime.situation import ApproachingEmergency, SituationFacts
 from .evaluation import freeing_phases, serving_phase
 
 
+class NextLight(BaseModel):
+    light: str
+    phase_id: str | None = Field(description="a phase that gives its movement there green")
+    distance_m: float
+
+
 class EmergencyInfo(BaseModel):
     vehicle: str
     movement: str | None
@@ -22,15 +28,24 @@ class EmergencyInfo(BaseModel):
     clears_lane_of: list[str] = Field(
         description="movements sharing its lane that those phases serve (they go first)"
     )
-    distance_m: float = Field(description="metres to the stop line")
+    distance_m: float = Field(description="metres along its route to the stop line")
+    edge: str | None = Field(description="the edge it is on now")
     speed: float
     stopped: bool
     queued_ahead: int = Field(description="vehicles ahead of it on its lane")
     held_by: str | None = Field(description="incident closing its lane: no phase frees it")
-    eta_s: float = Field(description="s to the stop line at the speed limit, or faster")
+    eta_s: float | None = Field(
+        description="s to the stop line if its green comes as soon as the interlock allows: "
+        "its travel at 85% of its free speed, or the queue ahead of it crossing after that "
+        "green (2 s, then 2 s per vehicle), whichever is later; null while it barely moves "
+        "or its exit is full (no green tells when it goes)"
+    )
+    clear_s: float = Field(description="s to the stop line at the speed limit, its way clear")
     via: str | None = Field(
         description="light it passes first; the short link from it is this light's to clear"
     )
+    via_distance_m: float | None = Field(description="metres to the stop line of via")
+    then: list[NextLight] = Field(description="the next lights on its route after this one")
 
     def to_text(self) -> str:
         state = (
@@ -46,10 +61,19 @@ class EmergencyInfo(BaseModel):
                 frees += f" (clears its lane shared with {', '.join(self.clears_lane_of)})"
         else:
             frees = "no phase needed"
-        via = f" via {self.via}" if self.via else ""
+        if self.via:
+            where = f" via {self.via} (on {self.edge}, {self.via_distance_m:.0f} m before it)"
+        elif self.edge and self.movement and not self.movement.startswith(f"{self.edge}-"):
+            where = f" (on {self.edge})"
+        else:
+            where = ""
+        eta = f"ETA {self.eta_s:.0f} s" if self.eta_s is not None else "ETA unknown"
+        then = "; then " + ", ".join(
+            f"{n.light} {n.phase_id or '-'} {n.distance_m:.0f} m" for n in self.then
+        )
         return (
-            f"EMERGENCY {self.vehicle} on {self.movement or '?'} {self.distance_m:.0f} m{via}, "
-            f"{state}, ETA {self.eta_s:.0f} s; {frees}"
+            f"EMERGENCY {self.vehicle} for {self.movement or '?'} {self.distance_m:.0f} m{where}, "
+            f"{state}, {eta} ({self.clear_s:.0f} s clear); {frees}" + (then if self.then else "")
         )
 
     @classmethod
@@ -62,12 +86,19 @@ class EmergencyInfo(BaseModel):
             freed_by=freed_by,
             clears_lane_of=sharers,
             distance_m=e.distance,
+            edge=e.edge,
             speed=e.speed,
             stopped=e.stopped,
             queued_ahead=e.queued_ahead,
             held_by=e.held_by,
             eta_s=e.eta,
+            clear_s=e.clear,
             via=names[e.via] if e.via else None,
+            via_distance_m=e.via_distance if e.via else None,
+            then=[
+                NextLight(light=names[light], phase_id=phase, distance_m=distance)
+                for light, phase, distance in e.ahead
+            ],
         )
 
 
@@ -149,20 +180,24 @@ class JunctionSituation(BaseModel):
             )
         return "; ".join(parts) if parts else "normal: no emergency vehicle, block or failure"
 
-    def summary(self) -> str:
-        """What is unusual here, in one line (get_network_situation); empty when nothing is."""
+    def summary(self, spillback: bool = True) -> str:
+        """What is unusual here, in one line (get_network_situation, which shows spillback
+        apart: ``spillback=False``); empty when nothing is."""
         parts = []
         for e in self.emergency_vehicles:
             way = "held" if e.held_by else "/".join(e.freed_by) or "no phase"
             via = f" via {e.via}" if e.via else ""
+            eta = f"ETA {e.eta_s:.0f} s" if e.eta_s is not None else "ETA unknown"
+            then = f", then {e.then[0].light}" if e.then else ""
             parts.append(
-                f"EMERGENCY {e.vehicle} on {e.movement or '?'} {e.distance_m:.0f} m{via} ({way})"
+                f"EMERGENCY {e.vehicle} for {e.movement or '?'} {e.distance_m:.0f} m{via} "
+                f"({way}), {eta}{then}"
             )
         for b in self.blocked_movements:
             parts.append(f"{b.movement} {'BLOCKED' if b.fully_blocked else 'partly blocked'}")
         if self.failed_sensors:
             parts.append(f"sensor failed: {', '.join(self.failed_sensors)}")
-        if self.spillback:
+        if self.spillback and spillback:
             parts.append(f"spillback: {', '.join(self.spillback)}")
         if self.stuck_vehicles:
             parts.append(f"{len(self.stuck_vehicles)} STUCK")

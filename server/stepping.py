@@ -5,7 +5,7 @@ vehicles reaching and leaving junctions, what the autopilot did)."""
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 
 from advisors.base import phase_label
 from sumo_runtime.simulation import Simulation
@@ -34,23 +34,6 @@ def step_length(seconds: int | None, interval: int, now: float, horizon: float) 
     return seconds
 
 
-class EmergencyWatch:
-    """Which emergency vehicles are on which junction's approaches, step to step."""
-
-    def __init__(self) -> None:
-        self.seen: set[tuple[str, str]] = set()  # (junction, vehicle)
-
-    def changes(self, sim: Simulation, names: Mapping[str, str]) -> list[str]:
-        """Events since the last call: "emv3 approaching J", "emv3 left J"."""
-        if not self.seen and not sim.emergency_active:  # the usual case: nothing to look at
-            return []
-        now = {(jid, p.vehicle) for jid in names for p in sim.emergency_approaching(jid)}
-        events = [f"{v} approaching {names[j]}" for j, v in sorted(now - self.seen)]
-        events += [f"{v} left {names[j]}" for j, v in sorted(self.seen - now)]
-        self.seen = now
-        return events
-
-
 class Stepper:
     def __init__(
         self,
@@ -62,7 +45,6 @@ class Stepper:
     ):
         self.sim, self.autopilot, self.names, self.log = sim, autopilot, names, log
         self.advisor = advisor
-        self.watch = EmergencyWatch()
 
     def step(
         self,
@@ -89,13 +71,17 @@ class Stepper:
             departed += report.departed
             events += [f"roadblock {i} started" for i in report.started_incidents]
             events += [f"roadblock {i} cleared" for i in report.ended_incidents]
-            if not sim.done:  # every interval: one that comes and goes within a step counts
-                events += self.watch.changes(sim, self.names.name)
+            events += [
+                f"{e.vehicle} {e.kind} {self.names.name[e.light]}"
+                for e in sim.emergency_route.drain()
+            ]
             if progress is not None:
                 progress(done, seconds)
             if abandoned() and done < seconds:
                 break
         self.autopilot.end_step()
+        events += [f"hold on {self.names.name[j]} ended: {why}" for j, why in self.autopilot.ended]
+        self.autopilot.ended.clear()
         return cm.StepResult(
             time=sim.time,
             stepped=done,

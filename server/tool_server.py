@@ -55,8 +55,13 @@ def expected(prop: dict[str, Any]) -> str:
 
 def compact_schema(schema: Any) -> Any:
     """An input schema without what costs a model tokens and tells it nothing: pydantic's
-    titles ("Junction Id" for junction_id) and a false default (an optional switch is off)."""
+    titles ("Junction Id" for junction_id), a false default (an optional switch is off) and
+    the null of an argument that defaults to it (left out, it is none)."""
     if isinstance(schema, dict):
+        if schema.get("default", 0) is None and {"type": "null"} in schema.get("anyOf", ()):
+            kinds = [k for k in schema["anyOf"] if k != {"type": "null"}]
+            rest = {k: v for k, v in schema.items() if k not in ("anyOf", "default")}
+            schema = {**kinds[0], **rest} if len(kinds) == 1 else {**rest, "anyOf": kinds}
         return {
             k: compact_schema(v)
             for k, v in schema.items()

@@ -38,16 +38,15 @@ JunctionId = Annotated[str, Field(description="from list_junctions")]
 # strict: a boolean is not a phase number (lax pydantic would read true as 1, P1)
 PhaseId = Annotated[
     Annotated[str, Field(strict=True, min_length=1, max_length=16)]
-    | Annotated[int, Field(strict=True, ge=0, le=999)],
+    | Annotated[int, Field(strict=True, ge=1, le=999)],
     Field(description='"P1".."Pn" (a bare number n means Pn)'),
 ]
 # every tool takes it; the server's instructions say what it does, once
 Detail = Annotated[bool, Field(strict=True)]
 Explanation = Annotated[str, Field(max_length=4000)]
 
-READ = ToolAnnotations(
-    read_only_hint=True, destructive_hint=False, idempotent_hint=True, open_world_hint=False
-)
+# the destructive and idempotent hints mean nothing for a read-only tool (MCP spec): not sent
+READ = ToolAnnotations(read_only_hint=True, open_world_hint=False)
 WRITE = ToolAnnotations(
     read_only_hint=False, destructive_hint=False, idempotent_hint=False, open_world_hint=False
 )

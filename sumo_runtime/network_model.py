@@ -156,6 +156,38 @@ class NetworkModel:
             for jid, j in self.junctions.items()
         }
 
+    def lights_fed(self, within: float) -> dict[str, dict[str, tuple[str, ...]]]:
+        """Per light, per movement, the lights its vehicles reach next: over its exit edge,
+        and on through unsignalised junctions for at most ``within`` metres."""
+        incoming = {e: jid for jid, j in self.junctions.items() for e in j.incoming_edges}
+        successors: dict[str, set[str]] = {}  # edge -> edges after it at unsignalised nodes
+        for lane, before in self.lane_predecessors.items():
+            for b in before:
+                successors.setdefault(self.lanes[b].edge, set()).add(self.lanes[lane].edge)
+
+        def reached(edge: str) -> set[str]:
+            found: set[str] = set()
+            frontier, seen = [(edge, 0.0)], {edge}
+            while frontier:
+                e, gone = frontier.pop()
+                if e in incoming:
+                    found.add(incoming[e])
+                    continue
+                gone += self.edge_length(e)
+                for nxt in successors.get(e, ()):
+                    if nxt not in seen and gone <= within:
+                        seen.add(nxt)
+                        frontier.append((nxt, gone))
+            return found
+
+        return {
+            jid: {
+                m.id: tuple(sorted({x for out in m.out_edges for x in reached(out)}))
+                for m in j.movements
+            }
+            for jid, j in self.junctions.items()
+        }
+
     def _is_fringe(self, node: str) -> bool:
         incident = sum(1 for n in self.edge_from.values() if n == node)
         incident += sum(1 for n in self.edge_to.values() if n == node)

@@ -30,6 +30,7 @@ from sumolib.miscutils import getFreeSocketPort
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 from .detection import DetectionLayout, Reading, detection_layout
+from .emergency_tracking import EmergencyTracker
 from .events import EventSchedule, Incident
 from .interlock import RequestResult, SignalInterlock, Stage
 from .lane_lights import LaneLights
@@ -204,6 +205,8 @@ class Simulation:
         self._emv_delay: dict[str, float] = {}
         self._emv_wait: dict[str, float] = {}
         self._emv_done: list[tuple[float, float]] = []
+        # the emergency vehicles' ways through the lights of their routes
+        self.emergency_route = EmergencyTracker(network, self.sumo, config.detector_length)
         self._incidents = sorted(schedule.incidents, key=lambda i: i.start)
         self._next_incident = 0
         self._running_incidents: list[Incident] = []
@@ -407,6 +410,8 @@ class Simulation:
                 self._emv_done.append((travel, self._emv_waited(v, pop=True)))
         for v in self.emergency_active:
             self._emv_wait[v] = self.sumo.vehicle.getAccumulatedWaitingTime(v)
+        if self.emergency_active or self.emergency_route.followed:
+            self.emergency_route.update(self.time, self.emergency_active)
 
     def _emergency_copy(self, own: str) -> str:
         """The emergency vType for a network's own vehicle of type ``own``: a copy of it with

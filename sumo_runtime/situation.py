@@ -6,16 +6,34 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
+from .emergency_route import arrival_eta
+from .emergency_tracking import EmergencyApproach
+from .network_model import Junction, serving_phases
 from .observation import STOPPED_SPEED, free_eta
-from .simulation import SUMO_LOCK, Simulation
+from .simulation import SUMO_LOCK, EmergencyPosition, Simulation
 
 MAX_ETA = 999.0
+# metres an approaching emergency vehicle must have come closer in the last PROGRESS_WINDOW
+# s for its ETA to be told: one held by what its queue and the signals do not show (a
+# priority junction, a jam from further down) would get a guess. On ingolstadt21 emv seed 1
+# one vehicle held 200 s at a priority junction gave most of the ETAs off by over 10 s.
+CRAWLING_M = 15.0
 
 
 def eta(distance: float, speed: float, speed_limit: float) -> float:
-    """``free_eta`` as the situation tools show it; ``stopped`` and ``queued_ahead`` say what
-    holds the vehicle."""
+    """``free_eta`` as the situation tools show it (its ``clear_s``): when a green timed for
+    the vehicle must show at the latest."""
     return round(min(free_eta(distance, speed, speed_limit), MAX_ETA), 1)
+
+
+def red_for(sim: Simulation, junction: Junction, movement: str | None, standing: bool) -> float:
+    """Seconds until ``movement`` can show green at the soonest (0 while it does, and for a
+    movement no phase serves)."""
+    il = sim.interlocks[junction.id]
+    serving = [p.index for p in serving_phases(movement, junction.phases, standing)]
+    if not serving or (il.phase in serving and il.phase_age(sim.time) > 0):
+        return 0.0
+    return max(0.0, min(il.earliest_green(p, sim.time) for p in serving) - sim.time)
 
 
 @dataclass(frozen=True)
@@ -24,11 +42,16 @@ class ApproachingEmergency:
     movement: str | None  # None when its next edge is not a movement of this junction
     distance: float  # metres to the stop line
     speed: float
-    eta: float  # seconds to the stop line (see ``eta``)
+    eta: float | None  # seconds to the stop line (``arrival_eta``); None: not known
     lane: str | None = None  # the lane it is on now
     queued_ahead: int = 0  # vehicles ahead of it on its lane
     held_by: str | None = None  # an incident closing its lane or its movement: no green helps
     via: str | None = None  # the light it passes first, over a short link to this one
+    edge: str | None = None  # the edge it is on now
+    via_distance: float = 0.0  # metres to the stop line of ``via``
+    clear: float = 0.0  # seconds to the stop line at the speed limit, its way clear (``eta``)
+    # the lights after this one: (light, the phase serving it there or None, metres)
+    ahead: tuple[tuple[str, str | None, float], ...] = ()
 
     @property
     def stopped(self) -> bool:
@@ -75,31 +98,14 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
         incidents = [
             i for i in sim.schedule.active_incidents(sim.time) if i.junction == junction_id
         ]
-        emergency = []
+        emergency = [
+            _approaching(sim, junction, a, incidents)
+            for a in sim.emergency_route.approaching(junction_id)
+        ]
+        listed = {e.vehicle for e in emergency}
         for p in sim.emergency_approaching(junction_id):
-            taken = sim.movement_of(junction_id, p)
-            movement = taken.id if taken is not None else None
-            held = next(
-                (
-                    i.id
-                    for i in incidents
-                    if p.lane in i.lanes or (movement and movement in i.blocked_movements)
-                ),
-                None,
-            )
-            emergency.append(
-                ApproachingEmergency(
-                    vehicle=p.vehicle,
-                    movement=movement,
-                    distance=round(p.distance, 1),
-                    speed=round(p.speed, 2),
-                    eta=eta(p.distance, p.speed, p.speed_limit),
-                    lane=p.lane,
-                    queued_ahead=p.ahead_on_lane,
-                    held_by=held,
-                    via=p.via,
-                )
-            )
+            if p.via is not None and p.vehicle not in listed:
+                emergency.append(_waiting_via(sim, junction, p, incidents))
         emergency.sort(key=lambda e: e.distance)
         blocked = []
         for inc in incidents:
@@ -118,3 +124,68 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
             stuck.append(StuckVehicle(vid, own_lane.get(lane), round(seconds)))
         stuck.sort(key=lambda s: -s.seconds)
     return SituationFacts(sim.time, emergency, blocked, failed, spill, stuck)
+
+
+def _held(incidents, lane: str | None, movement: str | None) -> str | None:
+    return next(
+        (
+            i.id
+            for i in incidents
+            if lane in i.lanes or (movement and movement in i.blocked_movements)
+        ),
+        None,
+    )
+
+
+def _approaching(
+    sim: Simulation, junction: Junction, a: EmergencyApproach, incidents
+) -> ApproachingEmergency:
+    """A vehicle whose next light is ``junction``, followed along its route."""
+    standing = a.speed < STOPPED_SPEED
+    red = red_for(sim, junction, a.movement, standing)
+    arrival = arrival_eta(a.distance, a.speed, a.cruise, a.accel, a.queued, red)
+    crawling = a.progress is not None and a.progress < CRAWLING_M
+    # a green does not move it into a full exit: when it goes depends on the light beyond
+    unknown = crawling or sim.backing_up(junction.movement(a.movement))
+    return ApproachingEmergency(
+        vehicle=a.vehicle,
+        movement=a.movement,
+        distance=round(a.distance, 1),
+        speed=round(a.speed, 2),
+        eta=None if unknown else round(min(arrival, MAX_ETA), 1),
+        lane=a.lane,
+        queued_ahead=a.ahead_on_lane,
+        held_by=_held(incidents, a.lane, a.movement),
+        edge=a.edge,
+        clear=eta(a.distance, a.speed, a.speed_limit),
+        ahead=tuple(
+            (light, _serving(sim.network.junctions[light], m), round(d)) for light, m, d in a.ahead
+        ),
+    )
+
+
+def _waiting_via(
+    sim: Simulation, junction: Junction, p: EmergencyPosition, incidents
+) -> ApproachingEmergency:
+    """A vehicle at the light before a short link to ``junction``: its queue is this one's."""
+    taken = sim.movement_of(junction.id, p)
+    movement = taken.id if taken is not None else None
+    clear = eta(p.distance, p.speed, p.speed_limit)
+    return ApproachingEmergency(
+        vehicle=p.vehicle,
+        movement=movement,
+        distance=round(p.distance, 1),
+        speed=round(p.speed, 2),
+        eta=clear,
+        lane=p.lane,
+        queued_ahead=p.ahead_on_lane,
+        held_by=_held(incidents, p.lane, movement),
+        via=p.via,
+        edge=sim.sumo.vehicle.getRoadID(p.vehicle),
+        via_distance=round(p.distance - sim.network.edge_length(p.edge), 1),
+        clear=clear,
+    )
+
+
+def _serving(junction: Junction, movement: str) -> str | None:
+    return next((p.label for p in serving_phases(movement, junction.phases)), None)

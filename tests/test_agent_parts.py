@@ -93,8 +93,9 @@ def test_normal_traffic_follows_the_advisor() -> None:
 def emv(
     vid: str, movement: str, phase: str | None, distance: float, speed: float, ahead: int = 0
 ) -> dict:
-    # the server's ETA, at the speed limit (13.9 m/s); the reasoner uses its own, at its speed
-    eta = min(distance / max(speed, 13.9), 999.0)
+    # the server's time with its way clear, at the speed limit (13.9 m/s), which the reasoner
+    # times its green by
+    clear = min(distance / max(speed, 13.9), 999.0)
     return {
         "vehicle": vid,
         "movement": movement,
@@ -103,7 +104,7 @@ def emv(
         "distance_m": distance,
         "speed": speed,
         "queued_ahead": ahead,
-        "eta_s": eta,
+        "clear_s": clear,
     }
 
 
@@ -113,7 +114,7 @@ def test_emergency_vehicle_first() -> None:
     assert decision.phase_id == "P4" and "emv1" in decision.explanation
     # consulted all the same, so that a stateful advisor keeps in step with the junction
     assert "get_auxiliary_decision" in calls
-    assert "emv2" in decision.explanation and "ETA 29 s" in decision.explanation  # why not
+    assert "emv2" in decision.explanation and "29 s away" in decision.explanation  # why not
 
 
 def test_a_moving_emergency_vehicle_is_served_late() -> None:

@@ -355,15 +355,15 @@ def test_the_situation_text_names_the_phase_that_frees_each_emergency_vehicle() 
     names = {JUNCTION.id: "J", "cluster_12_34": "L2"}
     text = JunctionSituation.of(JUNCTION, facts(emergency=tuple(vehicles)), names).to_text()
     lines = text.split("; EMERGENCY ")
-    assert "emv1 on E2-s 8 m, stopped behind 0 veh, ETA 1 s; freed by P3" in lines[0]
-    assert "emv2 on E1-r 30 m, stopped behind 3 veh" in lines[1]
+    assert "emv1 for E2-s 8 m, stopped behind 0 veh, ETA 1 s (0 s clear); freed by P3" in lines[0]
+    assert "emv2 for E1-r 30 m, stopped behind 3 veh" in lines[1]
     assert "freed by P1 (clears its lane shared with E1-s)" in lines[1]
-    assert "emv3 on E4-s 46 m" in lines[2] and "held by rbi0: no phase frees it" in lines[2]
+    assert "emv3 for E4-s 46 m" in lines[2] and "held by rbi0: no phase frees it" in lines[2]
     # one waiting at the light before, named as replies name it
-    assert "emv4 on E2-s 52 m via L2, stopped behind 0 veh" in lines[3]
+    assert "emv4 for E2-s 52 m via L2" in lines[3] and "stopped behind 0 veh" in lines[3]
     assert "freed by P3" in lines[3]
     overview = JunctionSituation.of(JUNCTION, facts(emergency=tuple(vehicles)), names).summary()
-    assert "EMERGENCY emv4 on E2-s 52 m via L2 (P3)" in overview
+    assert "EMERGENCY emv4 for E2-s 52 m via L2 (P3), ETA 4 s" in overview
 
 
 def test_with_no_queue_anywhere_justification_says_any_phase_is_equivalent() -> None:

@@ -90,9 +90,12 @@ def test_no_weights_for_the_network_is_a_clear_tool_error(tmp_path: Path) -> Non
         return asked, after
 
     asked, after = anyio.run(go)
+    # an RL advisor without weights for the served network is not offered at all: asked for,
+    # it is refused with the usable ones named
     assert asked.is_error
-    assert "intellilight has no weights for network 'no_weights_city'" in asked.content[0].text
-    assert "has weights for four_way" in asked.content[0].text
+    text = asked.content[0].text
+    assert text.startswith('get_auxiliary_decision: advisor="intellilight" is not valid')
+    assert '"max_pressure"' in text and '"auto"' in text and "presslight" not in text
     assert not after.is_error  # the run goes on
 
 

@@ -42,7 +42,7 @@ def test_tool_list_is_complete_described_and_small(tmp_path: Path) -> None:
         assert t.annotations is not None
         assert t.annotations.read_only_hint is (t.name in READ_ONLY), t.name
     size = len(listed.model_dump_json(by_alias=True, exclude_none=True))
-    assert size <= 12_000, size  # the budget: 12 KB
+    assert size <= 11_500, size  # the budget
     by_name = {t.name: t for t in tools}
     step_schema = by_name["step"].input_schema["properties"]["seconds"]
     assert '"maximum": 3600' in str(step_schema).replace("'", '"')
