@@ -73,11 +73,14 @@ async def serve(network: str, seed: int, horizon: float, mode: str, out: Path) -
     calls = 0
     give_way: dict[str, dict[str, list[str]]] = {}  # light -> phase -> movements giving way
     waiting: set[tuple[str, str]] = set()  # (vehicle, light): approaching, not yet served
-    held: set[tuple[str, str]] = set()  # (vehicle, light): served, not yet left
+    # (vehicle, light): served, not yet left; in the order served, so that at a light with
+    # two the newest asks last and wins, as the newest of two holds does
+    held: dict[tuple[str, str], None] = {}
     async with Client(server) as c:
         done = False
         while not done:
-            for vehicle, light in sorted(waiting | held if mode == "rehold" else waiting):
+            again = list(held) if mode == "rehold" else []
+            for vehicle, light in again + sorted(waiting):
                 phase = await _freeing_phase(c, light, vehicle, give_way)
                 if phase is None:
                     continue
@@ -87,7 +90,7 @@ async def serve(network: str, seed: int, horizon: float, mode: str, out: Path) -
                 await c.call_tool("set_phase", args)
                 calls += 1
                 waiting.discard((vehicle, light))
-                held.add((vehicle, light))
+                held[(vehicle, light)] = None
             step = (await c.call_tool("step", {"detail": True})).structured_content
             done = step["done"]
             for text in step["new_events"]:
@@ -97,7 +100,7 @@ async def serve(network: str, seed: int, horizon: float, mode: str, out: Path) -
                 pair = (m["vehicle"], m["light"])
                 if m["kind"] == "left":
                     waiting.discard(pair)
-                    held.discard(pair)
+                    held.pop(pair, None)
                 else:
                     waiting.add(pair)
         metrics = (await c.call_tool("get_metrics", {"detail": True})).structured_content

@@ -13,7 +13,7 @@ from .autopilot import Hold
 from .junction_names import JunctionNames
 
 EVENTS_SHOWN = 12  # events named in a step's text
-SPILLBACK_SHOWN = 6  # exits backing up named in get_network_situation's text
+BACK_SHOWN = 6  # queues reaching back named in get_network_situation's text
 
 
 class JunctionSummary(BaseModel):
@@ -228,8 +228,9 @@ class NetworkSituation(BaseModel):
     junctions: int
     unusual: dict[str, str] = Field(description="junction -> what is unusual there, one line")
     longest_queues: list[str] = Field(description='"J E1-s 12 veh", longest first')
-    spillback: list[str] = Field(
-        description='"J E1-s (queue of K)": its exit is backing up, from the light it feeds'
+    reaching_back: list[str] = Field(
+        description='"J E1: 150 of 160 m to K": queues filling the link from the light before, '
+        "as far as J's detectors see (at most the detector length)"
     )
 
     def to_text(self) -> str:
@@ -244,8 +245,11 @@ class NetworkSituation(BaseModel):
             )
         rows = [head, *(f"{j}: {line}" for j, line in self.unusual.items())]
         rows.append(f"longest queues: {', '.join(self.longest_queues) or 'none'}")
-        if self.spillback:
-            shown = ", ".join(self.spillback[:SPILLBACK_SHOWN])
-            more = len(self.spillback) - SPILLBACK_SHOWN
-            rows.append(f"spillback at {shown}" + (f" and {more} more" if more > 0 else ""))
+        if self.reaching_back:
+            shown = ", ".join(self.reaching_back[:BACK_SHOWN])
+            more = len(self.reaching_back) - BACK_SHOWN
+            rows.append(
+                f"queues back to the light before: {shown}"
+                + (f" and {more} more" if more > 0 else "")
+            )
         return "\n".join(rows)

@@ -43,6 +43,7 @@ from .stepping import Stepper
 
 QUEUES_SHOWN = 3  # longest queues in get_network_situation
 FED_WITHIN = 500.0  # m through unsignalised junctions within which a light feeds the next
+BACK_SLACK_M = 10.0  # m short of a link's detected length a queue still counts as filling it
 
 
 class LiveRun:
@@ -61,6 +62,8 @@ class LiveRun:
         self.consulted: dict[tuple[str, str], Advisor] = {}
         # per light and movement, the lights its vehicles reach next
         self.fed = self.network.lights_fed(FED_WITHIN)
+        # per light, its incoming edges that leave another light directly: edge -> that light
+        self.links = self.network.links_from_lights(float("inf"))
         self.final: Metrics | None = None
 
     # helpers --------------------------------------------------------------------
@@ -155,22 +158,26 @@ class LiveRun:
 
     def get_network_situation(self) -> cm.NetworkSituation:
         self._running()
-        unusual, spillback = {}, []
+        unusual = {}
         for jid, j in self.network.junctions.items():
-            facts = junction_situation(self.sim, jid)
-            line = self._situation(j, facts).summary(spillback=False)
+            line = self._situation(j, junction_situation(self.sim, jid)).summary()
             if line:
                 unusual[self.name(j)] = line
-            for mid in facts.spillback:
-                into = "/".join(self.name(self.network.junctions[x]) for x in self.fed[jid][mid])
-                spillback.append(f"{self.name(j)} {mid}" + (f" (queue of {into})" if into else ""))
         readings = self.sim.lane_readings_all()
-        queues = []
+        queues, back = [], []
         for j in self.network.junctions.values():
             for m in j.movements:
                 halting = [readings[lane][1] for lane in m.lanes]
                 if min(halting) >= 0 and sum(halting) >= 1:  # a failed sensor reads -1
                     queues.append((sum(halting), self.name(j), m.id))
+            for edge, upstream in self.links[j.id].items():
+                lanes = [x for x in j.incoming_lanes if self.network.lanes[x].edge == edge]
+                jam = max(readings[lane][2] for lane in lanes)
+                length = self.network.edge_length(edge)
+                seen = min(length, self.spec.detector_length)  # its detectors end there
+                if jam > 0 and jam >= seen - BACK_SLACK_M:
+                    names = (self.name(j), self.names.name[upstream])
+                    back.append(f"{names[0]} {edge}: {jam:.0f} of {length:.0f} m to {names[1]}")
         queues.sort(key=lambda q: (-q[0], q[1], q[2]))
         return cm.NetworkSituation(
             time=self.sim.time,
@@ -178,7 +185,7 @@ class LiveRun:
             junctions=len(self.network.junctions),
             unusual=unusual,
             longest_queues=[f"{name} {mid} {n:.0f} veh" for n, name, mid in queues[:QUEUES_SHOWN]],
-            spillback=spillback,
+            reaching_back=back,
         )
 
     def get_junction_snapshot(self, junction_id: str) -> pm.JunctionSnapshot:

@@ -180,9 +180,8 @@ class JunctionSituation(BaseModel):
             )
         return "; ".join(parts) if parts else "normal: no emergency vehicle, block or failure"
 
-    def summary(self, spillback: bool = True) -> str:
-        """What is unusual here, in one line (get_network_situation, which shows spillback
-        apart: ``spillback=False``); empty when nothing is."""
+    def summary(self) -> str:
+        """What is unusual here, in one line (get_network_situation); empty when nothing is."""
         parts = []
         for e in self.emergency_vehicles:
             way = "held" if e.held_by else "/".join(e.freed_by) or "no phase"
@@ -197,7 +196,7 @@ class JunctionSituation(BaseModel):
             parts.append(f"{b.movement} {'BLOCKED' if b.fully_blocked else 'partly blocked'}")
         if self.failed_sensors:
             parts.append(f"sensor failed: {', '.join(self.failed_sensors)}")
-        if self.spillback and spillback:
+        if self.spillback:
             parts.append(f"spillback: {', '.join(self.spillback)}")
         if self.stuck_vehicles:
             parts.append(f"{len(self.stuck_vehicles)} STUCK")
