@@ -25,7 +25,7 @@ from server.session import prepare
 from server.settings import ServerSettings
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.run_spec import RunSpec
-from sumo_runtime.situation import junction_situation
+from sumo_runtime.situation import emergency_facts
 
 INGOLSTADT = Path(__file__).resolve().parents[2] / "shared/networks/ingolstadt21"
 WARNING_WANTED = 10.0  # s of warning a vehicle must get before a stop line
@@ -131,7 +131,7 @@ def _follow(run: LiveRun, serve: bool) -> Followed:
             roads[v].append((sim.time, sim.sumo.vehicle.getRoadID(v)))
         lights = {jid for jid in run.network.junctions if sim.emergency_route.approaching(jid)}
         for jid in sorted(lights):
-            for e in junction_situation(sim, jid).emergency:
+            for e in emergency_facts(sim, run.network.junctions[jid]):
                 if e.via is None and e.eta is not None:
                     result.etas.append((sim.time, e.vehicle, jid, e.eta))
     for v, seen in roads.items():

@@ -763,9 +763,21 @@ class Simulation:
 
     def backing_up(self, movement: Movement) -> bool:
         """Whether one of the lanes ``movement`` feeds is backing up (spillback)."""
-        readings = self.exit_readings()
-        occupancy = [readings[lane][0] for lane in movement.out_lanes if lane in readings]
+        detected = self.detection.detectors
+        occupancy = [self._exit_occupancy(lane) for lane in movement.out_lanes if lane in detected]
         return bool(occupancy) and max(occupancy) >= SPILLBACK_OCCUPANCY
+
+    def _exit_occupancy(self, lane: str) -> float:
+        """A detected lane's own occupancy now (``exit_readings``), -1 when its sensor has
+        failed: read alone when the step has no readings yet, cheaper than every detector's
+        for the few lanes an emergency vehicle's situation needs each second."""
+        with SUMO_LOCK:
+            self._require_running()
+            if self.sensor_failed(self._lane_edge[lane]):
+                return FAILED
+            if self._raw_cache_time == self.time:
+                return self._raw_cache[lane][0]
+            return self.sumo.lanearea.getLastStepOccupancy(_det_id("e2", lane))
 
     def _emergency_calls(self, junction: Junction) -> tuple[EmergencyCall, ...]:
         """The emergency vehicles on ``junction``'s approaches, and those via the light

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 from .emergency_route import arrival_eta
 from .emergency_tracking import EmergencyApproach
+from .events import Incident
 from .network_model import Junction, serving_phases
 from .observation import STOPPED_SPEED, free_eta
 from .simulation import SUMO_LOCK, EmergencyPosition, Simulation
@@ -92,21 +93,36 @@ class SituationFacts:
         return bool(self.emergency or self.blocked or self.failed_sensors)
 
 
+def emergency_facts(
+    sim: Simulation, junction: Junction, incidents: list[Incident] | None = None
+) -> list[ApproachingEmergency]:
+    """The emergency vehicles whose next light is ``junction``, and those waiting at the
+    light before a short link to it, nearest first; ``incidents``: those active at it (read
+    from the schedule unless given)."""
+    with SUMO_LOCK:
+        if incidents is None:
+            incidents = [
+                i for i in sim.schedule.active_incidents(sim.time) if i.junction == junction.id
+            ]
+        emergency = [
+            _approaching(sim, junction, a, incidents)
+            for a in sim.emergency_route.approaching(junction.id)
+        ]
+        listed = {e.vehicle for e in emergency}
+        for p in sim.emergency_approaching(junction.id):
+            if p.via is not None and p.vehicle not in listed:
+                emergency.append(_waiting_via(sim, junction, p, incidents))
+    emergency.sort(key=lambda e: e.distance)
+    return emergency
+
+
 def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
     junction = sim.network.junctions[junction_id]
     with SUMO_LOCK:
         incidents = [
             i for i in sim.schedule.active_incidents(sim.time) if i.junction == junction_id
         ]
-        emergency = [
-            _approaching(sim, junction, a, incidents)
-            for a in sim.emergency_route.approaching(junction_id)
-        ]
-        listed = {e.vehicle for e in emergency}
-        for p in sim.emergency_approaching(junction_id):
-            if p.via is not None and p.vehicle not in listed:
-                emergency.append(_waiting_via(sim, junction, p, incidents))
-        emergency.sort(key=lambda e: e.distance)
+        emergency = emergency_facts(sim, junction, incidents)
         blocked = []
         for inc in incidents:
             for mid in inc.affected_movements:
@@ -126,7 +142,7 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
     return SituationFacts(sim.time, emergency, blocked, failed, spill, stuck)
 
 
-def _held(incidents, lane: str | None, movement: str | None) -> str | None:
+def _held(incidents: list[Incident], lane: str | None, movement: str | None) -> str | None:
     return next(
         (
             i.id
@@ -138,7 +154,7 @@ def _held(incidents, lane: str | None, movement: str | None) -> str | None:
 
 
 def _approaching(
-    sim: Simulation, junction: Junction, a: EmergencyApproach, incidents
+    sim: Simulation, junction: Junction, a: EmergencyApproach, incidents: list[Incident]
 ) -> ApproachingEmergency:
     """A vehicle whose next light is ``junction``, followed along its route."""
     standing = a.speed < STOPPED_SPEED
@@ -165,7 +181,7 @@ def _approaching(
 
 
 def _waiting_via(
-    sim: Simulation, junction: Junction, p: EmergencyPosition, incidents
+    sim: Simulation, junction: Junction, p: EmergencyPosition, incidents: list[Incident]
 ) -> ApproachingEmergency:
     """A vehicle at the light before a short link to ``junction``: its queue is this one's."""
     taken = sim.movement_of(junction.id, p)

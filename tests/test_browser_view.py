@@ -128,7 +128,8 @@ def test_the_page_follows_the_simulation_in_a_real_browser(served, page) -> None
             )
             text(await c.call_tool("step", {"seconds": 30}))
         phase = await c.call_tool("get_phase_id", {"junction_id": chosen, "detail": True})
-        log = (await c.read_resource("lalight://decision-log")).contents[0].text
+        uri = f"lalight://decision-log?junction={chosen}"  # the newest of every light fill it
+        log = (await c.read_resource(uri)).contents[0].text
         newest = [json.loads(line) for line in log.splitlines() if chosen in line][-1]
         return phase.structured_content["phase_id"], newest["explanation"]
 

@@ -4,7 +4,9 @@ vehicle has left."""
 
 from __future__ import annotations
 
+import multiprocessing
 import statistics
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import anyio
@@ -74,11 +76,14 @@ def test_ingolstadt21_emergency_vehicles_are_told_as_they_really_go() -> None:
     second), none twice, each approach told 10 s ahead where the route gives that warning,
     and the ETAs within 3 s (median) and 10 s (90th percentile) of the real arrivals."""
     errors: list[float] = []
-    for seed in (1, 2, 3):
-        f = follow(str(shared_config("ingolstadt21")), seed, 1800.0, serve=True)
-        assert len(f.crossings) > 50 and len(f.events) >= 2 * len(f.crossings) - 2, seed
-        assert check(f) == [], seed
-        errors += [abs(e) for e in eta_errors(f)]
+    config = str(shared_config("ingolstadt21"))
+    # a process per seed, two at a time: SUMO runs one simulation per process
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        runs = pool.map(follow, [config] * 3, (1, 2, 3), [1800.0] * 3, [True] * 3)
+        for seed, f in zip((1, 2, 3), runs, strict=True):
+            assert len(f.crossings) > 50 and len(f.events) >= 2 * len(f.crossings) - 2, seed
+            assert check(f) == [], seed
+            errors += [abs(e) for e in eta_errors(f)]
     assert statistics.median(errors) <= 3.0, statistics.median(errors)
     assert percentile(errors, 0.9) <= 10.0, percentile(errors, 0.9)
 

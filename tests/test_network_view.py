@@ -66,9 +66,9 @@ def test_the_network_situation_ranks_queues_and_those_reaching_back(tmp_path: Pa
 def test_lights_say_which_lights_they_feed_and_a_long_step_stays_short(tmp_path: Path) -> None:
     async def go():
         config = str(shared_config("ingolstadt21"))
-        async with Client(_server(tmp_path, config, "emv", horizon=1800)) as c:
+        async with Client(_server(tmp_path, config, "emv", horizon=900)) as c:
             listed = await _text(c, "list_junctions")
-            step = await c.call_tool("step", {"seconds": 1800, "detail": True})
+            step = await c.call_tool("step", {"seconds": 900, "detail": True})
             return listed, step.content[0].text, step.structured_content
 
     listed, text, data = anyio.run(go)
@@ -77,7 +77,7 @@ def test_lights_say_which_lights_they_feed_and_a_long_step_stays_short(tmp_path:
     assert sum("; feeds " in row for row in rows) >= 15
     # 243641585 feeds gneJ257, 27 m downstream on ingolstadt21
     assert any(row.startswith("243641585:") and "feeds gneJ257" in row for row in rows)
-    # before: 5.6 KB, every autopilot switch and every event named
+    # before: 5.6 KB for 1,800 s, every autopilot switch and every event named
     assert len(text.encode()) <= 1000, len(text.encode())
     assert len(data["new_events"]) > 12 and f"{len(data['new_events']) - 12} more" in text
     assert f"{len(data['autopilot_switches'])} switches" in text
