@@ -219,10 +219,15 @@ class RuleReasoner:
         q = self._repaired_queues(mem, queues, situation)
         movable = {p: sum(q[m] for m in ms) for p, ms in mem.phases.items()}
         # an emergency vehicle stuck behind a full closure gains nothing from a green
+        # one the light's detectors do not see yet is coming, no more: acted on from the
+        # detectors, as the +emergency autopilot does (from its first warning, standing ones
+        # far back in a queue were served: four_way emv ATT +1.5%, 1.022 -> 1.038 of the best)
         emergencies = [
             e
             for e in (
-                self._phase_that_frees(mem, e, current) for e in situation["emergency_vehicles"]
+                self._phase_that_frees(mem, e, current)
+                for e in situation["emergency_vehicles"]
+                if e.get("detected", True)
             )
             if e["phase_id"] and e["phase_id"] not in fully_blocked
         ]

@@ -46,6 +46,7 @@ class EmergencyInfo(BaseModel):
     )
     via_distance_m: float | None = Field(description="metres to the stop line of via")
     then: list[NextLight] = Field(description="the next lights on its route after this one")
+    detected: bool = Field(description="on this light's detectors (the autopilot acts on it)")
 
     def to_text(self) -> str:
         state = (
@@ -99,6 +100,7 @@ class EmergencyInfo(BaseModel):
                 NextLight(light=names[light], phase_id=phase, distance_m=distance)
                 for light, phase, distance in e.ahead
             ],
+            detected=e.detected,
         )
 
 

@@ -53,6 +53,7 @@ class ApproachingEmergency:
     clear: float = 0.0  # seconds to the stop line at the speed limit, its way clear (``eta``)
     # the lights after this one: (light, the phase serving it there or None, metres)
     ahead: tuple[tuple[str, str | None, float], ...] = ()
+    detected: bool = True  # on the light's detection zone (what +emergency acts on)
 
     @property
     def stopped(self) -> bool:
@@ -104,12 +105,14 @@ def emergency_facts(
             incidents = [
                 i for i in sim.schedule.active_incidents(sim.time) if i.junction == junction.id
             ]
+        zone = sim.emergency_approaching(junction.id)
+        seen = {p.vehicle for p in zone if p.via is None}
         emergency = [
-            _approaching(sim, junction, a, incidents)
+            _approaching(sim, junction, a, incidents, a.vehicle in seen)
             for a in sim.emergency_route.approaching(junction.id)
         ]
         listed = {e.vehicle for e in emergency}
-        for p in sim.emergency_approaching(junction.id):
+        for p in zone:
             if p.via is not None and p.vehicle not in listed:
                 emergency.append(_waiting_via(sim, junction, p, incidents))
     emergency.sort(key=lambda e: e.distance)
@@ -154,7 +157,11 @@ def _held(incidents: list[Incident], lane: str | None, movement: str | None) -> 
 
 
 def _approaching(
-    sim: Simulation, junction: Junction, a: EmergencyApproach, incidents: list[Incident]
+    sim: Simulation,
+    junction: Junction,
+    a: EmergencyApproach,
+    incidents: list[Incident],
+    detected: bool,
 ) -> ApproachingEmergency:
     """A vehicle whose next light is ``junction``, followed along its route."""
     standing = a.speed < STOPPED_SPEED
@@ -177,6 +184,7 @@ def _approaching(
         ahead=tuple(
             (light, _serving(sim.network.junctions[light], m), round(d)) for light, m, d in a.ahead
         ),
+        detected=detected,
     )
 
 

@@ -147,6 +147,13 @@ def test_standing_emergency_vehicle_is_served_with_its_queue() -> None:
     assert decision.phase_id == "P4" and "standing" in decision.explanation
 
 
+def test_an_emergency_vehicle_not_yet_on_the_detectors_is_only_coming() -> None:
+    # told 20 s ahead, 250 m back in a queue the detectors do not reach: not served yet
+    far = [{**emv("emv1", "E2-l", "P4", 250, 0.0), "detected": False}]
+    decision, _ = decide(snapshot({"E2-l": 16}, emergency=far), aux_phase="P1")
+    assert decision.phase_id == "P1"
+
+
 def test_the_nearest_in_time_goes_first_and_a_green_that_serves_it_is_kept() -> None:
     vehicles = [emv("emv1", "E1-s", "P1", 60, 10), emv("emv2", "E2-s", "P3", 60, 10)]
     decision, _ = decide(snapshot({}, emergency=vehicles, phase="P1"), aux_phase="P3")
