@@ -13,7 +13,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-WARNING_S = 20.0  # s of travel at the speed limit before a stop line: "approaching"
+WARNING_S = 20.0  # s of travel at its free speed before a stop line: "approaching"
 STARTUP_S = 2.0  # s a standing queue takes to start moving once its green shows
 HEADWAY_S = 2.0  # s between queued vehicles crossing the stop line (1,800 veh/h per lane)
 JAM_M = 7.5  # metres of queue per standing vehicle

@@ -1,7 +1,8 @@
 """Emergency vehicles followed through the lights of their routes, second by second: each is
-"approaching" a light once, WARNING_S of travel at the speed limit before its stop line (or
-when it enters the network closer), and has "left" it once, when it is on the edge after the
-light, past the junction's last internal lane. Runs inside ``Simulation``'s lock."""
+"approaching" a light once, WARNING_S of travel at its free speed before its stop line, or
+the detection length if that is more (or when it enters the network closer), and has "left"
+it once, when it is on the edge after the light, past the junction's last internal lane.
+Runs inside ``Simulation``'s lock."""
 
 from __future__ import annotations
 
