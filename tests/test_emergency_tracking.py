@@ -77,8 +77,8 @@ def test_ingolstadt21_emergency_vehicles_are_told_as_they_really_go() -> None:
     and the ETAs within 3 s (median) and 10 s (90th percentile) of the real arrivals."""
     errors: list[float] = []
     config = str(shared_config("ingolstadt21"))
-    # a process per seed, two at a time: SUMO runs one simulation per process
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+    # a process per seed: SUMO runs one simulation per process
+    with ProcessPoolExecutor(3, mp_context=multiprocessing.get_context("spawn")) as pool:
         runs = pool.map(follow, [config] * 3, (1, 2, 3), [1800.0] * 3, [True] * 3)
         for seed, f in zip((1, 2, 3), runs, strict=True):
             assert len(f.crossings) > 50 and len(f.events) >= 2 * len(f.crossings) - 2, seed

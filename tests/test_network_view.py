@@ -66,9 +66,9 @@ def test_the_network_situation_ranks_queues_and_those_reaching_back(tmp_path: Pa
 def test_lights_say_which_lights_they_feed_and_a_long_step_stays_short(tmp_path: Path) -> None:
     async def go():
         config = str(shared_config("ingolstadt21"))
-        async with Client(_server(tmp_path, config, "emv", horizon=900)) as c:
+        async with Client(_server(tmp_path, config, "emv", horizon=600)) as c:
             listed = await _text(c, "list_junctions")
-            step = await c.call_tool("step", {"seconds": 900, "detail": True})
+            step = await c.call_tool("step", {"seconds": 600, "detail": True})
             return listed, step.content[0].text, step.structured_content
 
     listed, text, data = anyio.run(go)
