@@ -96,10 +96,11 @@ def draw_junction(
             ax.plot(x, y, marker="*", markersize=14, color="#1f5fd6", zorder=6)
             ax.annotate(f"{e.label} {e.distance_m:.0f} m", (x, y), xytext=(4, 4),
                         textcoords="offset points", fontsize=7, color="#1f5fd6",
-                        zorder=7)  # fmt: skip
+                        zorder=7, parse_math=False)  # fmt: skip
     _square_window(ax, lanes)
     ax.axis("off")
-    ax.set_title(title, fontsize=8)
+    # as written: SUMO ids may hold "$", which matplotlib would read as mathtext and fail on
+    ax.set_title(title, fontsize=8, parse_math=False)
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=90)
     return buffer.getvalue()

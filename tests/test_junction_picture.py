@@ -80,6 +80,13 @@ def picture(spec: RunSpec, tmp_path: Path, junction: str | None, until_emergency
     return anyio.run(go)
 
 
+def test_ids_with_dollar_signs_are_drawn_as_written() -> None:
+    # SUMO accepts vehicle ids like "$x^$"; read as mathtext they ended the drawing in an error
+    lane = LaneDrawing(((0.0, -100.0), (0.0, -8.0)), True, "G")
+    png = draw_junction([lane], [EmergencyMark("$x^$", lane.shape, 40.0)], "J: EMERGENCY $x^$")
+    assert png.startswith(b"\x89PNG")
+
+
 def test_render_junction_returns_an_image_and_a_caption(tmp_path: Path) -> None:
     r = picture(RunSpec(scenario="emv+rbi+so", horizon=1800), tmp_path, "J", True)
     assert not r.is_error and [c.type for c in r.content] == ["image", "text"]
