@@ -40,6 +40,17 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"lalight: error: {message}{where}\n")
 
 
+def picture_count(text: str) -> int:
+    """``--pictures``: a whole number, 0 or more."""
+    try:
+        count = int(text)
+    except ValueError:
+        count = -1
+    if count < 0:
+        raise argparse.ArgumentTypeError(f"must be a whole number, 0 or more, got {text!r}")
+    return count
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(prog="lalight", description="LA-Light over SUMO")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
@@ -96,7 +107,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     agent.add_argument(
         "--pictures",
-        type=int,
+        type=picture_count,
         default=0,
         help="keep render_junction's picture of the N most interesting decisions in "
         "OUT/pictures (lalight report --pictures lists them)",
@@ -113,7 +124,7 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--out", default=None, help="folder for the PNG plots")
     report.add_argument(
         "--pictures",
-        type=int,
+        type=picture_count,
         default=0,
         help="list (and copy to --out) the N most interesting decisions' pictures, taken by "
         "lalight agent --pictures",

@@ -133,6 +133,8 @@ CASES = [
     (["report", "{foreign_trace}"], "line 1 is not a decision record of lalight agent"),
     (["report", "{text_trace}"], "line 1 is not JSON"),
     (["report", "{foreign_trace}", "--out", "{file}"], "is a file, not a folder"),
+    (["report", "{foreign_trace}", "--pictures", "-2"], "--pictures: must be a whole number"),
+    (["agent", "--network", "four_way", "--pictures", "x"], "--pictures: must be a whole number"),
     (["train", "--out", "{file}"], "is a file, not a folder"),
 ]
 
