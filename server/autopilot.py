@@ -77,6 +77,15 @@ class Autopilot:
         else:
             self.held.discard(junction_id)
 
+    def live_holds(self, sim: Simulation) -> dict[str, list[Hold]]:
+        """Per junction, its holds that still last (none is removed: ``holding`` does that
+        at the next decision interval)."""
+        return {
+            jid: live
+            for jid, stack in self.holds.items()
+            if (live := [h for h in stack if h.over(sim, jid) is None])
+        }
+
     def holding(self, sim: Simulation, junction_id: str) -> Hold | None:
         """The hold that decides ``junction_id``'s phase now, once the ended ones are gone."""
         holds = self.holds.get(junction_id)

@@ -114,11 +114,7 @@ class LiveRun:
         return cm.ScenarioLoaded.of(self.prepared, self.names, self.autopilot_name)
 
     def list_junctions(self) -> cm.JunctionList:
-        holds = {
-            jid: live
-            for jid, stack in self.autopilot.holds.items()
-            if (live := [h for h in stack if h.over(self.sim, jid) is None])
-        }
+        holds = self.autopilot.live_holds(self.sim)
         return cm.JunctionList.of(
             self.prepared, self.sim.time, self.names, self.autopilot_name, holds, self.fed
         )

@@ -52,6 +52,7 @@ class EmergencyApproach:
 
 @dataclass
 class _Followed:
+    route_id: str  # SUMO gives a rerouted vehicle a new one
     route: tuple[str, ...]
     lights: list[RouteLight]
     lengths: list[float]
@@ -89,12 +90,13 @@ class EmergencyTracker:
         return self.network.edge_length(edge) if edge in self.network.edge_lanes else 0.0
 
     def _follow(self, vid: str) -> _Followed:
-        route = tuple(self.sumo.vehicle.getRoute(vid))
+        route_id = self.sumo.vehicle.getRouteID(vid)
         known = self.followed.get(vid)
-        if known is not None and known.route == route:
-            return known
+        if known is not None and known.route_id == route_id:
+            return known  # the usual case: the route is read only when it changes
+        route = tuple(self.sumo.vehicle.getRoute(vid))
         lights = lights_on_route(route, self.movements)
-        followed = _Followed(route, lights, [self._length(e) for e in route])
+        followed = _Followed(route_id, route, lights, [self._length(e) for e in route])
         if known is not None:  # rerouted: what it passed and was told stays said
             done = {(x.light, known.route[x.arrive]) for x in known.lights[: known.next]}
             said = {
