@@ -15,10 +15,13 @@ the signal is never left without a decision.
 Modes: ``la-light`` (tools and reasoning), ``vanilla-llm`` (the paper's baseline: no tools,
 the observation as text, a direct answer) and ``event-triggered`` (the server's autopilot
 decides unless ``get_junction_situation`` reports an anomaly; then the decider does).
+``network`` is not a loop per junction: one supervisor decides for the whole map
+(``network_supervisor``).
 """
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
@@ -66,10 +69,24 @@ class AgentConfig:
     memory_tokens: int = 1200
     images: bool = False  # show the LLM render_junction's picture with each task (vision models)
     pictures: int = 0  # keep render_junction's picture of this many most interesting decisions
+    # network mode: at most this many simulated seconds per wall second, the simulation not
+    # waiting for the decider (1.0: real time); None: as fast as the decider allows
+    pace: float | None = None
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
             raise ValueError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
+        if self.pace is not None and self.mode != "network":
+            raise ValueError(
+                f"pacing (--realtime, --pace) is for --mode network: {self.mode} decides every "
+                "junction each interval while the simulation waits"
+            )
+        if self.pace is not None and not (math.isfinite(self.pace) and self.pace > 0):
+            raise ValueError(f"pace must be a positive number, got {self.pace:g}")
+        if self.mode == "network" and (self.images or self.pictures):
+            raise ValueError(
+                "--images and --pictures show one junction per decision: not with --mode network"
+            )
 
 
 def without_detail(schema: dict[str, Any]) -> dict[str, Any]:
@@ -82,6 +99,8 @@ class DecisionAborted(Exception):
 
 
 class LaLightAgent:
+    llm_tools = LLM_TOOLS
+
     def __init__(
         self,
         client: Client,
@@ -128,7 +147,7 @@ class LaLightAgent:
 
     async def setup(self) -> list[str]:
         listed = await self.client.list_tools()
-        allowed = set(LLM_TOOLS) - (
+        allowed = set(self.llm_tools) - (
             set() if self.config.use_snapshot else {"get_junction_snapshot"}
         )
         # the LLM reads text answers: the detail switch would only cost it tokens
@@ -249,6 +268,10 @@ class LaLightAgent:
         record.llm_latency_s = round(record.llm_latency_s + reply.latency, 4)
         record.tokens_in += reply.tokens_in
         record.tokens_out += reply.tokens_out
+        record.tokens_cached += reply.tokens_cached
+        record.request_chars += reply.request.chars
+        record.cacheable_chars += reply.request.cacheable_chars
+        record.response_chars += reply.response_chars
         return reply
 
     def _task(self, jid: str, time_s: float) -> str:
@@ -352,11 +375,18 @@ class LaLightAgent:
             f"{aux['rationale']}",
         }
 
-    async def _execute(self, jid: str, decision: dict[str, str], record: DecisionRecord) -> None:
-        """Step 5: apply through the interlock, then record the explanation."""
+    async def _execute(
+        self,
+        jid: str,
+        decision: dict[str, str],
+        record: DecisionRecord,
+        hold: dict[str, Any] | None = None,
+    ) -> None:
+        """Step 5: apply through the interlock (with ``hold``: set_phase's hold_s or
+        until_left), then record the explanation."""
         args = {"junction_id": jid, "phase_id": decision["phase_id"]}
         applied = await self._structured(
-            "set_phase", {**args, "explanation": decision["explanation"]}, record
+            "set_phase", {**args, "explanation": decision["explanation"], **(hold or {})}, record
         )
         justified = await self._structured(
             "justify_decision_logic", {**args, "explanation": decision["explanation"]}, record
@@ -389,6 +419,11 @@ async def run_agent(
     async with Client(target, client_info=info) as client:
         if on_connected is not None:
             await on_connected(client)
-        agent = LaLightAgent(client, config, backend, trace)
+        if config.mode == "network":
+            from .network_supervisor import NetworkSupervisor
+
+            agent: LaLightAgent = NetworkSupervisor(client, config, backend, trace)
+        else:
+            agent = LaLightAgent(client, config, backend, trace)
         metrics = await agent.run()
         return metrics, agent

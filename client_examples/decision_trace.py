@@ -41,6 +41,12 @@ class DecisionRecord:
     llm_latency_s: float = 0.0
     tokens_in: int = 0
     tokens_out: int = 0
+    # what the LLM requests cost (see llm_backends); in network mode a supervision cycle's
+    # requests are counted on its first record
+    request_chars: int = 0
+    cacheable_chars: int = 0
+    response_chars: int = 0
+    tokens_cached: int = 0
     queue_total: float = 0.0
     emergency: list[str] = field(default_factory=list)
     blocked_phase: bool = False  # the phase applied serves only blocked movements
@@ -48,6 +54,10 @@ class DecisionRecord:
     @property
     def round_trips(self) -> int:
         return len(self.tool_calls)
+
+
+# fields a trace written before they existed lacks (read as 0)
+LATER_FIELDS = ("request_chars", "cacheable_chars", "response_chars", "tokens_cached")
 
 
 class TraceWriter:

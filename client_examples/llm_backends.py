@@ -2,6 +2,12 @@
 
 Messages are kept in a neutral form (role user / assistant / tool) and converted to each
 provider's format here; MCP tool schemas become OpenAI functions or Anthropic tools.
+
+Each reply also counts what its request cost: the characters of the tools, system prompt and
+messages as sent (in JSON, in the order providers cache them: tools, system, messages), how
+many of them begin the same as one of the backend's recent requests (what a provider's prompt
+cache could serve: OpenAI caches such prefixes by itself, Anthropic from the breakpoint set
+here after the system prompt) and the provider's own count of cached input tokens.
 """
 
 from __future__ import annotations
@@ -15,6 +21,7 @@ from typing import Any, Protocol, TypeVar
 
 DEFAULT_TIMEOUT = 30.0
 DEFAULT_RETRIES = 2
+RECENT_REQUESTS = 8  # earlier requests a new one's cacheable prefix is looked for in
 
 
 @dataclass(frozen=True)
@@ -42,16 +49,61 @@ class Message:
 
 
 @dataclass(frozen=True)
+class RequestSize:
+    chars: int  # tools, system prompt and messages as sent, in JSON
+    cacheable_chars: int  # of those, the prefix shared with a recent request
+
+
+@dataclass(frozen=True)
 class LLMReply:
     text: str
     tool_calls: list[ToolCall]
     tokens_in: int
     tokens_out: int
     latency: float
+    request: RequestSize = RequestSize(0, 0)
+    tokens_cached: int = 0  # input tokens the provider says it served from its cache
+
+    @property
+    def response_chars(self) -> int:
+        calls = (c.name + (c.raw_arguments or json.dumps(c.arguments)) for c in self.tool_calls)
+        return len(self.text) + sum(map(len, calls))
+
+
+def common_prefix(a: str, b: str) -> int:
+    """The length of the longest common prefix of ``a`` and ``b`` (by halving: each
+    comparison of slices runs in C)."""
+    low, high = 0, min(len(a), len(b))
+    while low < high:
+        mid = (low + high + 1) // 2
+        if a[:mid] == b[:mid]:
+            low = mid
+        else:
+            high = mid - 1
+    return low
+
+
+class RequestMeter:
+    """Sizes requests in cache order, finds the prefix each shares with a recent one, and
+    keeps the totals of every request sent (one given up on at a deadline included)."""
+
+    def __init__(self) -> None:
+        self.recent: list[str] = []
+        self.requests = self.chars = self.cacheable_chars = 0
+
+    def measure(self, *parts: Any) -> RequestSize:
+        text = "".join(json.dumps(p, separators=(",", ":")) for p in parts if p)
+        shared = max((common_prefix(text, earlier) for earlier in self.recent), default=0)
+        self.recent = [*self.recent[-(RECENT_REQUESTS - 1) :], text]
+        self.requests += 1
+        self.chars += len(text)
+        self.cacheable_chars += shared
+        return RequestSize(len(text), shared)
 
 
 class LLMBackend(Protocol):
     label: str
+    meter: RequestMeter
 
     async def complete(
         self, system: str, messages: list[Message], tools: list[ToolSpec] | None
@@ -101,6 +153,7 @@ class OpenAIBackend:
             timeout=timeout,
             max_retries=retries,
         )
+        self.meter = RequestMeter()
 
     @staticmethod
     def convert(system: str, messages: list[Message]) -> list[dict[str, Any]]:
@@ -161,6 +214,7 @@ class OpenAIBackend:
         }
         if tools:
             kwargs["tools"] = self.tool_format(tools)
+        size = self.meter.measure(kwargs.get("tools"), kwargs["messages"])
         response, latency = await timed(self.client.chat.completions.create(**kwargs))
         choice = response.choices[0].message
         calls = []
@@ -168,12 +222,15 @@ class OpenAIBackend:
             args, raw = _parse_arguments(c.function.arguments)
             calls.append(ToolCall(c.id, c.function.name, args, raw))
         usage = response.usage
+        details = getattr(usage, "prompt_tokens_details", None)
         return LLMReply(
             text=choice.content or "",
             tool_calls=calls,
             tokens_in=usage.prompt_tokens if usage else 0,
             tokens_out=usage.completion_tokens if usage else 0,
             latency=latency,
+            request=size,
+            tokens_cached=(getattr(details, "cached_tokens", None) or 0) if details else 0,
         )
 
 
@@ -200,6 +257,7 @@ class AnthropicBackend:
             timeout=timeout,
             max_retries=retries,
         )
+        self.meter = RequestMeter()
 
     @staticmethod
     def convert(messages: list[Message]) -> list[dict[str, Any]]:
@@ -247,23 +305,31 @@ class AnthropicBackend:
     ) -> LLMReply:
         kwargs: dict[str, Any] = {
             "model": self.model,
-            "system": system,
+            # a cache breakpoint after the fixed prefix (tools, then the system prompt)
+            "system": [{"type": "text", "text": system, "cache_control": {"type": "ephemeral"}}],
             "messages": self.convert(messages),
             "max_tokens": self.max_tokens,
         }
         if tools:
             kwargs["tools"] = self.tool_format(tools)
+        size = self.meter.measure(kwargs.get("tools"), kwargs["system"], kwargs["messages"])
         response, latency = await timed(self.client.messages.create(**kwargs))
         text = "".join(b.text for b in response.content if b.type == "text")
         calls = [
             ToolCall(b.id, b.name, dict(b.input)) for b in response.content if b.type == "tool_use"
         ]
+        usage = response.usage
+        cached = getattr(usage, "cache_read_input_tokens", None) or 0
+        written = getattr(usage, "cache_creation_input_tokens", None) or 0
         return LLMReply(
             text=text,
             tool_calls=calls,
-            tokens_in=response.usage.input_tokens,
-            tokens_out=response.usage.output_tokens,
+            # Anthropic's input_tokens leaves out what was read from or written to the cache
+            tokens_in=usage.input_tokens + cached + written,
+            tokens_out=usage.output_tokens,
             latency=latency,
+            request=size,
+            tokens_cached=cached,
         )
 
 

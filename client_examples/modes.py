@@ -1,3 +1,3 @@
 """The agent's modes, importable without loading the MCP client."""
 
-MODES = ("la-light", "vanilla-llm", "event-triggered")
+MODES = ("la-light", "vanilla-llm", "event-triggered", "network")

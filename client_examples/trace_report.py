@@ -10,9 +10,9 @@ from pathlib import Path
 from typing import Any
 
 from .decision_pictures import INDEX as PICTURE_INDEX
-from .decision_trace import DecisionRecord
+from .decision_trace import LATER_FIELDS, DecisionRecord
 
-FIELDS = tuple(f.name for f in fields(DecisionRecord))
+FIELDS = tuple(f.name for f in fields(DecisionRecord) if f.name not in LATER_FIELDS)
 
 
 def read_records(trace: Path) -> list[dict[str, Any]]:
@@ -40,7 +40,31 @@ def read_records(trace: Path) -> list[dict[str, Any]]:
     return records
 
 
-def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
+def llm_figures(records: list[dict[str, Any]], horizon: float | None) -> dict[str, Any]:
+    """What the LLM's requests cost: in all, per request, per simulated hour (with the run's
+    ``horizon``) and the share of request characters a prompt cache could serve."""
+    calls = sum(r["llm_calls"] for r in records)
+    if not calls:
+        return {}
+    sent = sum(r.get("request_chars", 0) for r in records)
+    figures: dict[str, Any] = {
+        "request_chars": sent,
+        "request_chars_per_call": round(sent / calls),
+        "cacheable_share": round(sum(r.get("cacheable_chars", 0) for r in records) / sent, 4)
+        if sent
+        else 0.0,
+        "response_chars": sum(r.get("response_chars", 0) for r in records),
+        "tokens_cached": sum(r.get("tokens_cached", 0) for r in records),
+    }
+    if horizon:
+        hours = horizon / 3600
+        figures["llm_calls_per_hour"] = round(calls / hours, 1)
+        figures["request_chars_per_hour"] = round(sent / hours)
+        figures["tokens_in_per_hour"] = round(sum(r["tokens_in"] for r in records) / hours)
+    return figures
+
+
+def summarise(records: list[dict[str, Any]], horizon: float | None = None) -> dict[str, Any]:
     if not records:
         return {"decisions": 0}
     latencies = [r["latency_s"] for r in records]
@@ -58,6 +82,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
         "llm_calls": sum(r["llm_calls"] for r in records),
         "tokens_in": sum(r["tokens_in"] for r in records),
         "tokens_out": sum(r["tokens_out"] for r in records),
+        **llm_figures(records, horizon),
         "tool_round_trips_per_decision": round(
             statistics.mean(len(r["tool_calls"]) for r in records), 2
         ),
@@ -65,7 +90,8 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
         "llm_latency_p50_s": round(statistics.median(llm), 4) if llm else 0.0,
         "blocked_phase_greens": sum(r["blocked_phase"] for r in records),
         "decisions_with_emergency": sum(bool(r["emergency"]) for r in records),
-        "phases": dict(Counter(r["phase_id"] for r in records)),
+        # in network mode a light left to the autopilot has no phase of the decider's
+        "phases": dict(Counter(r["phase_id"] or "autopilot" for r in records)),
     }
 
 
@@ -76,7 +102,10 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     by_junction: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for r in records:
-        by_junction[r["junction_id"]].append(r)
+        if r["phase_id"]:  # network mode: a light left to the autopilot got no phase
+            by_junction[r["junction_id"]].append(r)
+    if not by_junction:
+        return []
     shown = sorted(by_junction)[:6]  # a readable number of junctions
     paths = []
 
@@ -133,14 +162,22 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
 
 def report(trace: Path, out_dir: Path | None = None, pictures: int = 0) -> str:
     records = read_records(trace)
-    summary = summarise(records)
+    summary = summarise(records, run_horizon(trace.parent))
     lines = [f"{k}: {v}" for k, v in summary.items()]
-    if records:
-        paths = plot(records, out_dir or trace.parent)
+    paths = plot(records, out_dir or trace.parent) if records else []
+    if paths:
         lines.append("plots: " + ", ".join(str(p) for p in paths))
     if pictures:
         lines += picture_lines(trace.parent, out_dir, pictures)
     return "\n".join(lines)
+
+
+def run_horizon(run_dir: Path) -> float | None:
+    """The simulated seconds of the run whose summary.json lies beside the trace, if any."""
+    try:
+        return float(json.loads((run_dir / "summary.json").read_text())["horizon"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
 
 
 def picture_lines(run_dir: Path, out_dir: Path | None, count: int) -> list[str]:

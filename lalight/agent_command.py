@@ -21,7 +21,7 @@ from mcp.client.stdio import stdio_client
 from advisors import check_name
 from client_examples.agent_loop import MODES, AgentConfig, LaLightAgent, trace_path
 from client_examples.agent_loop import run_agent as run_loop
-from client_examples.decision_trace import TraceWriter
+from client_examples.decision_trace import DecisionRecord, TraceWriter
 from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
 from server.http_transport import TOKEN_ENV, load_token
@@ -55,6 +55,7 @@ class AgentOptions:
     images: bool = False  # attach render_junction's picture to the LLM's task
     pictures: int = 0  # pictures of the most interesting decisions kept in OUT/pictures
     gui: bool = False  # our server's simulation in sumo-gui
+    pace: float | None = None  # network mode: simulated s per wall s, not waiting for the LLM
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -205,6 +206,29 @@ def _connect_and_run(
             server_log.unlink()  # no server of ours ran: it was in-process or at --url
 
 
+def agent_figures(agent: LaLightAgent, records: list[DecisionRecord]) -> AgentFigures:
+    """The run's counts; the LLM's from every request sent, one given up on at a deadline
+    (whose answer no record holds) included."""
+    pacer = getattr(agent, "pacer", None)
+    simulated = agent.time - pacer.start_time if pacer is not None else 0.0
+    meter = agent.backend.meter if agent.backend is not None else None
+    return AgentFigures(
+        llm=agent.llm_label,
+        decisions=len(records),
+        fallbacks=sum(r.fallback for r in records),
+        blocked_phase_greens=sum(r.blocked_phase for r in records),
+        llm_calls=meter.requests if meter else 0,
+        request_chars=meter.chars if meter else 0,
+        cacheable_chars=meter.cacheable_chars if meter else 0,
+        response_chars=sum(r.response_chars for r in records),
+        tokens_in=sum(r.tokens_in for r in records),
+        tokens_out=sum(r.tokens_out for r in records),
+        tokens_cached=sum(r.tokens_cached for r in records),
+        pace=pacer.pace if pacer is not None else 0.0,
+        wall_per_simulated=round(pacer.wall_seconds() / simulated, 4) if simulated else 0.0,
+    )
+
+
 def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
     """Run the agent and write summary.json and trace.jsonl (plus the simulation's
     tripinfo.xml and events.json when the server ran here) into ``out``."""
@@ -216,6 +240,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         use_snapshot=options.use_snapshot,
         images=options.images,
         pictures=options.pictures,
+        pace=options.pace,
     )
     inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
     clear_outputs(out, inputs)
@@ -243,13 +268,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         incidents=scenario.get("events", {}).get("roadblocks", 0),
         sensor_outage_share=scenario.get("sensor_outage_share", 0.0),
         synthetic_network=scenario.get("synthetic_network", False),
-        agent=AgentFigures(
-            llm=agent.llm_label,
-            decisions=len(records),
-            fallbacks=sum(r.fallback for r in records),
-            blocked_phase_greens=sum(r.blocked_phase for r in records),
-            llm_calls=agent.llm_calls,
-        ),
+        agent=agent_figures(agent, records),
         spec=None if options.url else spec,
         wall_seconds=wall,
     )

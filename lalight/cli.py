@@ -93,6 +93,19 @@ def build_parser() -> argparse.ArgumentParser:
         help="seconds per decision before the fallback",
     )
     agent.add_argument("--concurrency", type=int, default=4, help="junctions decided at once")
+    pacing = agent.add_mutually_exclusive_group()
+    pacing.add_argument(
+        "--realtime",
+        action="store_true",
+        help="--mode network: run the simulation at wall-clock speed, not waiting for the LLM; "
+        "its deadline is the decision interval, a late answer leaves the lights to the autopilot",
+    )
+    pacing.add_argument(
+        "--pace",
+        type=float,
+        default=None,
+        help="--mode network: as --realtime at this many simulated seconds per wall second",
+    )
     agent.add_argument(
         "--no-snapshot", action="store_true", help="hide get_junction_snapshot from the LLM"
     )
@@ -208,6 +221,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         images=args.images,
         pictures=args.pictures,
         gui=args.gui,
+        pace=1.0 if args.realtime else args.pace,
     )
     out = output_folder(args.out)
     summary = run_agent(spec, options, out)

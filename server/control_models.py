@@ -94,6 +94,7 @@ class ScenarioLoaded(BaseModel):
     scenario: str
     seed: int
     horizon: float
+    interval: float = Field(description="decision interval (s): a step's default length")
     junctions: list[str]
     autopilot: str = Field(description="advisor driving every junction not set before a step")
     synthetic_network: bool
@@ -110,6 +111,7 @@ class ScenarioLoaded(BaseModel):
             scenario=run.spec.scenario,
             seed=run.spec.seed,
             horizon=run.spec.horizon,
+            interval=run.spec.interval,
             junctions=[names.name[jid] for jid in junctions],
             autopilot=autopilot,
             synthetic_network=bool(src.bundled and src.bundled.synthetic),
@@ -127,8 +129,9 @@ class ScenarioLoaded(BaseModel):
     def to_text(self) -> str:
         return (
             f"loaded {self.network} ({self.description}) scenario {self.scenario} seed {self.seed}"
-            f" horizon {self.horizon:g} s; junctions: {', '.join(self.junctions)}; autopilot "
-            f"{self.autopilot}; events " + ", ".join(f"{k} {v}" for k, v in self.events.items())
+            f" horizon {self.horizon:g} s, interval {self.interval:g} s; junctions: "
+            f"{', '.join(self.junctions)}; autopilot {self.autopilot}; events "
+            + ", ".join(f"{k} {v}" for k, v in self.events.items())
         )
 
 

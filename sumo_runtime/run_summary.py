@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 
 from .interlock import InterlockConfig
@@ -16,13 +16,41 @@ SUMMARY_FILE = "summary.json"
 
 @dataclass(frozen=True)
 class AgentFigures:
-    """The agent controllers' own counts (absent for the signal controllers)."""
+    """The agent controllers' own counts (absent for the signal controllers). The LLM's
+    requests are measured in characters of what was sent (tools, system prompt, messages, as
+    JSON), ``cacheable_chars`` the part that repeats the start of a recent request (what a
+    provider's prompt cache can serve), and in the provider's tokens."""
 
     llm: str
     decisions: int
     fallbacks: int
     blocked_phase_greens: int
     llm_calls: int
+    request_chars: int = 0
+    cacheable_chars: int = 0
+    response_chars: int = 0
+    tokens_in: int = 0
+    tokens_out: int = 0
+    tokens_cached: int = 0
+    pace: float = 0.0  # network mode: simulated s per wall s asked for; 0 = unpaced
+    wall_per_simulated: float = 0.0  # paced runs only: wall s per simulated s (1.0 on time)
+
+    def rates(self, horizon: float) -> dict[str, float]:
+        """Per simulated hour and per request, and the cacheable share of the requests."""
+        hours = horizon / 3600
+        per_request = self.request_chars / self.llm_calls if self.llm_calls else 0.0
+        return {
+            "llm_calls_per_hour": round(self.llm_calls / hours, 1),
+            "request_chars_per_hour": round(self.request_chars / hours),
+            "tokens_in_per_hour": round(self.tokens_in / hours),
+            "request_chars_per_call": round(per_request),
+            "cacheable_share": round(self.cacheable_chars / self.request_chars, 4)
+            if self.request_chars
+            else 0.0,
+            "llm_decision_share": round(1 - self.fallbacks / self.decisions, 4)
+            if self.decisions
+            else 0.0,
+        }
 
 
 @dataclass(frozen=True)
@@ -85,6 +113,7 @@ class RunSummary:
         }
         if self.agent is not None:
             data.update(asdict(self.agent))
+            data.update(self.agent.rates(self.horizon))
         if self.spec is not None:
             data["spec"] = asdict(self.spec)
         return data
@@ -111,7 +140,10 @@ class RunSummary:
                 agent = AgentFigures(
                     llm=str(data["llm"]),
                     **{
-                        f.name: int(_number(data, f.name))
+                        # a summary written before a figure existed lacks it: its default
+                        f.name: type(f.default)(_number(data, f.name))
+                        if f.name in data or f.default is MISSING
+                        else f.default
                         for f in fields(AgentFigures)
                         if f.name != "llm"
                     },
@@ -163,6 +195,19 @@ class RunSummary:
                 f"  decisions {a.decisions} by {a.llm}, fallbacks {a.fallbacks}, "
                 f"LLM calls {a.llm_calls}"
             )
+            if a.llm_calls:
+                r = a.rates(self.horizon)
+                lines.append(
+                    f"  per simulated hour: {r['llm_calls_per_hour']:g} LLM calls, "
+                    f"{r['request_chars_per_hour'] / 1e6:.2f} M request chars "
+                    f"({r['cacheable_share']:.0%} cacheable), "
+                    f"{r['tokens_in_per_hour'] / 1e6:.2f} M input tokens"
+                )
+            if a.pace:
+                lines.append(
+                    f"  paced at {a.pace:g}x real time: wall / simulated time "
+                    f"{a.wall_per_simulated:.3f}"
+                )
         if self.synthetic_network:
             lines.append("  (shanghai is a synthetic reconstruction of the paper's network)")
         return "\n".join(lines)
