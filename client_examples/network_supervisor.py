@@ -121,10 +121,10 @@ class NetworkSupervisor(LaLightAgent):
                 self.time = stepped["time"]
                 self._note_events(stepped["new_events"])
                 owed = owed or triggering(stepped["new_events"])
+                if self.pacer is not None:  # the second just simulated ends on the wall clock
+                    await self.pacer.wait_for(self.time)
                 if stepped["done"]:
                     break
-                if self.pacer is not None:
-                    await self.pacer.wait_for(self.time)
             tg.cancel_scope.cancel()  # a cycle still thinking at the horizon decides nothing
         metrics, _, _ = await self._call("get_metrics", {})
         return metrics
