@@ -1,7 +1,8 @@
 """The network supervisor in real time against a slow fake LLM (not a test).
 
 ``python -m benchmarks.network_realtime [--network N] [--scenario emv+rbi] [--seed 1]
-[--horizon 3600] [--delay 1.5] [--pace 1] [--out DIR]``
+[--horizon 3600] [--delay 1.5] [--pace 1] [--out DIR]``: the run (summary.json, trace.jsonl)
+goes to DIR, the figures to stdout and DIR/realtime.json.
 
 Runs ``lalight agent --mode network --pace P`` (over stdio, as the command does) against the
 fake OpenAI-compatible endpoint answering every request after ``--delay`` s, and reports
@@ -112,7 +113,7 @@ def main() -> None:
             "att": summary.metrics.att,
             "aewt": summary.metrics.aewt,
         },
-        None,
+        str(Path(args.out) / "realtime.json"),
     )
 
 
