@@ -141,7 +141,7 @@ class RunSummary:
                     llm=str(data["llm"]),
                     **{
                         # a summary written before a figure existed lacks it: its default
-                        f.name: type(f.default)(_number(data, f.name))
+                        f.name: (float if f.type == "float" else int)(_number(data, f.name))
                         if f.name in data or f.default is MISSING
                         else f.default
                         for f in fields(AgentFigures)

@@ -17,6 +17,7 @@ from client_examples.llm_backends import OpenAIBackend, RequestMeter, common_pre
 from client_examples.network_answer import parse_answer
 from client_examples.network_supervisor import triggering
 from client_examples.pacing import Pacer
+from client_examples.trace_report import summarise
 from lalight.agent_command import agent_figures
 from server.app import build_server
 from server.session import Session
@@ -157,10 +158,10 @@ def test_paced_supervision_keeps_time_falls_back_when_late_and_counts_its_reques
     tmp_path: Path,
 ) -> None:
     """Paced 10x (a decision interval of 5 s is 0.5 s of wall time, the cycle's deadline),
-    with answers after 0.15 s, and every third cycle's after 0.6 s: too late."""
+    with answers after 0.05 s, and every third cycle's after 1 s: too late."""
     spec = RunSpec(scenario="emv", horizon=150)
     server, runs = _serve(spec, tmp_path)
-    respond, cycles = _late_every_third_cycle(0.15, 0.6)
+    respond, cycles = _late_every_third_cycle(0.05, 1.0)
     with FakeLLM(respond) as fake:
         backend = OpenAIBackend("fake", base_url=fake.base_url, api_key="k", retries=0)
         config = AgentConfig(mode="network", pace=10.0)
@@ -203,3 +204,10 @@ def test_paced_supervision_keeps_time_falls_back_when_late_and_counts_its_reques
     rates = figures.rates(spec.horizon)
     assert rates["llm_calls_per_hour"] == round(figures.llm_calls * 24, 1)
     assert rates["llm_decision_share"] == round(len(on_time) / len(records), 4) < 1
+    # lalight report: the answered requests of the trace, per simulated hour
+    shown = summarise(records, spec.horizon)
+    answered = sum(r["llm_calls"] for r in records)
+    assert shown["llm_calls"] == answered < figures.llm_calls
+    assert shown["llm_calls_per_hour"] == round(answered * 24, 1)
+    assert shown["request_chars"] == sum(r["request_chars"] for r in records) > 0
+    assert shown["phases"]["autopilot"] == len(late) + len(refused)

@@ -133,3 +133,28 @@ def test_a_summary_from_before_the_junction_blocker_option_reads_as_never(tmp_pa
     del older["spec"]["ignore_junction_blocker"]  # written before 2026-12-17
     path.write_text(json.dumps(older))
     assert RunSummary.read(path).spec.ignore_junction_blocker is None
+
+
+def test_an_agent_summary_from_before_the_llm_figures_reads_them_as_zero(tmp_path) -> None:
+    import json
+
+    from sumo_runtime.metrics import Metrics
+    from sumo_runtime.run_summary import AgentFigures, RunSummary
+
+    metrics = Metrics(60.0, 10.0, 0.0, 0.0, 5, 0, 5, 0, 0, 0, 0.0, 0.0)
+    agent = AgentFigures("openai:m", 12, 1, 0, 30, request_chars=90_000, cacheable_chars=81_000,
+                         tokens_in=22_000, pace=1.0, wall_per_simulated=1.002)  # fmt: skip
+    summary = RunSummary("four_way", "emv", "network", 1, 1800.0, metrics, 1, 0, 0.0, False,
+                         agent=agent)  # fmt: skip
+    path = summary.write(tmp_path)
+    written = json.loads(path.read_text())
+    # per simulated hour (the run was half an hour), per call, and the cacheable share
+    assert written["llm_calls_per_hour"] == 60.0 and written["request_chars_per_hour"] == 180_000
+    assert written["request_chars_per_call"] == 3000 and written["cacheable_share"] == 0.9
+    assert written["llm_decision_share"] == round(11 / 12, 4)
+    assert RunSummary.read(path).agent == agent
+    for later in ("request_chars", "cacheable_chars", "tokens_in", "pace", "wall_per_simulated"):
+        del written[later]  # written before 2026-12-21
+    path.write_text(json.dumps(written))
+    older = RunSummary.read(path).agent
+    assert older is not None and (older.llm_calls, older.request_chars, older.pace) == (30, 0, 0.0)
