@@ -12,8 +12,9 @@ back, LLM requests and request characters per simulated hour, and the cacheable 
 The fake model is a scripted supervisor, so only the cost and the pacing are measured, not
 decision quality: for the first light its situation names with an emergency vehicle it
 looks closer (one ``get_junction_situation`` call), then it asks for the phase that frees
-each emergency vehicle standing or within 8 s of its light, held until the vehicle has left;
-every other light it leaves to the autopilot.
+each emergency vehicle standing or within 8 s of its light, held until the vehicle has left,
+unless its holds already hold that light for it; every other light it leaves to the
+autopilot.
 """
 
 from __future__ import annotations
@@ -21,11 +22,13 @@ from __future__ import annotations
 import argparse
 import json
 import re
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
 from benchmarks.fake_llm import FakeLLM, reply_text, reply_tools
 from benchmarks.result_file import report
+from client_examples.decision_trace import read_trace
 from lalight.agent_command import AgentOptions, run_agent
 from sumo_runtime.run_spec import RunSpec
 
@@ -34,6 +37,7 @@ EMERGENCY = re.compile(
     r"[^)]*\)(?:, (?:ETA (?P<eta>\d+) s|(?P<unknown>ETA unknown)))?",
     re.MULTILINE,
 )
+HELD = re.compile(r"(\S+) P\d+ until (\S+?)(?:,|$)")  # "your holds: J P1 until v, ..."
 SERVE_WITHIN_S = 8
 
 
@@ -45,7 +49,8 @@ def supervisor(delay: float):
         task = next(m["content"] for m in messages if m["role"] == "user")
         if messages[-1]["role"] == "user" and messages[-1]["content"].startswith("Not feasible"):
             return reply_text(""), delay  # leave those lights to the autopilot
-        lights = list(EMERGENCY.finditer(task))
+        held = set(HELD.findall(task.partition("your holds: ")[2]))
+        lights = [e for e in EMERGENCY.finditer(task) if (e["light"], e["vehicle"]) not in held]
         looked = any(m["role"] == "tool" for m in messages)
         if lights and not looked:
             light = lights[0]["light"]
@@ -68,6 +73,12 @@ def supervisor(delay: float):
         return reply_text("\n".join(dict.fromkeys(lines))), delay
 
     return respond
+
+
+def reasons(run: Path) -> dict[str, int]:
+    """The fallbacks of the run's trace, by the start of their reason."""
+    records = read_trace(run / "trace.jsonl")
+    return dict(Counter(r["fallback_reason"][:40] for r in records if r["fallback"]))
 
 
 def main() -> None:
@@ -107,6 +118,7 @@ def main() -> None:
             "decisions": a.decisions,
             "fallbacks": a.fallbacks,
             "fallback_share": round(a.fallbacks / a.decisions, 4) if a.decisions else 0.0,
+            "fallback_reasons": reasons(Path(args.out)),
             "llm_requests": a.llm_calls,
             "requests_the_endpoint_received": sent,
             **rates,
