@@ -3,7 +3,7 @@ scenario, as ratios of seed means, from sweep folders (their ``results.csv``, an
 emergency waiting from entering the network their ``tripinfo.xml``).
 
     python -m benchmarks.agent_bars runs/real27 runs/bundled27 runs/normal26 ... \
-        [--agent la-light] [--autopilot max_pressure+emergency]
+        [--agent la-light] [--autopilot max_pressure+emergency] [--plain max_pressure]
 
 "Best" is the lowest mean among static, sotl, max_pressure and unitsa on that map and
 scenario (ATT and AEWT each on its own). A run in a later folder replaces the same run of an
@@ -124,11 +124,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("sweeps", nargs="+", type=Path, help="sweep folders")
     parser.add_argument("--agent", default="la-light")
     parser.add_argument("--autopilot", default="max_pressure+emergency")
+    parser.add_argument("--plain", default="max_pressure", help="what the autopilot is against")
     args = parser.parse_args(argv)
     means = Means(args.sweeps)
     print(agent_table(means, args.agent))
     print()
-    print(autopilot_table(means, args.autopilot))
+    print(autopilot_table(means, args.autopilot, args.plain))
 
 
 if __name__ == "__main__":

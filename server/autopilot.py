@@ -120,15 +120,18 @@ class Autopilot:
 
     def drive(self, sim: Simulation) -> tuple[list[str], list[tuple[str, Decision]]]:
         """Request every free junction's advisor choice: the junctions driven, and the
-        decisions the interlock applied."""
-        free = self.free(sim)
-        observations = [sim.observe(j, self.emergencies) for j in free]
-        decisions = decide_each([self.advisors[j] for j in free], observations)
+        decisions the interlock applied. Every junction's advisor decides, a held one's
+        choice unused: a stateful advisor (SOTL's vehicle-seconds at red, an RL advisor's
+        history) takes over from a hold in step with its junction."""
+        free = set(self.free(sim))
+        every = list(self.advisors)
+        observations = [sim.observe(j, self.emergencies) for j in every]
+        decisions = decide_each([self.advisors[j] for j in every], observations)
         applied = []
-        for jid, decision in zip(free, decisions, strict=True):
-            if sim.request_phase(jid, decision.phase).status == "applied":
+        for jid, decision in zip(every, decisions, strict=True):
+            if jid in free and sim.request_phase(jid, decision.phase).status == "applied":
                 applied.append((jid, decision))
-        return free, applied
+        return [j for j in every if j in free], applied
 
     def end_step(self) -> None:
         """The clients' set_phase calls before this step no longer hold the autopilot off."""

@@ -12,7 +12,7 @@ import json
 from collections.abc import Callable
 from dataclasses import asdict
 
-from advisors import Advisor, check_name, describe, make_advisor
+from advisors import check_name, describe
 from advisors.base import phase_label
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.network_model import Junction
@@ -25,6 +25,7 @@ from . import decision_models as dm
 from . import perception_models as pm
 from . import situation_models as sm
 from .autopilot import VEHICLE_HOLD_S, Autopilot, Hold
+from .consulted_advisors import ConsultedAdvisors
 from .decision_log import DecisionLog, LogEntry
 from .errors import UserError
 from .evaluation import (
@@ -58,8 +59,10 @@ class LiveRun:
         self.log = DecisionLog()
         self.names = JunctionNames(list(self.network.junctions))
         self.autopilot_name = describe(settings.autopilot, self.network)
-        self.stepper = Stepper(self.sim, self.autopilot, self.names, self.log, self.autopilot_name)
-        self.consulted: dict[tuple[str, str], Advisor] = {}
+        self.consulted = ConsultedAdvisors(self.sim, self.network)
+        self.stepper = Stepper(
+            self.sim, self.autopilot, self.names, self.log, self.autopilot_name, self.consulted
+        )
         # per light and movement, the lights its vehicles reach next
         self.fed = self.network.lights_fed(FED_WITHIN)
         # per light, its incoming edges that leave another light directly: edge -> that light
@@ -226,13 +229,10 @@ class LiveRun:
         except ValueError as exc:
             raise UserError(str(exc)) from None
         shown = describe(name, self.network)
-        key = (j.id, name)
-        if key not in self.consulted:
-            try:
-                self.consulted[key] = make_advisor(name, self.network)
-            except ValueError as exc:  # no weights for this network
-                raise UserError(str(exc)) from None
-        decision = self.consulted[key].decide(self.sim.observe(j.id))
+        try:
+            decision = self.consulted.decide(j.id, name)
+        except ValueError as exc:  # no weights for this network
+            raise UserError(str(exc)) from None
         return dm.AuxiliaryDecision(
             junction_id=self.name(j),
             time=self.sim.time,

@@ -12,6 +12,7 @@ from sumo_runtime.simulation import Simulation
 
 from . import control_models as cm
 from .autopilot import Autopilot
+from .consulted_advisors import ConsultedAdvisors
 from .decision_log import DecisionLog, LogEntry
 from .errors import UserError
 from .junction_names import JunctionNames
@@ -42,9 +43,11 @@ class Stepper:
         names: JunctionNames,
         log: DecisionLog,
         advisor: str,
+        consulted: ConsultedAdvisors,
     ):
         self.sim, self.autopilot, self.names, self.log = sim, autopilot, names, log
         self.advisor = advisor
+        self.consulted = consulted
 
     def step(
         self,
@@ -64,6 +67,7 @@ class Stepper:
         while done < seconds:
             if sim.time % interval == 0:
                 self._drive_free_junctions(drove, switches)
+                self.consulted.keep_in_step()
             chunk = min(seconds - done, interval - int(sim.time) % interval)
             report = sim.step(chunk)
             done += chunk
