@@ -1,8 +1,9 @@
 """The network supervisor (``--mode network``): one decider for every light of the map.
 
 The simulation advances 1 s per ``step``. At each decision interval while
-``get_network_situation`` names lights that need attention, and at once when a step reports
-an emergency vehicle approaching a light or a roadblock starting, one supervision cycle runs:
+``get_network_situation`` names lights that need attention, and for an LLM at once when a
+step reports an emergency vehicle approaching a light or a roadblock starting, one
+supervision cycle runs:
 the decider (an LLM conversation, or the rule reasoner) sees the whole situation, may drill
 down with the perception and decision tools, and answers with decisions for any number of
 lights. Each is checked by ``evaluate_action_feasibility``, applied by ``set_phase`` with a
@@ -44,7 +45,11 @@ SUPERVISOR_TOOLS = (
     "get_available_actions",
     "evaluate_action_feasibility",
 )
-TRIGGERS = (" approaching ", "roadblock ")  # step events that call for a cycle at once
+# step events that call for an LLM's cycle at once. Not for the rule reasoner, which decides
+# every light in attention each interval anyway and whose timing was measured at interval
+# decisions: with these cycles too, emv seeds 1-3, ingolstadt21 improved (ATT 209.0 -> 206.2 s,
+# AEWT 12.3 -> 6.9 s) but arterial4x4's emergency waiting from entering rose 70.3 -> 87.0 s
+TRIGGERS = (" approaching ", "roadblock ")
 EVENTS_SHOWN = 12  # the newest events since the last cycle shown to the decider
 DEFAULT_INTERVAL = 5.0  # s, for a server that does not say its decision interval
 
@@ -120,7 +125,7 @@ class NetworkSupervisor(LaLightAgent):
                     raise RuntimeError(f"step failed: {text}")
                 self.time = stepped["time"]
                 self._note_events(stepped["new_events"])
-                owed = owed or triggering(stepped["new_events"])
+                owed = owed or (self.rule is None and triggering(stepped["new_events"]))
                 if self.pacer is not None:  # the second just simulated ends on the wall clock
                     await self.pacer.wait_for(self.time)
                 if stepped["done"]:
