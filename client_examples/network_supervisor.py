@@ -86,7 +86,6 @@ class NetworkSupervisor(LaLightAgent):
         )
         self.holds: dict[str, tuple[str, float, str | None]] = {}  # light -> phase, until, vehicle
         self.events: list[str] = []
-        self.cycles = 0
         self.pacer: Pacer | None = None
         return junctions
 
@@ -144,7 +143,6 @@ class NetworkSupervisor(LaLightAgent):
     # one supervision cycle --------------------------------------------------------------
     async def cycle(self, situation: dict[str, Any], text: str) -> list[DecisionRecord]:
         """Decide the lights ``situation`` names (``text``: as the decider reads it)."""
-        self.cycles += 1
         started = time.perf_counter()
         attention = list(situation["unusual"])
         events, self.events = self.events[-EVENTS_SHOWN:], []
