@@ -4,7 +4,7 @@
 [--horizon 3600] [--delay 1.5] [--pace 1] [--out DIR]``: the run (summary.json, trace.jsonl)
 goes to DIR, the figures to stdout and DIR/realtime.json.
 
-Runs ``lalight agent --mode network --pace P`` (over stdio, as the command does) against the
+Runs ``lalight agent --mode network --pace P`` (a process of its own) against the
 fake OpenAI-compatible endpoint answering every request after ``--delay`` s, and reports
 what issue 28 asks of it: wall time against simulated time, the share of decisions that fell
 back, LLM requests and request characters per simulated hour, and the cacheable share.
@@ -21,7 +21,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
+import subprocess
+import sys
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -29,8 +32,7 @@ from typing import Any
 from benchmarks.fake_llm import FakeLLM, reply_text, reply_tools
 from benchmarks.result_file import report
 from client_examples.decision_trace import read_trace
-from lalight.agent_command import AgentOptions, run_agent
-from sumo_runtime.run_spec import RunSpec
+from sumo_runtime.run_summary import RunSummary
 
 EMERGENCY = re.compile(
     r"^(?P<light>\S+): EMERGENCY (?P<vehicle>\S+) for \S+ (?P<m>\d+) m[^(]*\((?P<phase>P\d+)"
@@ -91,18 +93,16 @@ def main() -> None:
     parser.add_argument("--pace", type=float, default=1.0, help="simulated s per wall s")
     parser.add_argument("--out", default="runs/network_realtime")
     args = parser.parse_args()
-    spec = RunSpec(
-        network=args.network, scenario=args.scenario, seed=args.seed, horizon=args.horizon
-    )
     with FakeLLM(supervisor(args.delay)) as fake:
-        options = AgentOptions(
-            mode="network",
-            llm="openai:scripted-supervisor",
-            base_url=fake.base_url,
-            pace=args.pace,
-        )
-        summary = run_agent(spec, options, Path(args.out))
+        command = [
+            sys.executable, "-m", "lalight.cli", "agent", "--mode", "network",
+            "--network", args.network, "--scenario", args.scenario, "--seed", str(args.seed),
+            "--horizon", repr(args.horizon), "--llm", "openai:scripted-supervisor",
+            "--base-url", fake.base_url, "--pace", repr(args.pace), "--out", args.out,
+        ]  # fmt: skip
+        subprocess.run(command, check=True, env={**os.environ, "OPENAI_API_KEY": "fake"})
         sent = len(fake.requests)
+    summary = RunSummary.read(Path(args.out) / "summary.json")
     a = summary.agent
     assert a is not None
     rates = a.rates(summary.horizon)

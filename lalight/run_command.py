@@ -67,8 +67,12 @@ def _run_agent(spec: RunSpec, mode: str, out: Path, watching: Watching) -> RunSu
     over one of its own on HTTP for the live view."""
     from .agent_command import AgentOptions, default_llm, run_agent  # loads the MCP SDK
 
-    if watching.pace is not None:
-        raise ValueError(f"--pace is for the signal controllers; {mode} runs at its LLM's pace")
+    if watching.pace is not None and mode != "network":
+        raise ValueError(
+            f"--pace is for the signal controllers and network; {mode} runs at its LLM's pace"
+        )
     transport = "http" if watching.view else "memory"
-    options = AgentOptions(mode=mode, llm=default_llm(), transport=transport, gui=watching.gui)
+    options = AgentOptions(
+        mode=mode, llm=default_llm(), transport=transport, gui=watching.gui, pace=watching.pace
+    )
     return run_agent(spec, options, out)
