@@ -87,6 +87,8 @@ class NetworkSupervisor(LaLightAgent):
         self.holds: dict[str, tuple[str, float, str | None]] = {}  # light -> phase, until, vehicle
         self.events: list[str] = []
         self.pacer: Pacer | None = None
+        if self.rule is not None:  # it sees a light only while the light needs attention
+            self.rule.watch_gap = self.interval
         return junctions
 
     # the run ----------------------------------------------------------------------------

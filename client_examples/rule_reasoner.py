@@ -64,6 +64,7 @@ class JunctionMemory:
     yellow: float = 3.0
     all_red: float = 0.0
     last_green: dict[str, float] = field(default_factory=dict)  # movement -> time last green
+    seen_at: float = -1e9  # when the reasoner last decided this light
 
 
 def emergency_choice(
@@ -174,6 +175,10 @@ class RuleDecision:
 @dataclass
 class RuleReasoner:
     memory: dict[str, JunctionMemory] = field(default_factory=dict)
+    # s between two decisions of a light beyond which what the reasoner remembers of it (its
+    # last good readings, when each movement was last green) is stale: forgotten, as if it
+    # began watching the light now. None: it decides every light every interval (la-light)
+    watch_gap: float | None = None
 
     async def _static(self, jid: str, call: ToolCaller) -> JunctionMemory:
         mem = self.memory.get(jid)
@@ -208,6 +213,14 @@ class RuleReasoner:
             actions = (await call("get_available_actions", {"junction_id": jid}))["actions"]
         current = phase["phase_id"]
         now = float(phase.get("time", 0.0))
+        if self.watch_gap is not None and now - mem.seen_at > self.watch_gap:
+            # a light the network supervisor left to the autopilot: a reading or a green from
+            # before is no clue now (four_way so: a movement "red" since the last outage was
+            # served at once)
+            mem.last_good.clear()
+            mem.last_green.clear()
+            mem.served.clear()
+        mem.seen_at = now
         # consulted at every decision, so that a stateful advisor (timers, history) keeps in
         # step with the junction whoever decides
         aux = await call("get_auxiliary_decision", {"junction_id": jid})
