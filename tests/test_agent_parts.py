@@ -392,3 +392,22 @@ def test_the_most_interesting_decisions_are_kept_one_per_junction_and_moment(tmp
     assert [(p["junction_id"], p["time"]) for p in index] == [("J", 60.0), ("J", 10.0)]
     assert json.loads((tmp_path / "pictures.json").read_text()) == index
     assert (tmp_path / index[0]["file"]).read_bytes() == b"\x89PNG-fake"
+
+
+def test_a_light_not_watched_for_a_while_is_watched_afresh() -> None:
+    """The network supervisor's rule reasoner sees a light only while it needs attention:
+    a movement it last saw green before a gap has not been red since (the autopilot drove
+    it meanwhile). Deciding every interval, 95 s of red behind a failed sensor get served."""
+    failed_red = {"E4-s": 6}  # E2-s's sensor failed; its partner E4-s holds vehicles
+    outcomes = {}
+    for gap in (None, 5.0):
+        reasoner = RuleReasoner(watch_gap=gap)
+        for t in (0.0, 95.0):
+            decision, _ = decide(
+                snapshot(failed_red, failed=("E2-s",), phase="P1", time=t),
+                aux_phase="P1",
+                reasoner=reasoner,
+            )
+        outcomes[gap] = decision
+    assert outcomes[None].phase_id == "P3" and "has been red for 95 s" in outcomes[None].explanation
+    assert outcomes[5.0].phase_id == "P1", outcomes[5.0].explanation
