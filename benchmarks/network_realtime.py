@@ -12,9 +12,9 @@ back, LLM requests and request characters per simulated hour, and the cacheable 
 The fake model is a scripted supervisor, so only the cost and the pacing are measured, not
 decision quality: for the first light its situation names with an emergency vehicle it
 looks closer (one ``get_junction_situation`` call), then it asks for the phase that frees
-each emergency vehicle standing or within 8 s of its light, held until the vehicle has left,
-unless its holds already hold that light for it; every other light it leaves to the
-autopilot.
+each emergency vehicle within 8 s of its light (not one whose ETA is unknown: it barely
+moves or its exit is full), held until the vehicle has left, unless its holds already hold
+that light for it; every other light it leaves to the autopilot.
 """
 
 from __future__ import annotations
@@ -60,7 +60,7 @@ def supervisor(delay: float):
         lines = []
         for e in lights:
             eta = e["eta"]
-            if eta is not None and int(eta) > SERVE_WITHIN_S:
+            if eta is None or int(eta) > SERVE_WITHIN_S:  # "ETA unknown": no green moves it
                 continue
             lines.append(
                 json.dumps(

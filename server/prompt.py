@@ -115,7 +115,8 @@ safety interlock: an early request is deferred, never executed early.
 2. Emergency vehicles first: when one is approaching, give green to a phase that frees it
    ("freed by") once it is {lead:g} s from the stop line with its way clear ("N s clear";
    a standing one at once; a green that frees it already is kept), held
-   until_left=<vehicle>; one an incident holds ("held") is helped by no phase.
+   until_left=<vehicle>; one an incident holds ("held") is helped by no phase, nor one with
+   "ETA unknown" (it barely moves or its exit is full): held for, it starves the others.
 3. Never give green to a phase whose movements are all blocked: it discharges nobody. On
    spillback, prefer movements whose exits have room.
 4. A reading of -100% (or -1) is a failed sensor, not an empty road: estimate it from the
