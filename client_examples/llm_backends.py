@@ -6,8 +6,9 @@ provider's format here; MCP tool schemas become OpenAI functions or Anthropic to
 Each reply also counts what its request cost: the characters of the tools, system prompt and
 messages as sent (in JSON, in the order providers cache them: tools, system, messages), how
 many of them begin the same as one of the backend's recent requests (what a provider's prompt
-cache could serve: OpenAI caches such prefixes by itself, Anthropic from the breakpoint set
-here after the system prompt) and the provider's own count of cached input tokens.
+cache could serve: OpenAI caches such prefixes by itself, Anthropic from the breakpoints set
+here after the system prompt and after the last turn) and the provider's own count of cached
+input tokens.
 """
 
 from __future__ import annotations
@@ -234,6 +235,20 @@ class OpenAIBackend:
         )
 
 
+EPHEMERAL = {"type": "ephemeral"}
+
+
+def with_breakpoint(messages: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Anthropic messages with a cache breakpoint on the last block of the last turn."""
+    if not messages or not messages[-1]["content"]:
+        return messages  # an empty text block cannot carry one
+    last = messages[-1]
+    content = last["content"]
+    blocks = [{"type": "text", "text": content}] if isinstance(content, str) else list(content)
+    blocks[-1] = {**blocks[-1], "cache_control": EPHEMERAL}
+    return [*messages[:-1], {**last, "content": blocks}]
+
+
 class AnthropicBackend:
     """Anthropic's Messages API with native tool use."""
 
@@ -305,9 +320,10 @@ class AnthropicBackend:
     ) -> LLMReply:
         kwargs: dict[str, Any] = {
             "model": self.model,
-            # a cache breakpoint after the fixed prefix (tools, then the system prompt)
-            "system": [{"type": "text", "text": system, "cache_control": {"type": "ephemeral"}}],
-            "messages": self.convert(messages),
+            # cache breakpoints after the fixed prefix (tools, then the system prompt) and
+            # after the last turn, which the dialogue's next request begins with
+            "system": [{"type": "text", "text": system, "cache_control": EPHEMERAL}],
+            "messages": with_breakpoint(self.convert(messages)),
             "max_tokens": self.max_tokens,
         }
         if tools:

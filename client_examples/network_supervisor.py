@@ -87,8 +87,10 @@ class NetworkSupervisor(LaLightAgent):
         self.holds: dict[str, tuple[str, float, str | None]] = {}  # light -> phase, until, vehicle
         self.events: list[str] = []
         self.pacer: Pacer | None = None
+        self.wall_s = 0.0  # paced: wall seconds from the first step to the horizon
         if self.rule is not None:  # it sees a light only while the light needs attention
-            self.rule.watch_gap = self.interval
+            # every interval while it does; paced, a cycle may start a second or two late
+            self.rule.watch_gap = 1.5 * self.interval
         return junctions
 
     # the run ----------------------------------------------------------------------------
@@ -131,7 +133,9 @@ class NetworkSupervisor(LaLightAgent):
                     await self.pacer.wait_for(self.time)
                 if stepped["done"]:
                     break
-            tg.cancel_scope.cancel()  # a cycle still thinking at the horizon decides nothing
+            if self.pacer is not None:
+                self.wall_s = self.pacer.wall_seconds()
+            tg.cancel_scope.cancel()  # a cycle still thinking at the horizon is cut off
         metrics, _, _ = await self._call("get_metrics", {})
         return metrics
 
@@ -155,32 +159,39 @@ class NetworkSupervisor(LaLightAgent):
             for jid in attention
         }
         first = records[attention[0]]  # carries the cycle's LLM requests and tool calls
-        with anyio.move_on_after(self.cycle_deadline) as scope:
-            try:
-                if self.rule is not None:
-                    await self._rule_cycle(records)
-                else:
-                    await self._llm_cycle(text, events, records, first)
-            except Exception as exc:  # an LLM or tool failure leaves the lights to the autopilot
-                for r in records.values():
-                    if not r.status:
-                        r.fallback_reason = f"{type(exc).__name__}: {exc}"[:REASON_CHARS]
-        for r in records.values():
-            if r.status:
-                continue
-            if scope.cancelled_caught:
-                r.fallback_reason = f"deadline of {self.cycle_deadline:g} s passed"
-            r.fallback = bool(r.fallback_reason)
-            r.status = "autopilot"
-            r.explanation = (
-                f"fallback ({r.fallback_reason}): the autopilot decides"
-                if r.fallback
-                else r.explanation or "left to the autopilot"
-            )[:EXPLANATION_CHARS]
-        latency = round(time.perf_counter() - started, 4)
-        for r in records.values():
-            r.latency_s = latency
-            self.trace.write(r)
+        cut_off = True  # until the decider is done: the run ended (its horizon) meanwhile
+        try:
+            with anyio.move_on_after(self.cycle_deadline) as scope:
+                try:
+                    if self.rule is not None:
+                        await self._rule_cycle(records)
+                    else:
+                        await self._llm_cycle(text, events, records, first)
+                except Exception as exc:  # a failure leaves the lights to the autopilot
+                    for r in records.values():
+                        if not r.status:
+                            r.fallback_reason = f"{type(exc).__name__}: {exc}"[:REASON_CHARS]
+            cut_off = False
+        finally:  # written even when the run's end cancels the cycle: what it set is logged
+            late = f"deadline of {self.cycle_deadline:g} s passed"
+            for r in records.values():
+                if r.status:
+                    continue
+                if cut_off:
+                    r.fallback_reason = "the run reached its horizon first"
+                elif scope.cancelled_caught:
+                    r.fallback_reason = late
+                r.fallback = bool(r.fallback_reason)
+                r.status = "autopilot"
+                r.explanation = (
+                    f"fallback ({r.fallback_reason}): the autopilot decides"
+                    if r.fallback
+                    else r.explanation or "left to the autopilot"
+                )[:EXPLANATION_CHARS]
+            latency = round(time.perf_counter() - started, 4)
+            for r in records.values():
+                r.latency_s = latency
+                self.trace.write(r)
         return list(records.values())
 
     async def _rule_cycle(self, records: dict[str, DecisionRecord]) -> None:
@@ -227,25 +238,20 @@ class NetworkSupervisor(LaLightAgent):
             decisions, problems = parse_answer(text)
             retry: list[str] = list(problems)
             for d in decisions:
-                record = records.get(d.junction_id)
-                if record is None:  # a light not named in the situation is still the model's
-                    record = records.setdefault(
-                        d.junction_id,
-                        DecisionRecord(
-                            time=self.time,
-                            junction_id=d.junction_id,
-                            mode=self.config.mode,
-                            llm=self.llm_label,
-                        ),
-                    )
+                scratch = DecisionRecord(self.time, d.junction_id, self.config.mode, self.llm_label)
+                checked, why = await self._checked(d, scratch)
+                if checked is None:  # an unknown light gets no record, only the server's answer
+                    retry.append(f"{d.junction_id}: {'; '.join(why)}")
+                    known = records.get(scratch.junction_id)
+                    if known is not None and not known.status:
+                        known.fallback_reason = "; ".join(why)[:REASON_CHARS]
+                    continue
+                # the light as the server names it (the model may give its SUMO id)
+                record = records.setdefault(checked.junction_id, scratch)
                 if record.status:
                     continue
-                checked, why = await self._checked(d, record)
-                if checked is None:
-                    retry.append(f"{d.junction_id}: {'; '.join(why)}")
-                    record.fallback_reason = "; ".join(why)[:REASON_CHARS]
-                    continue
                 record.fallback_reason = ""
+                record.tool_calls += scratch.tool_calls if record is not scratch else []
                 await self._apply(checked, record)
             if not retry or revision == self.config.max_revisions:
                 return
@@ -263,7 +269,8 @@ class NetworkSupervisor(LaLightAgent):
     async def _checked(
         self, d: LightDecision, record: DecisionRecord
     ) -> tuple[LightDecision | None, list[str]]:
-        """The decision as checked (its phase in P-terms), or None with the problems."""
+        """The decision as checked (its light and phase as the server names them), or None
+        with the problems; ``record`` gets the light's name from the server too."""
         data, text, error = await self._call(
             "evaluate_action_feasibility",
             {"junction_id": d.junction_id, "decision": d.as_decision_text()},
@@ -271,12 +278,13 @@ class NetworkSupervisor(LaLightAgent):
         )
         if error:  # an unknown light, say: the server's message names what is valid
             return None, [text]
+        record.junction_id = data["junction_id"]
         if not data["feasible"]:
             return None, data["problems"]
         if not data["explanation"]:
             return None, ['missing or empty "explanation" (say why this phase)']
         return LightDecision(
-            d.junction_id, data["phase_id"], data["explanation"], d.hold_s, d.until_left
+            data["junction_id"], data["phase_id"], data["explanation"], d.hold_s, d.until_left
         ), []
 
     async def _apply(self, d: LightDecision, record: DecisionRecord) -> None:
@@ -286,9 +294,15 @@ class NetworkSupervisor(LaLightAgent):
             hold = {"until_left": d.until_left}
         explanation = d.explanation[:EXPLANATION_CHARS]
         try:
-            await self._execute(
-                d.junction_id, {"phase_id": d.phase_id, "explanation": explanation}, record, hold
-            )
+            # the server applies a set_phase it has received whatever happens here: a deadline
+            # passing meanwhile must not log the decision as the autopilot's
+            with anyio.CancelScope(shield=True):
+                await self._execute(
+                    d.junction_id,
+                    {"phase_id": d.phase_id, "explanation": explanation},
+                    record,
+                    hold,
+                )
         except DecisionAborted as exc:  # a hold the server refused (no such vehicle, say)
             record.fallback_reason = str(exc)[:REASON_CHARS]
             record.status = ""

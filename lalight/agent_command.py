@@ -225,7 +225,7 @@ def agent_figures(agent: LaLightAgent, records: list[DecisionRecord]) -> AgentFi
         tokens_out=sum(r.tokens_out for r in records),
         tokens_cached=sum(r.tokens_cached for r in records),
         pace=pacer.pace if pacer is not None else 0.0,
-        wall_per_simulated=round(pacer.wall_seconds() / simulated, 4) if simulated else 0.0,
+        wall_per_simulated=round(agent.wall_s / simulated, 4) if simulated else 0.0,
     )
 
 

@@ -13,7 +13,14 @@ import pytest
 from benchmarks.fake_llm import FakeLLM, reply_text, reply_tools
 from client_examples.agent_loop import AgentConfig, run_agent
 from client_examples.decision_trace import TraceWriter, read_trace
-from client_examples.llm_backends import OpenAIBackend, RequestMeter, common_prefix
+from client_examples.llm_backends import (
+    AnthropicBackend,
+    Message,
+    OpenAIBackend,
+    RequestMeter,
+    common_prefix,
+    with_breakpoint,
+)
 from client_examples.network_answer import parse_answer
 from client_examples.network_supervisor import triggering
 from client_examples.pacing import Pacer
@@ -72,6 +79,19 @@ def test_request_sizes_and_their_cacheable_prefix() -> None:
     # all but the end of the changing message is the prefix the first request began with
     assert second.cacheable_chars == second.chars - len('two"}]')
     assert (meter.requests, meter.chars) == (2, first.chars + second.chars)
+
+
+def test_anthropic_requests_carry_a_cache_breakpoint_after_the_last_turn() -> None:
+    turns = AnthropicBackend.convert(
+        [Message("user", "situation"), Message("tool", "result", tool_call_id="t1")]
+    )
+    marked = with_breakpoint(turns)
+    assert marked[-1]["content"][-1]["cache_control"] == {"type": "ephemeral"}
+    assert "cache_control" not in turns[-1]["content"][-1]  # the dialogue itself is untouched
+    assert marked[0] == turns[0]
+    assert with_breakpoint([{"role": "user", "content": "t"}])[0]["content"] == [
+        {"type": "text", "text": "t", "cache_control": {"type": "ephemeral"}}
+    ]
 
 
 def test_the_pacer_holds_a_run_to_the_wall_clock() -> None:
