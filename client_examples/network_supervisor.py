@@ -152,12 +152,7 @@ class NetworkSupervisor(LaLightAgent):
         started = time.perf_counter()
         attention = list(situation["unusual"])
         events, self.events = self.events[-EVENTS_SHOWN:], []
-        records = {
-            jid: DecisionRecord(
-                time=self.time, junction_id=jid, mode=self.config.mode, llm=self.llm_label
-            )
-            for jid in attention
-        }
+        records = {jid: self._record(jid) for jid in attention}
         first = records[attention[0]]  # carries the cycle's LLM requests and tool calls
         cut_off = True  # until the decider is done: the run ended (its horizon) meanwhile
         try:
@@ -193,6 +188,9 @@ class NetworkSupervisor(LaLightAgent):
                 r.latency_s = latency
                 self.trace.write(r)
         return list(records.values())
+
+    def _record(self, junction_id: str) -> DecisionRecord:
+        return DecisionRecord(self.time, junction_id, self.config.mode, self.llm_label)
 
     async def _rule_cycle(self, records: dict[str, DecisionRecord]) -> None:
         """The rule reasoner decides each light in turn, as in ``la-light`` mode, and sets
@@ -238,7 +236,7 @@ class NetworkSupervisor(LaLightAgent):
             decisions, problems = parse_answer(text)
             retry: list[str] = list(problems)
             for d in decisions:
-                scratch = DecisionRecord(self.time, d.junction_id, self.config.mode, self.llm_label)
+                scratch = self._record(d.junction_id)
                 checked, why = await self._checked(d, scratch)
                 if checked is None:  # an unknown light gets no record, only the server's answer
                     retry.append(f"{d.junction_id}: {'; '.join(why)}")

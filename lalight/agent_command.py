@@ -220,10 +220,10 @@ def agent_figures(agent: LaLightAgent, records: list[DecisionRecord]) -> AgentFi
         llm_calls=meter.requests if meter else 0,
         request_chars=meter.chars if meter else 0,
         cacheable_chars=meter.cacheable_chars if meter else 0,
-        response_chars=sum(r.response_chars for r in records),
-        tokens_in=sum(r.tokens_in for r in records),
-        tokens_out=sum(r.tokens_out for r in records),
-        tokens_cached=sum(r.tokens_cached for r in records),
+        **{
+            name: sum(getattr(r, name) for r in records)
+            for name in ("response_chars", "tokens_in", "tokens_out", "tokens_cached")
+        },
         pace=pacer.pace if pacer is not None else 0.0,
         wall_per_simulated=round(agent.wall_s / simulated, 4) if simulated else 0.0,
     )
