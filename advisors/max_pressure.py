@@ -10,7 +10,10 @@ Simplified against the published method:
 - Varaiya's controller holds each choice for a fixed time slot; here a chosen phase is held for
   at least ``slot`` seconds (default 10 s) and re-evaluated at every decision interval after
   that. Without it, 5 s decisions with 3 s yellows switch so often that lost time dominates
-  (measured on four_way: ATT 119.6 s with no slot, 97.7 s with a 10 s slot, seed 1).
+  (measured on four_way: ATT 119.6 s with no slot, 97.7 s with a 10 s slot, seed 1). Where
+  decisions are ``slot`` or more apart (RESCO's timing: 10 s) the interval is the slot, as in
+  RESCO's MaxPressure: holding one more interval cost grid4x4 (RESCO timing, seed 1) delay
+  79.0 s against 54.1 s with the program's phases, 65.4 s against 46.0 s with ``pairs``.
 - Failed readings (-1) are used as 0 vehicles, the raw-reading baseline: under sensor outages it
   degrades, it does not repair its inputs.
 
@@ -68,7 +71,7 @@ class MaxPressure:
     def decide(self, obs: JunctionObservation) -> Decision:
         if obs.in_transition:
             return hold_during_transition(obs)
-        if obs.phase_age < self.slot:
+        if obs.interval < self.slot and obs.phase_age < self.slot:
             label = phase_label(obs.current_phase)
             return Decision(
                 obs.current_phase,

@@ -10,6 +10,7 @@ from advisors.calibration import AUTO, resolve
 from advisors.emergency_service import EmergencyAware
 from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
+from advisors.max_wave import MaxWave
 from advisors.sotl import SOTL
 from advisors.webster import Webster
 from sumo_runtime.network_model import NetworkModel
@@ -39,6 +40,7 @@ ADVISORS: dict[str, Callable[..., Advisor]] = {
     "webster": Webster,
     "sotl": SOTL,
     "max_pressure": MaxPressure,
+    "max_wave": MaxWave,
     "unitsa": _unitsa,
     **{name: _shipped(name) for name in PER_NETWORK},
 }

@@ -19,6 +19,7 @@ LABELS = {
     "awt": "average waiting time (s)",
     "aett": "average emergency travel time (s)",
     "aewt": "average emergency waiting time (s)",
+    "delay": "RESCO's mean delay per vehicle (s)",
 }
 
 

@@ -52,6 +52,7 @@ COLUMNS: tuple[str, ...] = (
     "awt",
     "aett",
     "aewt",
+    "delay",
     "vehicles",
     "emergency_vehicles",
     "finished",

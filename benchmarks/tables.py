@@ -1,9 +1,9 @@
 """Markdown result tables in the paper's layout. Pure: rows in, text out, no SUMO.
 
-One table per scenario. Columns: for each network the four metrics ATT, AWT, AETT, AEWT;
-rows: controllers. A cell is ``mean ± std`` over seeds, one decimal, where std is the
-*sample* standard deviation (divisor n - 1; 0 when there is a single seed), because the
-seeds are a small sample of the demand randomness, not the whole population.
+One table per scenario. Columns: for each network the paper's four metrics ATT, AWT, AETT,
+AEWT and RESCO's delay; rows: controllers. A cell is ``mean ± std`` over seeds, one decimal,
+where std is the *sample* standard deviation (divisor n - 1; 0 when there is a single seed),
+because the seeds are a small sample of the demand randomness, not the whole population.
 
 Per column the lowest mean is **bold** and the second lowest <u>underlined</u>. Ranking
 uses the means as displayed (rounded to one decimal), so two cells that read the same
@@ -19,10 +19,10 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-METRICS: tuple[str, ...] = ("att", "awt", "aett", "aewt")
+METRICS: tuple[str, ...] = ("att", "awt", "aett", "aewt", "delay")
 # counts that show a gridlock: trips not finished at the horizon, vehicles stuck >= 300 s
 DEADLOCK_METRICS: tuple[str, ...] = ("unfinished", "stuck_vehicles")
-LABELS = {"unfinished": "unfin.", "stuck_vehicles": "stuck"}
+LABELS = {"unfinished": "unfin.", "stuck_vehicles": "stuck", "delay": "delay"}
 EMERGENCY_METRICS: frozenset[str] = frozenset({"aett", "aewt"})
 DASH = "–"
 MISSING = "n/a"
@@ -100,7 +100,9 @@ def _column(
     stats: list[Stat | None] = []
     for c in controllers:
         # runs from before a metric existed have it empty: no measurement, not a zero
-        values = [float(r[metric]) for r in here if r["controller"] == c and r.get(metric) != ""]
+        values = [
+            float(r[metric]) for r in here if r["controller"] == c and r.get(metric, "") != ""
+        ]
         stats.append(mean_std(values) if values else None)
     return [_fmt(s, m, full_n) for s, m in zip(stats, _marks(stats), strict=True)]
 

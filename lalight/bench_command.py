@@ -120,7 +120,7 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
     for c in controllers:
         check_controller(c)
     plan(networks, scenarios, controllers, seeds, base)  # a bad scenario or seed fails here
-    check_weights(networks, controllers)
+    check_weights(networks, controllers, base.phases)
     return BenchConfig(
         networks,
         scenarios,

@@ -20,9 +20,12 @@ def check_controller(name: str) -> None:
         raise ValueError(f"unknown controller {name!r}; valid: {valid}")
 
 
-def check_weights(networks: Sequence[str], controllers: Sequence[str]) -> None:
+def check_weights(
+    networks: Sequence[str], controllers: Sequence[str], phases: str = "program"
+) -> None:
     """ValueError, before any run starts, for an RL advisor among ``controllers`` that has no
-    weights for one of ``networks`` (a network that cannot be loaded is left to its runs)."""
+    weights for one of ``networks`` under the phase set ``phases`` (a network that cannot be
+    loaded is left to its runs)."""
     from advisors import check_advisor
     from advisors.registry import RL_ADVISORS
     from sumo_runtime.network_model import NetworkError
@@ -31,7 +34,7 @@ def check_weights(networks: Sequence[str], controllers: Sequence[str]) -> None:
     rl = [c for c in controllers if c in RL_ADVISORS]
     for n in networks if rl else ():
         try:
-            network = resolve_network(n).model()
+            network = resolve_network(n).model(phases)
         except (NetworkError, ValueError):
             continue
         for c in rl:

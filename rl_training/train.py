@@ -505,6 +505,7 @@ def train(
         "command": command if command is not None else own_command(),
         "network": spec.network,
         "net_sha256": hashes[spec.network],
+        "phases": spec.phases,
         **({"networks": hashes} if len(specs) > 1 else {}),
         "seed": seed,
         "steps": steps,

@@ -151,7 +151,7 @@ def junction_drawing(
     junction: Junction,
     lanes_info: dict[str, LaneInfo],
     state: str,
-    readings: dict[str, tuple[float, float, float]],
+    readings: dict[str, tuple[float, float, float, float]],
     closed: set[str],
     emergency: Sequence[ApproachingEmergency],
 ) -> tuple[list[LaneDrawing], list[EmergencyMark]]:
@@ -166,7 +166,7 @@ def junction_drawing(
         exits.update(mv.out_lanes)
     drawn = []
     for lane, states in signals.items():
-        occupancy, _, queue = readings.get(lane, (0.0, 0.0, 0.0))
+        occupancy, _, queue, _ = readings.get(lane, (0.0,) * 4)
         drawn.append(
             LaneDrawing(
                 shape=lanes_info[lane].shape,

@@ -140,12 +140,13 @@ class QueueLength(BaseModel):
     def of(
         cls,
         j: Junction,
-        readings: dict[str, tuple[float, float, float]],
+        readings: dict[str, tuple[float, float, float, float]],
         time: float,
         detection_range_m: float,
         name: str,
     ) -> QueueLength:
-        """``readings``: lane -> (occupancy, halting vehicles, queue metres), -1 if failed."""
+        """``readings``: lane -> (occupancy, halting vehicles, queue metres, vehicles), -1 if
+        failed."""
         queues = {}
         for mv in j.movements:
             lanes = [readings[lane] for lane in mv.lanes]

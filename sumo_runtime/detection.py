@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 from .network_model import NetworkModel
 
-Reading = tuple[float, float, float]  # occupancy %, halting vehicles, jam metres
+Reading = tuple[float, float, float, float]  # occupancy %, halting vehicles, jam metres, vehicles
 
 
 @dataclass(frozen=True)
@@ -29,18 +29,20 @@ class DetectionLayout:
     def combine(self, lane: str, raw: Mapping[str, Reading]) -> Reading:
         """One signalised lane's reading from the raw readings of its zone's detectors.
 
-        Occupancy is the length-weighted mean over the zone; halting vehicles and jam metres
-        add up, a shared upstream lane counting with its share.
+        Occupancy is the length-weighted mean over the zone; halting vehicles, jam metres and
+        vehicles add up, a shared upstream lane counting with its share.
         """
-        detected = occupied = halting = jam = 0.0
+        detected = occupied = halting = jam = vehicles = 0.0
         for part in self.zones[lane]:
-            occ, halt, jam_m = raw[part]
+            occ, halt, jam_m, count = raw[part]
             start, end = self.detectors[part]
+            share = self.shares[part]
             detected += end - start
             occupied += occ * (end - start)
-            halting += halt * self.shares[part]
-            jam += jam_m * self.shares[part]
-        return (occupied / detected if detected else 0.0, halting, jam)
+            halting += halt * share
+            jam += jam_m * share
+            vehicles += count * share
+        return (occupied / detected if detected else 0.0, halting, jam, vehicles)
 
 
 def detection_layout(network: NetworkModel, length: float) -> DetectionLayout:

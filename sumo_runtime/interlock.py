@@ -8,6 +8,7 @@ optional maximum green, and defers early requests instead of executing them.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import Enum
 
@@ -56,6 +57,15 @@ class RequestResult:
     reason: str
 
 
+def conflicting_greens(
+    state: str, conflicts: Mapping[int, frozenset[int]]
+) -> list[tuple[int, int]]:
+    """Pairs of green links (G or g) of ``state`` that conflict, the lower index first."""
+    green = [i for i, ch in enumerate(state) if ch in "Gg"]
+    lit = set(green)
+    return [(i, j) for i in green for j in sorted(conflicts.get(i, ())) if j > i and j in lit]
+
+
 def transition_states(current: str, target: str) -> tuple[str, str]:
     """Yellow and all-red states between two green states.
 
@@ -77,11 +87,27 @@ def transition_states(current: str, target: str) -> tuple[str, str]:
 
 
 class SignalInterlock:
-    """Phase transitions of one traffic light."""
+    """Phase transitions of one traffic light. ``conflicts`` (signal index -> the indices it
+    conflicts with), when given, is checked against every green state: one that greens two
+    conflicting links is refused, so no generated phase can show them at once."""
 
-    def __init__(self, green_states: list[str], config: InterlockConfig, now: float = 0.0):
+    def __init__(
+        self,
+        green_states: list[str],
+        config: InterlockConfig,
+        now: float = 0.0,
+        conflicts: Mapping[int, frozenset[int]] | None = None,
+    ):
         if not green_states:
             raise ValueError("a signal needs at least one green phase")
+        for k, state in enumerate(green_states):
+            clash = conflicting_greens(state, conflicts or {})
+            if clash:
+                i, j = clash[0]
+                raise ValueError(
+                    f"phase P{k + 1} ({state}) greens links {i} and {j}, which conflict; "
+                    "the interlock shows no such green"
+                )
         self.green_states = list(green_states)
         self.config = config
         self.stage = Stage.GREEN

@@ -5,6 +5,10 @@ could not enter because the approach is jammed is waiting too). Waiting time = t
 speed < 0.1 m/s (SUMO's waitingTime) + insertion delay. Trips still running at the
 horizon count with the time they had spent so far, so a gridlock shows as a large ATT
 and a large unfinished count rather than disappearing.
+
+``delay`` is RESCO's figure (Ault & Sharon, NeurIPS 2021), for comparing with its published
+tables: per finished trip its timeLoss + departDelay, plus every vehicle that never departed
+at its whole wait (horizon - wanted departure); trips still under way are left out.
 """
 
 from __future__ import annotations
@@ -27,6 +31,9 @@ class TripRecord:
     travel_time: float
     waiting_time: float
     finished: bool
+    time_loss: float = 0.0  # SUMO's timeLoss: time lost against driving at desired speed
+    depart_delay: float = 0.0
+    departed: bool = True
 
 
 @dataclass(frozen=True)
@@ -46,6 +53,7 @@ class Metrics:
     stuck_share: float = 0.0  # share of all waiting time spent by stuck vehicles in such stops
     # the lights with the most stuck vehicles on their approaches or inside them, most first
     stuck_at: tuple[tuple[str, int], ...] = ()
+    delay: float = 0.0  # RESCO's mean delay per vehicle (s), see the module's docstring
 
     @property
     def deadlocked(self) -> bool:
@@ -63,8 +71,13 @@ class Metrics:
         number: Callable[[Mapping[str, object], str], float] = lambda data, name: data[name],
     ) -> Metrics:
         """The metrics of an ``as_dict`` record; ``number`` reads (and may check) each numeric
-        field. ``stuck_at`` is absent from records before 2026-12-17."""
-        numbers = {f.name: number(data, f.name) for f in fields(cls) if f.name != "stuck_at"}
+        field. ``stuck_at`` is absent from records before 2026-12-17, ``delay`` from those
+        before 2026-12-22 (read as 0)."""
+        numbers = {
+            f.name: number(data, f.name)
+            for f in fields(cls)
+            if f.name != "stuck_at" and (f.name != "delay" or "delay" in data)
+        }
         places = tuple((str(light), int(n)) for light, n in (data.get("stuck_at") or []))
         return cls(**numbers, stuck_at=places)
 
@@ -92,7 +105,16 @@ def compute_metrics(trips: list[TripRecord], emergency: Collection[str] = ()) ->
         emergency_vehicles=len(emv),
         finished=sum(t.finished for t in trips),
         unfinished=sum(not t.finished for t in trips),
+        delay=resco_delay(trips),
     )
+
+
+def resco_delay(trips: list[TripRecord]) -> float:
+    """RESCO's mean delay: finished trips' timeLoss + departDelay and never-departed
+    vehicles' whole wait, over those two groups (trips under way left out)."""
+    counted = [t.time_loss + t.depart_delay for t in trips if t.finished]
+    counted += [t.depart_delay for t in trips if not t.departed]
+    return _mean(counted)
 
 
 def read_tripinfo(path: Path) -> list[TripRecord]:
@@ -109,6 +131,9 @@ def read_tripinfo(path: Path) -> list[TripRecord]:
                 travel_time=duration + delay,
                 waiting_time=max(0.0, float(el.get("waitingTime", "0"))) + delay,
                 finished=float(el.get("arrival", "-1")) >= 0,
+                time_loss=max(0.0, float(el.get("timeLoss", "0"))),
+                depart_delay=delay,
+                departed=float(el.get("depart", "-1")) >= 0,
             )
         )
         el.clear()

@@ -128,6 +128,11 @@ class NetworkModel:
     # car lane -> car lanes feeding it through a node without a signal (the approach upstream)
     lane_predecessors: dict[str, tuple[str, ...]] = field(default_factory=dict)
     name: str = ""  # a bundled network's name, else its configuration file's stem
+    # per light, its signal links by index (what a phase set is derived over)
+    signal_links: dict[str, dict[int, list[Link]]] = field(default_factory=dict)
+    # per light, signal index -> the indices it conflicts with, when the phases were generated
+    # from the conflict matrix (--phases pairs): the interlock checks every green against it
+    conflicts: dict[str, dict[int, frozenset[int]]] | None = None
 
     def fringe_origins(self) -> list[str]:
         """Edges entering the network from a node that is not a junction of its interior."""
@@ -287,7 +292,10 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
         links = links_by_tl.get(tl_id)
         if not links:
             continue
-        junctions[tl_id] = _derive_junction(tl_id, logic, links, lanes)
+        program = tuple(
+            (p.get("state", ""), float(p.get("duration", "0"))) for p in logic.iter("phase")
+        )
+        junctions[tl_id] = derive_junction(tl_id, program, links, lanes)
     if not junctions:
         raise NetworkError(
             f"{path} has no signalised junction (no <tlLogic> controlling car lanes); "
@@ -303,15 +311,17 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
         node_types,
         {lane: tuple(p) for lane, p in predecessors.items()},
         name or path.name.removesuffix(".xml").removesuffix(".net"),
+        {tl: links_by_tl[tl] for tl in junctions},
     )
 
 
-def _derive_junction(
-    tl_id: str, logic: ET.Element, links: dict[int, list[Link]], lanes: dict[str, LaneInfo]
+def derive_junction(
+    tl_id: str,
+    program: tuple[tuple[str, float], ...],
+    links: dict[int, list[Link]],
+    lanes: dict[str, LaneInfo],
 ) -> Junction:
-    program = tuple(
-        (p.get("state", ""), float(p.get("duration", "0"))) for p in logic.iter("phase")
-    )
+    """The junction of light ``tl_id`` under ``program``: its (state, duration) phases."""
     num_links = max(len(s) for s, _ in program) if program else 0
     if not program or num_links <= max(links):
         raise NetworkError(f"traffic light {tl_id}: program states are shorter than its links")

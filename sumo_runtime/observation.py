@@ -35,6 +35,7 @@ class MovementObservation:
         float  # halting vehicles on the lanes it feeds; 0 where they leave the network
     )
     sensor_ok: bool = True
+    vehicles: float = 0.0  # vehicles on the detected lanes, moving or halting; -1 if failed
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,7 @@ class JunctionObservation:
     emergencies: tuple[EmergencyCall, ...] = ()  # filled only while one is on the road
     # per phase, the movements it greens only with give-way (Phase.yielding)
     yielding: tuple[tuple[str, ...], ...] = ()
+    interval: float = 5.0  # seconds between decisions
 
     def movement(self, movement_id: str) -> MovementObservation:
         for m in self.movements:

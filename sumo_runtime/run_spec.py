@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import math
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 from .events import SCENARIOS_HELP, parse_scenario
 from .interlock import InterlockConfig
@@ -19,6 +20,20 @@ MAX_INTERVAL = 600
 MAX_DETECTOR = 1000.0
 DEFAULT_JUNCTION_BLOCKER = 60.0
 BLOCKER_NEVER = "never"  # --ignore-junction-blocker's word for no wait limit
+
+
+# RESCO's timing (Ault & Sharon, NeurIPS 2021): a decision every 10 s, 3 s yellow, 200 m of
+# detection; arterial4x4 every 5 s with 2 s yellow. Keyed by the network's name.
+TIMINGS = ("default", "resco")
+RESCO_TIMING = {"interval": 10.0, "yellow": 3.0, "detector_length": 200.0}
+RESCO_TIMING_BY_NETWORK = {"arterial4x4": {"interval": 5.0, "yellow": 2.0}}
+TIMED_OPTIONS = {"interval": 5.0, "yellow": 3.0, "detector_length": 150.0}  # and defaults
+PHASE_SETS = ("program", "pairs")
+
+
+def network_stem(network: str) -> str:
+    """A network's name without .sumocfg or .net.xml (a bundled name is its own)."""
+    return Path(network).name.removesuffix(".sumocfg").removesuffix(".net.xml")
 
 
 class RunSpecError(ValueError):
@@ -55,6 +70,11 @@ class RunSpec:
     # 60 s by default: without it two lights joined by short links can lock each other's
     # junction boxes for the rest of the hour (docs/results.md, "Real networks")
     ignore_junction_blocker: float | None = DEFAULT_JUNCTION_BLOCKER
+    # "resco": interval, yellow and detector length are RESCO's for this network (TIMINGS)
+    timing: str = "default"
+    # "program": the green phases of each light's own program; "pairs": every useful
+    # conflict-free combination of movements (sumo_runtime.phase_pairs)
+    phases: str = "program"
 
     def __post_init__(self) -> None:
         if not isinstance(self.network, str) or not self.network.strip():
@@ -68,6 +88,15 @@ class RunSpec:
             ) from None
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise RunSpecError(f"seed must be a non-negative integer, got {self.seed!r}")
+        if self.timing not in TIMINGS:
+            raise RunSpecError(f"unknown timing {self.timing!r}; valid: {', '.join(TIMINGS)}")
+        if self.phases not in PHASE_SETS:
+            raise RunSpecError(f"unknown phase set {self.phases!r}; valid: {', '.join(PHASE_SETS)}")
+        if self.timing == "resco":  # RESCO's values for this network replace the fields
+            resco = RESCO_TIMING | RESCO_TIMING_BY_NETWORK.get(network_stem(self.network), {})
+            object.__setattr__(self, "interval", resco["interval"])
+            object.__setattr__(self, "detector_length", resco["detector_length"])
+            object.__setattr__(self, "interlock", replace(self.interlock, yellow=resco["yellow"]))
         horizon = finite("horizon", self.horizon)
         if not 1 <= horizon <= MAX_HORIZON:
             raise RunSpecError(f"horizon must be from 1 to {MAX_HORIZON:g} s, got {horizon:g}")
@@ -112,6 +141,10 @@ class RunSpec:
             "--min-green", repr(cfg.min_green),
             "--detector-length", repr(self.detector_length),
         ]  # fmt: skip
+        if self.timing != "default":  # it sets the interval, yellow and detector length
+            timed = {"--interval", "--yellow", "--detector-length"}
+            argv = [x for i, x in enumerate(argv) if x not in timed and argv[i - 1] not in timed]
+            argv += ["--timing", self.timing]
         if cfg.max_green is not None:
             argv += ["--max-green", repr(cfg.max_green)]
         if self.routes:
@@ -120,6 +153,8 @@ class RunSpec:
         # argv with this pair appended
         blocker = self.ignore_junction_blocker
         argv += ["--ignore-junction-blocker", BLOCKER_NEVER if blocker is None else repr(blocker)]
+        if self.phases != "program":
+            argv += ["--phases", self.phases]
         return argv
 
 
@@ -154,7 +189,23 @@ def add_run_arguments(
         parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--horizon", type=float, default=3600.0, help="simulated seconds")
     parser.add_argument(
+        "--timing",
+        choices=TIMINGS,
+        default="default",
+        help="resco: RESCO's benchmark timing, a decision every 10 s, 3 s yellow, 200 m "
+        "detection (arterial4x4: every 5 s, 2 s yellow); replaces --interval, --yellow and "
+        "--detector-length (default: default, those options' own values)",
+    )
+    parser.add_argument(
         "--interval", type=float, default=5.0, help="decision interval (whole seconds)"
+    )
+    parser.add_argument(
+        "--phases",
+        choices=PHASE_SETS,
+        default="program",
+        help="the green phases every controller chooses among: program, each light's own "
+        "program; pairs, every useful conflict-free combination of movements from the "
+        "network's conflict matrix, as dual-ring controllers use (default: program)",
     )
     parser.add_argument("--yellow", type=float, default=3.0, help="seconds")
     parser.add_argument("--all-red", type=float, default=0.0, help="seconds")
@@ -186,6 +237,19 @@ def junction_blocker_wait(text: str) -> float | None:
         ) from None
 
 
+def check_timing_options(args: argparse.Namespace) -> None:
+    """``--timing resco`` sets the interval, yellow and detector length: refuse them besides."""
+    if getattr(args, "timing", "default") == "default":
+        return
+    changed = [n for n, default in TIMED_OPTIONS.items() if getattr(args, n) != default]
+    if changed:
+        options = ", ".join("--" + n.replace("_", "-") for n in changed)
+        raise RunSpecError(
+            f"--timing resco sets the interval, yellow and detector length itself; "
+            f"leave out {options}, or use --timing default"
+        )
+
+
 def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
     try:
         return InterlockConfig(
@@ -201,12 +265,15 @@ def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
 def from_args(args: argparse.Namespace, **overrides) -> RunSpec:
     """The spec of parsed ``add_run_arguments`` options; ``overrides`` fill what a
     ``single_run=False`` parser left out, or replace a parsed value."""
+    check_timing_options(args)
     fields = {
         "horizon": args.horizon,
         "interval": args.interval,
         "interlock": interlock_from_args(args),
         "detector_length": args.detector_length,
         "ignore_junction_blocker": args.ignore_junction_blocker,
+        "timing": args.timing,
+        "phases": args.phases,
     }
     if hasattr(args, "network"):
         fields.update(

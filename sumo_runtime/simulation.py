@@ -192,7 +192,11 @@ class Simulation:
         self.additional_files = [Path(p) for p in additional_files]
         self.tripinfo = self.out_dir / "tripinfo.xml"
         self.interlocks = {
-            jid: SignalInterlock([p.state for p in j.phases], config.interlock)
+            jid: SignalInterlock(
+                [p.state for p in j.phases],
+                config.interlock,
+                conflicts=None if network.conflicts is None else network.conflicts[jid],
+            )
             for jid, j in network.junctions.items()
         }
         self.time = 0.0  # seconds since begin
@@ -559,7 +563,8 @@ class Simulation:
     def live_metrics(self) -> Metrics:
         """Metrics so far: finished trips plus running ones with the time spent until now.
 
-        Vehicles still waiting for insertion are not included until they enter.
+        Vehicles still waiting for insertion are not included until they enter; ``delay``
+        (RESCO's) counts the finished trips only until the horizon.
         """
         with SUMO_LOCK:
             self._require_running()
@@ -568,6 +573,7 @@ class Simulation:
             delay = count * float(param("", "device.tripinfo.departDelay"))
             travel = count * float(param("", "device.tripinfo.duration")) + delay
             waiting = count * float(param("", "device.tripinfo.waitingTime")) + delay
+            lost = count * float(param("", "device.tripinfo.timeLoss")) + delay
             now = self.begin + self.time
             running = [
                 v
@@ -595,6 +601,7 @@ class Simulation:
                 finished=count,
                 unfinished=len(running),
                 **self._stuck_fields(waiting, stops, places),
+                delay=average(lost, count),
             )
 
     def _apply_incidents(self, report: StepReport) -> None:
@@ -654,7 +661,8 @@ class Simulation:
             self._flow_snapshots.pop(0)
 
     def _detector_readings(self) -> dict[str, Reading]:
-        """(occupancy %, halting vehicles, jam metres) per detected lane, read once per step."""
+        """(occupancy %, halting vehicles, jam metres, vehicles) per detected lane, read once
+        per step."""
         if self._raw_cache_time != self.time:
             area = self.sumo.lanearea
             self._raw_cache = {
@@ -662,6 +670,7 @@ class Simulation:
                     area.getLastStepOccupancy(_det_id("e2", lane)),
                     float(area.getLastStepHaltingNumber(_det_id("e2", lane))),
                     area.getJamLengthMeters(_det_id("e2", lane)),
+                    float(area.getLastStepVehicleNumber(_det_id("e2", lane))),
                 )
                 for lane in self.detection.detectors
             }
@@ -708,7 +717,7 @@ class Simulation:
             self._require_running()
             readings = self._zone_readings()
             return {
-                lane: (FAILED, FAILED, FAILED) if self.sensor_failed(self._lane_edge[lane]) else r
+                lane: (FAILED,) * 4 if self.sensor_failed(self._lane_edge[lane]) else r
                 for lane, r in readings.items()
             }
 
@@ -719,9 +728,7 @@ class Simulation:
             self._require_running()
             if self._exit_cache_time != self.time:  # every junction's situation reads it
                 self._exit_cache = {
-                    lane: (FAILED, FAILED, FAILED)
-                    if self.sensor_failed(self._lane_edge[lane])
-                    else r
+                    lane: (FAILED,) * 4 if self.sensor_failed(self._lane_edge[lane]) else r
                     for lane, r in self._detector_readings().items()
                 }
                 self._exit_cache_time = self.time
@@ -751,6 +758,7 @@ class Simulation:
                 min_green=cfg.min_green,
                 yellow=cfg.yellow,
                 all_red=cfg.all_red,
+                interval=self.config.interval,
                 emergencies=self._emergency_calls(junction)
                 if emergencies and self.emergency_active
                 else (),
@@ -804,11 +812,12 @@ class Simulation:
 
     def _movement(self, m: Movement, readings, exits, flows) -> MovementObservation:
         if self.sensor_failed(m.edge):
-            occ = queue = flow = FAILED
+            occ = queue = flow = vehicles = FAILED
             ok = False
         else:
             occ = sum(readings[lane][0] for lane in m.lanes) / len(m.lanes)
             queue = sum(readings[lane][1] for lane in m.lanes)
+            vehicles = sum(readings[lane][3] for lane in m.lanes)
             flow = sum(flows[lane] for lane in m.lanes)
             ok = True
         downstream = 0.0
@@ -827,6 +836,7 @@ class Simulation:
             flow=round(flow, 1),
             downstream_queue=downstream,
             sensor_ok=ok,
+            vehicles=vehicles,
         )
 
     # control -------------------------------------------------------------------

@@ -9,7 +9,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+from .conflicts import load_conflicts
 from .network_model import NetworkError, NetworkModel, load_network
+from .phase_pairs import with_pair_phases
 from .scenarios import BUNDLED, TRAINING, BundledNetwork, bundled_names
 
 
@@ -22,9 +24,13 @@ class NetworkSource:
     begin: float = 0.0
     bundled: BundledNetwork | None = None
 
-    def model(self) -> NetworkModel:
-        """The network, parsed, under this source's name."""
-        return load_network(self.net_file, self.label)
+    def model(self, phases: str = "program") -> NetworkModel:
+        """The network, parsed, under this source's name; ``phases`` "pairs": with the
+        conflict-free phase set (``sumo_runtime.phase_pairs``) instead of the programs'."""
+        network = load_network(self.net_file, self.label)
+        if phases == "pairs":
+            network = with_pair_phases(network, load_conflicts(self.net_file))
+        return network
 
     def files(self) -> tuple[Path, ...]:
         """Every file the run reads."""

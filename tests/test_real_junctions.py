@@ -81,19 +81,20 @@ def test_detection_zone_continues_upstream_through_unsignalised_nodes(chain) -> 
 def test_zone_reading_adds_upstream_queues_with_their_share(chain) -> None:
     layout = detection_layout(chain, 150.0)
     raw = {
-        "a_0": (100.0, 6.0, 40.0),
-        "a_1": (0.0, 0.0, 0.0),
-        "m_0": (50.0, 4.0, 30.0),
-        "m_1": (0.0, 0.0, 0.0),
-        "u_0": (0.0, 2.0, 10.0),
-        "b_0": (10.0, 1.0, 5.0),
+        "a_0": (100.0, 6.0, 40.0, 8.0),
+        "a_1": (0.0, 0.0, 0.0, 0.0),
+        "m_0": (50.0, 4.0, 30.0, 6.0),
+        "m_1": (0.0, 0.0, 0.0, 0.0),
+        "u_0": (0.0, 2.0, 10.0, 4.0),
+        "b_0": (10.0, 1.0, 5.0, 1.0),
     }
-    occupancy, halting, jam = layout.combine("a_0", raw)
+    occupancy, halting, jam, vehicles = layout.combine("a_0", raw)
     assert halting == pytest.approx(6 + 4 / 2 + 2 / 2)
+    assert vehicles == pytest.approx(8 + 6 / 2 + 4 / 2)
     assert jam == pytest.approx(40 + 30 / 2 + 10 / 2)
     # length-weighted over 40 + 60 + 50 m
     assert occupancy == pytest.approx((100 * 40 + 50 * 60) / 150)
-    assert layout.combine("b_0", raw) == (10.0, 1.0, 5.0)
+    assert layout.combine("b_0", raw) == (10.0, 1.0, 5.0, 1.0)
 
 
 def movement(mid: str, lanes: tuple[str, ...], queue: float, down: float = 0.0):

@@ -226,6 +226,13 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
             f"name, not on {network.path}: give this network a file name of its own and train "
             f"it with lalight train --advisor {name} --network <that .sumocfg>"
         )
+    trained = record.get("phases", "program")  # records before --phases: the programs'
+    wanted = "program" if network.conflicts is None else "pairs"
+    if trained != wanted:
+        raise ValueError(
+            f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "
+            f"not {wanted!r}: train it with {train} --phases {wanted}"
+        )
     return path
 
 
