@@ -7,7 +7,9 @@ reported (1001, 1002), and records the one with the lowest mean ATT. The record 
 network's name and checked against the network file's SHA-256, so another file of the same
 name is not taken for it. Records ship for the bundled and the shared benchmark maps; a user's
 own ``lalight calibrate`` writes to ``$LALIGHT_CALIBRATION_DIR`` (default
-``~/.cache/lalight/calibration``), which is read first. A network with no record runs
+``~/.cache/lalight/calibration``), which is read first. A run under RESCO's timing or the
+``pairs`` phase set has a record of its own (``<network>.<regime>.json``): under RESCO's timing
+ranked by RESCO's delay, the figure RESCO's tables compare. A network with no record runs
 ``FALLBACK``, the best on the most maps, and says so.
 """
 
@@ -16,14 +18,14 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.sources import file_sha256
 
 AUTO = "auto"
-CANDIDATES = ("max_pressure", "sotl", "unitsa")
+CANDIDATES = ("max_pressure", "sotl", "unitsa", "max_wave")
 SEEDS = (1001, 1002)
 FALLBACK = "max_pressure"
 SHIPPED = Path(__file__).parent / "calibrations"
@@ -32,6 +34,16 @@ FOLDER_ENV = "LALIGHT_CALIBRATION_DIR"
 
 def user_folder() -> Path:
     return Path(os.environ.get(FOLDER_ENV) or Path.home() / ".cache" / "lalight" / "calibration")
+
+
+def record_name(network: str, regime: str = "") -> str:
+    """The file of a network's calibration under a run regime (NetworkModel.regime)."""
+    return f"{network}.json" if not regime else f"{network}.{regime}.json"
+
+
+def metric_of(regime: str) -> str:
+    """What a calibration ranks by: RESCO's delay under RESCO's timing, else ATT."""
+    return "delay" if "resco" in regime.split("+") else "att"
 
 
 @dataclass(frozen=True)
@@ -43,10 +55,12 @@ class Calibration:
     seeds: tuple[int, ...]
     horizon: int
     command: str
+    regime: str = ""  # records before 2026-12-22: the default timing and program phases
+    delay: dict[str, float] = field(default_factory=dict)  # mean RESCO delay, where ranked by
 
     def write(self, folder: Path) -> Path:
         folder.mkdir(parents=True, exist_ok=True)
-        path = folder / f"{self.network}.json"
+        path = folder / record_name(self.network, self.regime)
         path.write_text(json.dumps({**asdict(self), "seeds": list(self.seeds)}, indent=1) + "\n")
         return path
 
@@ -57,7 +71,8 @@ class Calibration:
 
 
 def choose(att: Mapping[str, float]) -> str:
-    """The candidate with the lowest ATT; a tie goes to the earlier one in ``CANDIDATES``."""
+    """The candidate with the lowest score (ATT or delay); a tie goes to the earlier one in
+    ``CANDIDATES``."""
     if not att:
         raise ValueError("no candidate finished its calibration runs")
     order = {name: k for k, name in enumerate(CANDIDATES)}
@@ -65,10 +80,11 @@ def choose(att: Mapping[str, float]) -> str:
 
 
 def find(network: NetworkModel) -> Calibration | None:
-    """The calibration of this very network file, the user's before the shipped one."""
+    """The calibration of this very network file under its regime, the user's before the
+    shipped one."""
     sha = None
     for folder in (user_folder(), SHIPPED):
-        path = folder / f"{network.name}.json"
+        path = folder / record_name(network.name, network.regime)
         if not path.is_file():
             continue
         record = Calibration.read(path)
@@ -82,5 +98,8 @@ def resolve(network: NetworkModel | None) -> tuple[str, str]:
     """The advisor ``auto`` runs on ``network``, and why, in a few words."""
     record = find(network) if network is not None else None
     if record is None:
-        return FALLBACK, f"auto: {FALLBACK}, no calibration for this network (lalight calibrate)"
+        under = f" under {network.regime}" if network is not None and network.regime else ""
+        return FALLBACK, (
+            f"auto: {FALLBACK}, no calibration for this network{under} (lalight calibrate)"
+        )
     return record.chosen, f"auto: {record.chosen}, best in calibration"

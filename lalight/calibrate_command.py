@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from statistics import mean
 
-from advisors.calibration import CANDIDATES, SEEDS, Calibration, choose, user_folder
+from advisors.calibration import CANDIDATES, SEEDS, Calibration, choose, metric_of, user_folder
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import add_run_arguments, from_args
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
@@ -54,7 +54,7 @@ def cmd_calibrate(args: argparse.Namespace, argv: Sequence[str] | None = None) -
     if args.jobs < 1:
         raise ValueError(f"jobs must be at least 1, got {args.jobs}")
     base = from_args(args, network=args.net, routes=(), scenario="normal", seed=seeds[0])
-    network = resolve_network(args.net).model()
+    network = resolve_network(args.net).model(base.phases, base.timing)
     out = output_folder(args.out or f"runs/calibration/{network_name(args.net)}")
     command = list(argv if argv is not None else sys.argv)
     rows = run_sweep(
@@ -63,22 +63,27 @@ def cmd_calibrate(args: argparse.Namespace, argv: Sequence[str] | None = None) -
     )  # fmt: skip
     for r in failed_rows(rows):
         print(f"  FAILED {r['controller']}/seed{r['seed']}: {r['error']}", file=sys.stderr)
-    att = {}  # a candidate counts only with every seed finished
-    for name in CANDIDATES:
+    scores: dict[str, dict[str, float]] = {"att": {}, "delay": {}}
+    for name in CANDIDATES:  # a candidate counts only with every seed finished
         runs = [r for r in rows if r["controller"] == name and r["status"] != "failed"]
         if len(runs) == len(seeds):
-            att[name] = round(mean(float(r["att"]) for r in runs), 3)
+            for metric, values in scores.items():
+                values[name] = round(mean(float(r[metric]) for r in runs), 3)
+    metric = metric_of(network.regime)
     record = Calibration(
         network=network.name,
         net_sha256=file_sha256(network.path),
-        chosen=choose(att),
-        att=att,
+        chosen=choose(scores[metric]),
+        att=scores["att"],
         seeds=tuple(seeds),
         horizon=int(base.horizon),
         command=shlex.join(["lalight", *command[1:]]),
+        regime=network.regime,
+        delay=scores["delay"] if metric == "delay" else {},
     )
     path = record.write(Path(args.record_dir) if args.record_dir else user_folder())
-    listing = ", ".join(f"{name} {value:.1f} s" for name, value in att.items())
-    print(f"{network.name}: auto runs {record.chosen} (mean ATT {listing})")
+    listing = ", ".join(f"{name} {value:.1f} s" for name, value in scores[metric].items())
+    under = f" under {network.regime}" if network.regime else ""
+    print(f"{network.name}{under}: auto runs {record.chosen} (mean {metric} {listing})")
     print(f"  wrote {path}")
     return 1 if failed_rows(rows) else 0

@@ -31,7 +31,9 @@ TEACHERS = ("cyclic_pressure",)  # besides every advisor name
 def make_teacher(name: str, spec: RunSpec) -> Advisor:
     if name == "cyclic_pressure":
         return CyclicPressure()
-    return make_advisor(name, resolve_network(spec.network, list(spec.routes)).model(spec.phases))
+    return make_advisor(
+        name, resolve_network(spec.network, list(spec.routes)).model(spec.phases, spec.timing)
+    )
 
 
 @dataclass

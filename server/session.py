@@ -37,7 +37,7 @@ def check_network(spec: RunSpec, advisors: Iterable[str]) -> NetworkModel:
     """The network of ``spec``, once ``advisors`` are known to run on it; nothing touches the
     running simulation."""
     try:
-        network = resolve_network(spec.network, list(spec.routes)).model(spec.phases)
+        network = resolve_network(spec.network, list(spec.routes)).model(spec.phases, spec.timing)
         for name in advisors:
             check_advisor(name, network)
     except (NetworkError, ValueError) as exc:

@@ -133,6 +133,9 @@ class NetworkModel:
     # per light, signal index -> the indices it conflicts with, when the phases were generated
     # from the conflict matrix (--phases pairs): the interlock checks every green against it
     conflicts: dict[str, dict[int, frozenset[int]]] | None = None
+    # the timing and phase set it is run under when not the defaults ("resco", "pairs",
+    # "resco+pairs"): what ``auto`` finds its calibration by
+    regime: str = ""
 
     def fringe_origins(self) -> list[str]:
         """Edges entering the network from a node that is not a junction of its interior."""

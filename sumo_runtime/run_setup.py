@@ -107,7 +107,7 @@ def prepare_run(
     seed = spec.seed
     kinds = parse_scenario(spec.scenario)
     source = resolve_network(spec.network, list(spec.routes))
-    model = network or source.model(spec.phases)
+    model = network or source.model(spec.phases, spec.timing)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     own_routes = list(source.route_files)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import hashlib
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -24,13 +24,15 @@ class NetworkSource:
     begin: float = 0.0
     bundled: BundledNetwork | None = None
 
-    def model(self, phases: str = "program") -> NetworkModel:
+    def model(self, phases: str = "program", timing: str = "default") -> NetworkModel:
         """The network, parsed, under this source's name; ``phases`` "pairs": with the
-        conflict-free phase set (``sumo_runtime.phase_pairs``) instead of the programs'."""
+        conflict-free phase set (``sumo_runtime.phase_pairs``) instead of the programs'.
+        ``timing`` names the run's timing in the model's ``regime``."""
         network = load_network(self.net_file, self.label)
         if phases == "pairs":
             network = with_pair_phases(network, load_conflicts(self.net_file))
-        return network
+        regime = "+".join(x for x in (timing, phases) if x not in ("default", "program"))
+        return replace(network, regime=regime)
 
     def files(self) -> tuple[Path, ...]:
         """Every file the run reads."""

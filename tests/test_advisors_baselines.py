@@ -12,6 +12,7 @@ import pytest
 from advisors import ADVISORS, Advisor, Decision, make_advisor
 from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
+from advisors.max_wave import MaxWave
 from advisors.sotl import SOTL
 from advisors.webster import Webster, lost_time_per_cycle, webster_cycle, webster_plan
 from sumo_runtime.observation import FAILED, JunctionObservation, MovementObservation
@@ -35,6 +36,8 @@ def make_obs(
     min_green: float = 5.0,
     yellow: float = 3.0,
     all_red: float = 0.0,
+    vehicles: dict[str, float] | None = None,
+    interval: float = 5.0,
 ) -> JunctionObservation:
     """Observation of the test junction; readings not given are 0, lanes default to 1."""
     queue, flow, downstream, lanes = queue or {}, flow or {}, downstream or {}, lanes or {}
@@ -52,6 +55,7 @@ def make_obs(
                 flow=readings[1],
                 downstream_queue=readings[2],
                 sensor_ok=all(r != FAILED for r in readings),
+                vehicles=(vehicles or {}).get(mid, 0.0),
             )
         )
     return JunctionObservation(
@@ -65,6 +69,7 @@ def make_obs(
         min_green=min_green,
         yellow=yellow,
         all_red=all_red,
+        interval=interval,
     )
 
 
@@ -149,6 +154,29 @@ def test_max_pressure_holds_a_phase_for_its_slot() -> None:
     held = advisor.decide(make_obs(queue=queue, current_phase=0, phase_age=9.0))
     assert held.phase == 0 and "slot" in held.rationale
     assert advisor.decide(make_obs(queue=queue, current_phase=0, phase_age=10.0)).phase == 2
+
+
+def test_max_pressure_has_no_slot_where_decisions_are_a_slot_apart() -> None:
+    obs = make_obs(queue={"E2-s": 9}, current_phase=0, phase_age=7.0, interval=10.0)
+    assert MaxPressure(slot=10.0).decide(obs).phase == 2
+
+
+# --- max wave (RESCO's greedy) ----------------------------------------------------------------
+
+
+def test_max_wave_serves_the_phase_with_the_most_vehicles() -> None:
+    # moving vehicles count as well as halting ones; downstream queues do not
+    obs = make_obs(
+        vehicles={"E1-s": 2, "E3-s": 2, "E2-s": 5}, queue={"E1-s": 9}, downstream={"E2-s": 9}
+    )
+    decision = MaxWave().decide(obs)
+    assert decision == Decision(2, "P3 serves the most vehicles, 5 (P1 4, P2 0, P3 5, P4 0)")
+
+
+def test_max_wave_keeps_the_current_phase_on_a_tie_and_reads_failed_as_zero() -> None:
+    vehicles = {"E1-s": FAILED, "E3-s": 4, "E2-s": 4}
+    assert MaxWave().decide(make_obs(vehicles=vehicles, current_phase=2)).phase == 2
+    assert MaxWave().decide(make_obs(vehicles=vehicles, current_phase=1)).phase == 0
 
 
 # --- fixed time -------------------------------------------------------------------------------

@@ -17,6 +17,7 @@ from advisors.calibration import (
     Calibration,
     choose,
     find,
+    metric_of,
     resolve,
 )
 from advisors.emergency_service import EmergencyAware
@@ -154,6 +155,22 @@ def test_calibration_chooses_the_lowest_att_and_records_this_network_file(
     renamed = replace(network, name="my_city")
     assert resolve(renamed) == (FALLBACK, f"auto: {FALLBACK}, no calibration for this "
                                 "network (lalight calibrate)")  # fmt: skip
+
+
+def test_a_calibration_under_a_regime_is_found_only_under_it(tmp_path: Path, monkeypatch) -> None:
+    network = bundled_model("four_way")
+    monkeypatch.setenv("LALIGHT_CALIBRATION_DIR", str(tmp_path))
+    sha = file_sha256(network.path)
+    resco = Calibration("four_way", sha, "max_wave", {}, (7,), 600, "x", "resco", {"a": 1.0})
+    assert resco.write(tmp_path).name == "four_way.resco.json"
+    assert find(replace(network, regime="resco")) == resco
+    assert find(network).chosen == "sotl"  # the default timing keeps its own record
+    assert resolve(replace(network, regime="resco+pairs"))[1].endswith(
+        "no calibration for this network under resco+pairs (lalight calibrate)"
+    )
+    assert (metric_of("resco"), metric_of("resco+pairs"), metric_of("")) == ("delay",) * 2 + (
+        "att",
+    )
 
 
 @pytest.mark.parametrize("name", ["three_way", "four_way", "shanghai", *REAL_NETWORKS])

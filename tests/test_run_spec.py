@@ -20,6 +20,7 @@ BAD = [
     (["--horizon", "nan"], "horizon must be a finite number"),
     (["--horizon", "inf"], "horizon must be a finite number"),
     (["--horizon", "1e7"], "horizon must be from 1 to 86400 s"),
+    (["--timing", "resco", "--interval", "10"], "--timing resco sets the interval"),
 ]
 ENTRY_POINTS = {
     "run": ["run", "--network", "four_way"],
@@ -61,6 +62,15 @@ def test_argv_round_trip_gives_the_same_spec(blocker: float | None) -> None:
     assert from_args(parser.parse_args(spec.to_argv())) == spec
 
 
+def test_resco_timing_is_rescos_for_each_network() -> None:
+    grid = RunSpec("maps/grid4x4.sumocfg", timing="resco", interlock=InterlockConfig(min_green=4))
+    assert (grid.interval, grid.interlock.yellow, grid.detector_length) == (10, 3, 200)
+    assert grid.interlock.min_green == 4  # what RESCO's timing does not set stays
+    arterial = RunSpec("maps/arterial4x4.sumocfg", timing="resco")
+    assert (arterial.interval, arterial.interlock.yellow, arterial.detector_length) == (5, 2, 200)
+    assert "--interval" not in grid.to_argv() and "resco" in grid.to_argv()
+
+
 @pytest.mark.parametrize(
     ("fields", "message"),
     [
@@ -69,6 +79,8 @@ def test_argv_round_trip_gives_the_same_spec(blocker: float | None) -> None:
         ({"detector_length": math.nan}, "detector length must be a finite number"),
         ({"interval": 0}, "from 1 to 600"),
         ({"ignore_junction_blocker": -5}, "ignore-junction-blocker must be >= 0 s, got -5"),
+        ({"timing": "fast"}, "unknown timing 'fast'; valid: default, resco"),
+        ({"phases": "all"}, "unknown phase set 'all'; valid: program, pairs"),
     ],
 )
 def test_spec_names_the_bad_field(fields: dict, message: str) -> None:
