@@ -202,6 +202,10 @@ class MetricsReport(BaseModel):
         default_factory=list,
         description="the (at most 3) lights with the most stuck vehicles: [light, count]",
     )
+    delay: float = Field(
+        description="RESCO's mean delay (s): finished trips' time loss and departure delay, "
+        "never-departed vehicles' wait"
+    )
 
     def to_text(self) -> str:
         if self.final:
@@ -221,7 +225,7 @@ class MetricsReport(BaseModel):
             f"t={self.time:g} {head}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s over "
             f"{self.vehicles} vehicles ({self.finished} finished, {self.unfinished} {rest}); "
             f"AETT {self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.emergency_vehicles} "
-            f"emergency vehicles{stuck}"
+            f"emergency vehicles; delay {self.delay:.1f} s{stuck}"
         )
 
 

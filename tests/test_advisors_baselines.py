@@ -173,6 +173,25 @@ def test_max_wave_serves_the_phase_with_the_most_vehicles() -> None:
     assert decision == Decision(2, "P3 serves the most vehicles, 5 (P1 4, P2 0, P3 5, P4 0)")
 
 
+def test_max_wave_serves_a_movement_halting_without_green_for_max_red() -> None:
+    advisor = MaxWave(max_red=120.0)
+    busy = {"E2-s": 9.0, "E4-s": 9.0, "E1-l": 1.0}
+    first = advisor.decide(make_obs(vehicles=busy, queue={"E1-l": 1}, current_phase=2, time=0))
+    assert first.phase == 2  # greed: P3 has the most vehicles
+    later = make_obs(vehicles=busy, queue={"E1-l": 1}, current_phase=2, time=119.0)
+    assert advisor.decide(later).phase == 2
+    starved = advisor.decide(make_obs(vehicles=busy, queue={"E1-l": 1}, current_phase=2, time=120))
+    assert starved.phase == 1 and "E1-l has had vehicles halting and no green for 120 s" in (
+        starved.rationale
+    )
+    pure = MaxWave(max_red=None)
+    pure.decide(make_obs(vehicles=busy, queue={"E1-l": 1}, current_phase=2, time=0))
+    assert (
+        pure.decide(make_obs(vehicles=busy, queue={"E1-l": 1}, current_phase=2, time=500)).phase
+        == 2
+    )
+
+
 def test_max_wave_keeps_the_current_phase_on_a_tie_and_reads_failed_as_zero() -> None:
     vehicles = {"E1-s": FAILED, "E3-s": 4, "E2-s": 4}
     assert MaxWave().decide(make_obs(vehicles=vehicles, current_phase=2)).phase == 2

@@ -30,6 +30,7 @@ def row(
     scenario: str = "normal",
     emv: int = 0,
     status: str = "ran",
+    delay: float = 5.0,
 ) -> dict:
     return {
         "network": network,
@@ -40,6 +41,7 @@ def row(
         "awt": awt,
         "aett": aett,
         "aewt": aewt,
+        "delay": delay,
         "emergency_vehicles": emv,
         "status": status,
     }
@@ -102,13 +104,13 @@ def test_emergency_columns_dash_without_emergency_vehicles() -> None:
         row("b", 1, 11.0, aett=40.0, aewt=6.0, scenario="emv", emv=2),
     ]
     _, normal = parse(scenario_table(rows, "normal"))
-    assert normal["a"][2:] == [DASH, DASH] and normal["b"][2:] == [DASH, DASH]
+    assert normal["a"][2:4] == [DASH, DASH] and normal["b"][2:4] == [DASH, DASH]
     _, emv = parse(scenario_table(rows, "emv"))
-    assert emv["a"][2:] == ["<u>50.0 ± 0.0</u>", "**5.0 ± 0.0**"]
-    assert emv["b"][2:] == ["**40.0 ± 0.0**", "<u>6.0 ± 0.0</u>"]
+    assert emv["a"][2:4] == ["<u>50.0 ± 0.0</u>", "**5.0 ± 0.0**"]
+    assert emv["b"][2:4] == ["**40.0 ± 0.0**", "<u>6.0 ± 0.0</u>"]
 
 
-def test_networks_give_four_columns_each_and_failed_runs_are_left_out() -> None:
+def test_networks_give_five_columns_each_and_failed_runs_are_left_out() -> None:
     rows = [
         row("a", 1, 10.0),
         row("a", 2, 12.0),
@@ -117,10 +119,12 @@ def test_networks_give_four_columns_each_and_failed_runs_are_left_out() -> None:
     ]
     header, body = parse(scenario_table(rows, "normal", networks=["four_way", "shanghai"]))
     assert header[1:] == [
-        f"{n} {m}" for n in ("four_way", "shanghai") for m in ("ATT", "AWT", "AETT", "AEWT")
+        f"{n} {m}"
+        for n in ("four_way", "shanghai")
+        for m in ("ATT", "AWT", "AETT", "AEWT", "delay")
     ]
     assert body["a"][0] == "**11.0 ± 1.4**"
-    assert body["a"][4] == "**99.0 ± 0.0** (n=1)"  # the failed seed is not averaged in
+    assert body["a"][5] == "**99.0 ± 0.0** (n=1)"  # the failed seed is not averaged in
 
 
 def test_render_tables_header_names_seeds_and_horizon() -> None:
@@ -244,9 +248,10 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
         "four_way AWT",
         "four_way AETT",
         "four_way AEWT",
+        "four_way delay",
     ]
     assert list(body) == ["static", "max_pressure"]
-    for col, metric in ((0, "att"), (1, "awt")):
+    for col, metric in ((0, "att"), (1, "awt"), (4, "delay")):
         cells = {}
         for c in body:
             stat = mean_std([float(r[metric]) for r in csv_rows if r["controller"] == c])
@@ -256,7 +261,7 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
         second = max(cells, key=lambda c: cells[c].mean)
         if round(cells[best].mean, 1) != round(cells[second].mean, 1):
             assert body[best][col].startswith("**") and body[second][col].startswith("<u>")
-    assert all(body[c][2:] == [DASH, DASH] for c in body)  # normal: no emergency vehicles
+    assert all(body[c][2:4] == [DASH, DASH] for c in body)  # normal: no emergency vehicles
 
     for metric in ("att", "awt"):
         png = out / f"normal_{metric}.png"

@@ -35,6 +35,7 @@ METRICS = {
     "stuck_emergency": 0,
     "longest_stop": 40.0,
     "stuck_share": 0.0,
+    "delay": 31.25,
 }
 
 
@@ -80,7 +81,8 @@ def test_metrics_text_says_whether_final_and_how_many_trips_finished() -> None:
     # before: "t=600: ATT 85.2 s, ... over 120 vehicles", live and final read alike
     assert live == (
         "t=600 so far (final at the horizon): ATT 85.2 s, AWT 14.1 s over 120 vehicles "
-        "(100 finished, 20 running); AETT 80.0 s, AEWT 9.0 s over 2 emergency vehicles"
+        "(100 finished, 20 running); AETT 80.0 s, AEWT 9.0 s over 2 emergency vehicles; "
+        "delay 31.2 s"
     )
     stuck = {"stuck_vehicles": 3, "stuck_emergency": 1, "longest_stop": 420.0}
     final = MetricsReport(

@@ -169,8 +169,16 @@ def test_only_the_advisors_usable_on_the_served_network_are_offered(tmp_path: Pa
 
     schema, asked = anyio.run(go)
     offered = schema["properties"]["advisor"]["enum"]  # null, its default, is left out
-    assert offered == ["fixed_time", "webster", "sotl", "max_pressure", "unitsa", "auto"]
-    assert asked.is_error and '"max_pressure", "unitsa", "auto"' in asked.content[0].text
+    assert offered == [
+        "fixed_time",
+        "webster",
+        "sotl",
+        "max_pressure",
+        "max_wave",
+        "unitsa",
+        "auto",
+    ]
+    assert asked.is_error and '"max_wave", "unitsa", "auto"' in asked.content[0].text
 
 
 def _prompt(tmp_path: Path, name: str, args: dict[str, str]) -> tuple[str, list[str], str]:
