@@ -187,6 +187,18 @@ def test_shipped_records_match_their_network_files(name: str) -> None:
     assert find(network) is not None and find(network).chosen == record["chosen"]
 
 
+@pytest.mark.parametrize("name", REAL_NETWORKS)
+def test_shipped_resco_records_are_ranked_by_delay(name: str) -> None:
+    record = json.loads((SHIPPED / f"{name}.resco.json").read_text())
+    assert record["regime"] == "resco" and record["chosen"] == choose(record["delay"])
+    assert set(record["delay"]) == set(CANDIDATES) and "--timing resco" in record["command"]
+    assert set(record["seeds"]).isdisjoint({1, 2, 3})
+    if not shared_config(name).is_file():
+        pytest.skip(f"../shared/networks/{name} is not present")
+    network = load_network(SHARED / name / f"{name}.net.xml", name)
+    assert find(replace(network, regime="resco")).chosen == record["chosen"]
+
+
 @pytest.mark.slow
 def test_emergency_service_in_sumo_cuts_emergency_waiting(tmp_path: Path) -> None:
     runs = {}
