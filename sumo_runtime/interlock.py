@@ -60,8 +60,9 @@ class RequestResult:
 def conflicting_greens(
     state: str, conflicts: Mapping[int, frozenset[int]]
 ) -> list[tuple[int, int]]:
-    """Pairs of green links (G or g) of ``state`` that conflict, the lower index first."""
-    green = [i for i, ch in enumerate(state) if ch in "Gg"]
+    """Pairs of links of ``state`` that conflict and both have priority green (G), the lower
+    index first. A give-way green (g) is not one: SUMO makes it yield to the other."""
+    green = [i for i, ch in enumerate(state) if ch == "G"]
     lit = set(green)
     return [(i, j) for i in green for j in sorted(conflicts.get(i, ())) if j > i and j in lit]
 
@@ -88,8 +89,8 @@ def transition_states(current: str, target: str) -> tuple[str, str]:
 
 class SignalInterlock:
     """Phase transitions of one traffic light. ``conflicts`` (signal index -> the indices it
-    conflicts with), when given, is checked against every green state: one that greens two
-    conflicting links is refused, so no generated phase can show them at once."""
+    conflicts with), when given, is checked against every green state: one that gives two
+    conflicting links priority green is refused, so no generated phase can show them at once."""
 
     def __init__(
         self,
@@ -105,8 +106,8 @@ class SignalInterlock:
             if clash:
                 i, j = clash[0]
                 raise ValueError(
-                    f"phase P{k + 1} ({state}) greens links {i} and {j}, which conflict; "
-                    "the interlock shows no such green"
+                    f"phase P{k + 1} ({state}) gives links {i} and {j}, which conflict, "
+                    "priority green at once; the interlock shows no such green"
                 )
         self.green_states = list(green_states)
         self.config = config

@@ -1,7 +1,7 @@
-"""A richer phase set for ``--phases pairs``: every useful conflict-free combination of a light's
-movements, derived from the network's own conflict matrix, as dual-ring controllers combine
-them (opposing throughs, opposing lefts, an approach's through with its own left, with the
-right turns that cross none of them).
+"""A richer phase set for ``--phases pairs``: besides a light's own program, every useful
+conflict-free combination of its movements, derived from the network's own conflict matrix, as
+dual-ring controllers combine them (opposing throughs, opposing lefts, an approach's through with
+its own left, with the right turns that cross none of them).
 
 Pure: a junction derived from its program and its conflict matrix in, green states out.
 - Movements that share a lane are one group (a through+right lane cannot let the through go
@@ -15,6 +15,12 @@ Pure: a junction derived from its program and its conflict matrix in, green stat
   turn goes with its opposing through only where the matrix says they do not conflict.
 - Links no movement covers (a bicycle or tram lane) are green wherever they conflict with no
   green of the phase, so they are never shut out.
+- The program's own phases stay (a permitted left, giving way to the oncoming through, moves
+  traffic that no conflict-free phase can: without them ingolstadt21's gneJ257 and 243641585,
+  joined by 12 m links, gridlocked under MaxPressure). A phase is left out when another serves
+  each of its movements with at least its right of way (a program phase a pair extends by the
+  right turns that cross nothing, a generated phase a program phase extends by a permitted
+  turn).
 """
 
 from __future__ import annotations
@@ -23,26 +29,44 @@ from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 from .conflicts import ConflictMatrix
-from .network_model import Junction, NetworkModel, derive_junction
+from .network_model import Junction, NetworkModel, Phase, derive_junction
 
 MAX_PHASES = 16  # more maximal sets than this (a cluster of several nodes): the largest ones
 
 
 def with_pair_phases(network: NetworkModel, conflicts: ConflictMatrix) -> NetworkModel:
-    """``network`` with each light's phases replaced by its conflict-free pairs (each with the
-    mean green time of its own program as its duration, what ``static`` and ``fixed_time``
-    hold it for), and the conflict matrix the interlock checks them against."""
+    """``network`` with each light's phase set made richer: its program's green phases and its
+    conflict-free pairs, less every phase another one dominates (each with the mean green time
+    of its own program as its duration, what ``static`` and ``fixed_time`` hold it for), and
+    the conflict matrix the interlock checks them against."""
     junctions = {}
     for tl, j in network.junctions.items():
-        foes = conflicts.of(tl)
+        links = network.signal_links[tl]
         green = sum(p.duration for p in j.phases) / len(j.phases)
-        program = tuple((s, green) for s in pair_states(j, foes, len(j.phases[0].state)))
-        junctions[tl] = derive_junction(tl, program, network.signal_links[tl], network.lanes)
+        states = [p.state for p in j.phases]
+        states += [s for s in pair_states(j, conflicts.of(tl), len(states[0])) if s not in states]
+        both = derive_junction(tl, tuple((s, green) for s in states), links, network.lanes)
+        kept = tuple(
+            (p.state, green)
+            for p in both.phases
+            if not any(q is not p and _dominates(q, p) for q in both.phases)
+        )
+        junctions[tl] = derive_junction(tl, kept, links, network.lanes)
     return replace(
         network,
         junctions=junctions,
         conflicts={tl: conflicts.of(tl) for tl in junctions},
     )
+
+
+def _dominates(a: Phase, b: Phase) -> bool:
+    """``a`` serves every movement of ``b`` with at least its right of way, and more (or the
+    same and comes first): ``b`` adds nothing to choose."""
+    if not set(b.movements) <= set(a.movements):
+        return False
+    if any(m in a.yielding and m not in b.yielding for m in b.movements):
+        return False
+    return set(a.movements) != set(b.movements) or a.index < b.index
 
 
 def movement_groups(junction: Junction) -> list[tuple[str, ...]]:

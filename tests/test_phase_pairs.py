@@ -64,13 +64,14 @@ def sumo_conflicts(sumo, lights) -> dict[str, dict[int, set[int]]]:
 
 
 def shown_conflicts(sumo, conflicts) -> list[tuple[str, str, int, int]]:
-    """(light, state, i, j) for every pair of conflicting links SUMO shows green at once."""
+    """(light, state, i, j) for every pair of conflicting links SUMO shows priority green (G) at
+    once; a give-way green (g) yields to the other by SUMO's right of way."""
     bad = []
     for tl, table in conflicts.items():
         state = sumo.trafficlight.getRedYellowGreenState(tl)
         for i, foes in table.items():
             for j in foes:
-                if i < j and state[i] in "Gg" and state[j] in "Gg":
+                if i < j and state[i] == "G" and state[j] == "G":
                     bad.append((tl, state, i, j))
     return bad
 
@@ -141,16 +142,22 @@ def test_four_way_pairs_are_the_dual_ring_phases() -> None:
         for other in approaches:
             if other != edge and any(frozenset({f"{edge}-s", f"{other}-s"}) <= p for p in phases):
                 opposite[edge] = other
-    assert len(opposite) == 4
+    assert len(opposite) == 4 and j.permissive == ()
     for edge, other in opposite.items():
         assert any(frozenset({f"{edge}-l", f"{other}-l"}) <= p for p in phases)
         assert any(frozenset({f"{edge}-s", f"{edge}-l"}) <= p for p in phases)
-    assert j.permissive == ()
-    # besides those eight: a through with the left that enters another lane of its exit
+    # the program's phases stay, with their right turns that give way ("g")
+    program = resolve_network("four_way").model().junctions[j.id]
+    for old in program.phases:
+        assert old.state in {p.state for p in j.phases}
+    # besides: a through with the left that enters another lane of its exit
     conflicts = network.conflicts[j.id]
     for p in j.phases:
-        green = {i for i, ch in enumerate(p.state) if ch in "Gg"}
-        assert not any(conflicts.get(i, frozenset()) & green for i in green)
+        priority = {i for i, ch in enumerate(p.state) if ch == "G"}
+        assert not any(conflicts.get(i, frozenset()) & priority for i in priority)
+        if "g" in p.state:
+            continue
+        green = priority
         for group in movement_groups(j):  # maximal: a group it leaves red conflicts with it
             links = {i for mid in group for i in j.movement(mid).links}
             if not links <= green:
@@ -181,7 +188,7 @@ def test_pair_states_cover_every_movement_and_no_more_without_conflicts() -> Non
 
 def test_interlock_refuses_a_green_of_conflicting_links() -> None:
     config = InterlockConfig()
-    with pytest.raises(ValueError, match="P2 .* greens links 0 and 2, which conflict"):
+    with pytest.raises(ValueError, match="P2 .* gives links 0 and 2, which conflict, priority"):
         SignalInterlock(["GrrG", "GrGr"], config, conflicts={0: frozenset({2}), 2: frozenset({0})})
     # a program with the same states but no matrix, or a matrix they respect, is accepted
     SignalInterlock(["GrrG", "GrGr"], config)
