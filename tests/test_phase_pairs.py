@@ -29,16 +29,17 @@ FAST = InterlockConfig(min_green=1)  # switches as often as the interlock lets i
 
 def sumo_conflicts(sumo, lights) -> dict[str, dict[int, set[int]]]:
     """Per light, signal index -> the indices whose paths through the junction cross or merge
-    with its own, as SUMO computed them (``lane.getInternalFoes``). Left out: links from one
-    incoming edge, and pairs into different lanes of one exit edge that SUMO lists one way only
-    (paths that touch but do not cross, which SUMO's own programs green together)."""
+    with its own, as SUMO computed them: ``lane.getInternalFoes`` of each link's internal
+    lanes. Left out: links from one incoming edge, and pairs into different lanes of one exit
+    that SUMO lists one way only and whose right of way (``lane.getFoes``) does not relate
+    them (paths that touch but do not cross, which SUMO's own programs green together)."""
     found: dict[str, dict[int, set[int]]] = {}
     for tl in lights:
         lanes_of: dict[int, set[str]] = {}  # signal index -> its internal lanes
-        ends: dict[int, tuple[str, str]] = {}  # signal index -> (incoming edge, exit lane)
+        ends: dict[int, tuple[str, str]] = {}  # signal index -> (incoming lane, exit lane)
         for index, group in enumerate(sumo.trafficlight.getControlledLinks(tl)):
             for incoming, outgoing, via in group:
-                ends[index] = (sumo.lane.getEdgeID(incoming), outgoing)
+                ends[index] = (incoming, outgoing)
                 lane, seen = via, lanes_of.setdefault(index, set())
                 while lane.startswith(":") and lane not in seen:  # the link's internal chain
                     seen.add(lane)
@@ -52,11 +53,17 @@ def sumo_conflicts(sumo, lights) -> dict[str, dict[int, set[int]]]:
             for foe in sumo.lane.getInternalFoes(lane)
             if owner.get(foe, i) != i
         }
+        edge = sumo.lane.getEdgeID
         table = found.setdefault(tl, {})
         for i, j in listed:
-            (edge_i, out_i), (edge_j, out_j) = ends[i], ends[j]
-            touching = out_i != out_j and sumo.lane.getEdgeID(out_i) == sumo.lane.getEdgeID(out_j)
-            if edge_i == edge_j or (touching and (j, i) not in listed):
+            (in_i, out_i), (in_j, out_j) = ends[i], ends[j]
+            if edge(in_i) == edge(in_j):
+                continue
+            touching = out_i != out_j and edge(out_i) == edge(out_j) and (j, i) not in listed
+            yields = in_j in sumo.lane.getFoes(in_i, out_i) or in_i in sumo.lane.getFoes(
+                in_j, out_j
+            )
+            if touching and not yields:
                 continue
             table.setdefault(i, set()).add(j)
             table.setdefault(j, set()).add(i)
