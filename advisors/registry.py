@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from pathlib import Path
 
@@ -58,15 +59,25 @@ def advisor_names() -> list[str]:
 RL_WEIGHTS = Path(__file__).resolve().parent / "rl" / "weights"
 
 
-def usable_advisor_names(network: str) -> list[str]:
+def usable_advisor_names(network: str, phases: str = "program") -> list[str]:
     """``advisor_names`` less the per-network advisors shipped with no weights for the network
-    named ``network``. Told without PyTorch (the server lists these at start); making one
-    still checks that its weights were trained on that very network file."""
+    named ``network`` and its phase set ``phases``. Told without PyTorch (the server lists
+    these at start); making one still checks that its weights were trained on that very
+    network file."""
     return [
         name
         for name in advisor_names()
-        if name not in PER_NETWORK or (RL_WEIGHTS / network / f"{name}.pt").is_file()
+        if name not in PER_NETWORK or _trained_phases(RL_WEIGHTS / network / name) == phases
     ]
+
+
+def _trained_phases(weights: Path) -> str | None:
+    """The phase set weights were trained on (records before --phases: "program"), or None
+    when there are none."""
+    record = weights.with_suffix(".json")
+    if not weights.with_suffix(".pt").is_file() or not record.is_file():
+        return None
+    return json.loads(record.read_text()).get("phases", "program")
 
 
 def controller_advisor_names() -> list[str]:

@@ -47,6 +47,8 @@ COLUMNS: tuple[str, ...] = (
     "controller",
     "seed",
     "horizon",
+    "timing",
+    "phases",
     "status",
     "att",
     "awt",
@@ -275,6 +277,8 @@ def make_row(run: BenchRun, status: str, data: dict) -> dict:
         controller=run.controller,
         seed=run.spec.seed,
         horizon=run.spec.horizon,
+        timing=run.spec.timing,
+        phases=run.spec.phases,
         status=status,
         error=data.get("error", ""),
     )

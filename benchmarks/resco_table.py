@@ -27,10 +27,12 @@ RESCO_NAMES = ("Fixed", "MaxPressure", "MaxWave")
 
 
 def medians(rows: Iterable[dict]) -> dict[tuple[str, str], tuple[float, int]]:
-    """(network, controller) -> (median delay over seeds, seeds)."""
+    """(network, controller) -> (median delay over seeds, seeds). Rows of a sweep under another
+    timing than RESCO's are left out (files from before the ``timing`` column are taken as
+    they are)."""
     by: dict[tuple[str, str], list[float]] = {}
     for r in ok_rows(rows):
-        if r.get("delay", "") != "":
+        if r.get("delay", "") != "" and r.get("timing") in (None, "", "resco"):
             by.setdefault((r["network"], r["controller"]), []).append(float(r["delay"]))
     return {k: (statistics.median(v), len(v)) for k, v in by.items()}
 

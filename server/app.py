@@ -92,7 +92,8 @@ def build_server(
         log_level=log_level,
     )
     # only the advisors with weights for the served network are offered
-    tools = toolsets(usable_advisor_names(network_name(session.served.network)))
+    served = session.served
+    tools = toolsets(usable_advisor_names(network_name(served.network), served.phases))
     for toolset in tools:
         toolset.register(server)
     _add_resources(server, session, tools)

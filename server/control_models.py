@@ -202,9 +202,10 @@ class MetricsReport(BaseModel):
         default_factory=list,
         description="the (at most 3) lights with the most stuck vehicles: [light, count]",
     )
-    delay: float = Field(
+    delay: float | None = Field(
+        default=None,
         description="RESCO's mean delay (s): finished trips' time loss and departure delay, "
-        "never-departed vehicles' wait"
+        "never-departed vehicles' wait",
     )
 
     def to_text(self) -> str:
@@ -219,13 +220,14 @@ class MetricsReport(BaseModel):
                 f"; {self.stuck_vehicles} stuck ({emergency}longest stop "
                 f"{self.longest_stop:.0f} s, {self.stuck_share:.0%} of all waiting)"
             )
+        delay = "" if self.delay is None else f"; delay {self.delay:.1f} s"
         if self.stuck_at:
             stuck += ", most at " + ", ".join(f"{light} ({n})" for light, n in self.stuck_at)
         return (
             f"t={self.time:g} {head}: ATT {self.att:.1f} s, AWT {self.awt:.1f} s over "
             f"{self.vehicles} vehicles ({self.finished} finished, {self.unfinished} {rest}); "
             f"AETT {self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.emergency_vehicles} "
-            f"emergency vehicles; delay {self.delay:.1f} s{stuck}"
+            f"emergency vehicles{delay}{stuck}"
         )
 
 

@@ -4,9 +4,11 @@ links cross or merge with which.
 Pure parsing (ElementTree), no simulation. SUMO writes, per junction node, one ``<request>``
 row per link with a ``foes`` bit string (rightmost bit = link 0 of the node). A node's links
 are numbered in the order of its ``incLanes``, each lane's connections as the file lists them
-(pedestrian crossings, if any, come after). A light may drive several nodes: links of different
-nodes never conflict, nor do links from one incoming edge (SUMO marks lanes of a double turn
-that cross each other as foes, and the network's own programs green them together).
+(connections into walking areas are none; pedestrian crossings come after the vehicles' links
+and are not read: generated phases keep them red). A light may drive several nodes: links of
+different nodes never conflict, nor do links from one incoming edge (SUMO marks lanes of a
+double turn that cross each other as foes, and the network's own programs green them
+together).
 """
 
 from __future__ import annotations
@@ -44,7 +46,8 @@ def load_conflicts(path: str | Path) -> ConflictMatrix:
     by_node: dict[str, list[ET.Element]] = {}
     for c in root.iter("connection"):
         frm = c.get("from", "")
-        if not frm.startswith(":") and frm in edge_to:
+        # a sidewalk's connection into a walking area is no link of the node's matrix
+        if not frm.startswith(":") and frm in edge_to and not c.get("to", "").startswith(":"):
             by_node.setdefault(edge_to[frm], []).append(c)
     foes: dict[str, dict[int, set[int]]] = {}
     for node_id, connections in by_node.items():

@@ -53,7 +53,9 @@ class Metrics:
     stuck_share: float = 0.0  # share of all waiting time spent by stuck vehicles in such stops
     # the lights with the most stuck vehicles on their approaches or inside them, most first
     stuck_at: tuple[tuple[str, int], ...] = ()
-    delay: float = 0.0  # RESCO's mean delay per vehicle (s), see the module's docstring
+    # RESCO's mean delay per vehicle (s), see the module's docstring; None in a record from
+    # before it existed (a resumed sweep's old run), which is no measurement
+    delay: float | None = None
 
     @property
     def deadlocked(self) -> bool:
@@ -72,11 +74,11 @@ class Metrics:
     ) -> Metrics:
         """The metrics of an ``as_dict`` record; ``number`` reads (and may check) each numeric
         field. ``stuck_at`` is absent from records before 2026-12-17, ``delay`` from those
-        before 2026-12-22 (read as 0)."""
+        before 2026-12-22 (read as None)."""
         numbers = {
             f.name: number(data, f.name)
             for f in fields(cls)
-            if f.name != "stuck_at" and (f.name != "delay" or "delay" in data)
+            if f.name != "stuck_at" and (f.name != "delay" or data.get("delay") is not None)
         }
         places = tuple((str(light), int(n)) for light, n in (data.get("stuck_at") or []))
         return cls(**numbers, stuck_at=places)

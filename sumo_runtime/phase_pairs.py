@@ -13,8 +13,12 @@ Pure: a junction derived from its program and its conflict matrix in, green stat
   define phases: on their own they would add odd sets (every approach's right at once).
 - Every green is a full green (G): nothing in a generated phase yields to anything, so a left
   turn goes with its opposing through only where the matrix says they do not conflict.
-- Links no movement covers (a bicycle or tram lane) are green wherever they conflict with no
-  green of the phase, so they are never shut out.
+- Links no movement covers (a pedestrian crossing, a bicycle lane) stay red in generated
+  phases, whose conflicts with them are not read; the program's phases, which stay, serve them.
+- A light with one green phase in its program, with no conflict rows in the file, or whose
+  program gives two conflicting links priority green at once (the file's matrix and program
+  disagree) keeps its program, unchecked as under ``--phases program``: there is nothing to
+  combine, or nothing to combine safely.
 - The program's own phases stay (a permitted left, giving way to the oncoming through, moves
   traffic that no conflict-free phase can: without them ingolstadt21's gneJ257 and 243641585,
   joined by 12 m links, gridlocked under MaxPressure). A phase is left out when another serves
@@ -29,6 +33,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 from .conflicts import ConflictMatrix
+from .interlock import conflicting_greens
 from .network_model import Junction, NetworkModel, Phase, derive_junction
 
 MAX_PHASES = 16  # more maximal sets than this (a cluster of several nodes): the largest ones
@@ -39,8 +44,16 @@ def with_pair_phases(network: NetworkModel, conflicts: ConflictMatrix) -> Networ
     conflict-free pairs, less every phase another one dominates (each with the mean green time
     of its own program as its duration, what ``static`` and ``fixed_time`` hold it for), and
     the conflict matrix the interlock checks them against."""
-    junctions = {}
+    junctions, checked = {}, {}
     for tl, j in network.junctions.items():
+        foes = conflicts.of(tl)
+        if (
+            len(j.phases) < 2
+            or not foes
+            or any(conflicting_greens(p.state, foes) for p in j.phases)
+        ):
+            junctions[tl], checked[tl] = j, {}  # as under --phases program
+            continue
         links = network.signal_links[tl]
         green = sum(p.duration for p in j.phases) / len(j.phases)
         states = [p.state for p in j.phases]
@@ -51,12 +64,8 @@ def with_pair_phases(network: NetworkModel, conflicts: ConflictMatrix) -> Networ
             for p in both.phases
             if not any(q is not p and _dominates(q, p) for q in both.phases)
         )
-        junctions[tl] = derive_junction(tl, kept, links, network.lanes)
-    return replace(
-        network,
-        junctions=junctions,
-        conflicts={tl: conflicts.of(tl) for tl in junctions},
-    )
+        junctions[tl], checked[tl] = derive_junction(tl, kept, links, network.lanes), foes
+    return replace(network, junctions=junctions, conflicts=checked)
 
 
 def _dominates(a: Phase, b: Phase) -> bool:
@@ -104,16 +113,12 @@ def pair_states(
             if not any(g in c for c in kept):
                 kept.append(max((c for c in sets if g in c), key=lambda c: size[c]))
         sets = kept
-    modelled = {i for ls in links for i in ls}
     states = []
     for chosen in sorted(sets, key=lambda c: sorted(c)):
         green = {i for g in chosen for i in links[g]}
         for g in range(len(groups)):  # the right turns (and U-turns) that conflict with none
             if g not in chosen and turns[g] and not _conflict(links[g], sorted(green), foes):
                 green |= set(links[g])
-        for i in range(num_links):  # links of no movement (a bicycle lane): never shut out
-            if i not in modelled and not foes.get(i, frozenset()) & green:
-                green.add(i)
         state = "".join("G" if i in green else "r" for i in range(num_links))
         if state not in states:
             states.append(state)

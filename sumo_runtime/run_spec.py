@@ -27,7 +27,7 @@ BLOCKER_NEVER = "never"  # --ignore-junction-blocker's word for no wait limit
 TIMINGS = ("default", "resco")
 RESCO_TIMING = {"interval": 10.0, "yellow": 3.0, "detector_length": 200.0}
 RESCO_TIMING_BY_NETWORK = {"arterial4x4": {"interval": 5.0, "yellow": 2.0}}
-TIMED_OPTIONS = {"interval": 5.0, "yellow": 3.0, "detector_length": 150.0}  # and defaults
+TIMED_OPTIONS = {"interval": 5.0, "yellow": 3.0, "detector_length": 150.0}  # their defaults
 PHASE_SETS = ("program", "pairs")
 
 
@@ -197,7 +197,7 @@ def add_run_arguments(
         "--detector-length (default: default, those options' own values)",
     )
     parser.add_argument(
-        "--interval", type=float, default=5.0, help="decision interval (whole seconds)"
+        "--interval", type=float, default=None, help="decision interval, whole seconds (default 5)"
     )
     parser.add_argument(
         "--phases",
@@ -207,12 +207,15 @@ def add_run_arguments(
         "program; pairs, every useful conflict-free combination of movements from the "
         "network's conflict matrix, as dual-ring controllers use (default: program)",
     )
-    parser.add_argument("--yellow", type=float, default=3.0, help="seconds")
+    parser.add_argument("--yellow", type=float, default=None, help="seconds (default 3)")
     parser.add_argument("--all-red", type=float, default=0.0, help="seconds")
     parser.add_argument("--min-green", type=float, default=5.0, help="seconds")
     parser.add_argument("--max-green", type=float, default=None, help="seconds (default: none)")
     parser.add_argument(
-        "--detector-length", type=float, default=150.0, help="metres of detection per approach"
+        "--detector-length",
+        type=float,
+        default=None,
+        help="metres of detection per approach (default 150)",
     )
     parser.add_argument(
         "--ignore-junction-blocker",
@@ -241,7 +244,7 @@ def check_timing_options(args: argparse.Namespace) -> None:
     """``--timing resco`` sets the interval, yellow and detector length: refuse them besides."""
     if getattr(args, "timing", "default") == "default":
         return
-    changed = [n for n, default in TIMED_OPTIONS.items() if getattr(args, n) != default]
+    changed = [n for n in TIMED_OPTIONS if getattr(args, n) is not None]
     if changed:
         options = ", ".join("--" + n.replace("_", "-") for n in changed)
         raise RunSpecError(
@@ -250,10 +253,16 @@ def check_timing_options(args: argparse.Namespace) -> None:
         )
 
 
+def _given(args: argparse.Namespace, name: str) -> float:
+    """A timing option's value, its default when not given."""
+    value = getattr(args, name)
+    return TIMED_OPTIONS[name] if value is None else value
+
+
 def interlock_from_args(args: argparse.Namespace) -> InterlockConfig:
     try:
         return InterlockConfig(
-            yellow=args.yellow,
+            yellow=_given(args, "yellow"),
             all_red=args.all_red,
             min_green=args.min_green,
             max_green=args.max_green,
@@ -268,9 +277,9 @@ def from_args(args: argparse.Namespace, **overrides) -> RunSpec:
     check_timing_options(args)
     fields = {
         "horizon": args.horizon,
-        "interval": args.interval,
+        "interval": _given(args, "interval"),
         "interlock": interlock_from_args(args),
-        "detector_length": args.detector_length,
+        "detector_length": _given(args, "detector_length"),
         "ignore_junction_blocker": args.ignore_junction_blocker,
         "timing": args.timing,
         "phases": args.phases,

@@ -175,9 +175,12 @@ class RunSummary:
             f"{m.vehicles} vehicles ({m.emergency_vehicles} emergency), "
             f"{m.unfinished} unfinished at t={self.horizon:g} s",
             f"  ATT {m.att:.1f} s   AWT {m.awt:.1f} s   AETT {m.aett:.1f} s   AEWT {m.aewt:.1f} s",
-            f"  delay {m.delay:.1f} s (RESCO's: finished trips' time loss and departure delay,"
-            " never-departed vehicles' wait)",
         ]
+        if m.delay is not None:
+            lines.append(
+                f"  delay {m.delay:.1f} s (RESCO's: finished trips' time loss and departure "
+                "delay, never-departed vehicles' wait)"
+            )
         if m.stuck_vehicles:
             lines.append(
                 f"  {m.stuck_vehicles} vehicles stuck (stood still >= 300 s at once; "

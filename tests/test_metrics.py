@@ -2,7 +2,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sumo_runtime.metrics import compute_metrics, read_tripinfo
+from sumo_runtime.metrics import Metrics, compute_metrics, read_tripinfo
 
 TRIPINFO = """<tripinfos>
   <tripinfo id="a" depart="0" departDelay="0" arrival="100" duration="100" waitingTime="20"
@@ -34,4 +34,10 @@ def test_resco_delay_counts_finished_and_never_departed_trips(tmp_path: Path) ->
     path.write_text(TRIPINFO)
     # a: time loss 30; e: 10 + 1 s late departure; u never departed: its whole 300 s wait;
     # b, still driving at the horizon, is left out as RESCO leaves it out
-    assert compute_metrics(read_tripinfo(path)).delay == round((30 + 11 + 300) / 3, 3)
+    metrics = compute_metrics(read_tripinfo(path))
+    assert metrics.delay == round((30 + 11 + 300) / 3, 3)
+    # a record from before delay existed (a resumed sweep's old run) has none, not a 0
+    old = {k: v for k, v in metrics.as_dict().items() if k != "delay"}
+    assert (
+        Metrics.from_dict(old).delay is None and Metrics.from_dict(old).as_dict()["delay"] is None
+    )

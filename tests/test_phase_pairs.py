@@ -11,11 +11,13 @@ from __future__ import annotations
 import argparse
 import random
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
 from sumo_runtime.conflicts import ConflictMatrix, load_conflicts
-from sumo_runtime.interlock import InterlockConfig, SignalInterlock
+from sumo_runtime.interlock import InterlockConfig, SignalInterlock, conflicting_greens
+from sumo_runtime.network_model import NetworkError, load_network
 from sumo_runtime.phase_pairs import movement_groups, pair_states, with_pair_phases
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
@@ -208,3 +210,63 @@ def test_pairs_run_spec_round_trips_and_reports() -> None:
     spec = RunSpec("four_way", phases="pairs", timing="resco")
     assert from_args(parser.parse_args(spec.to_argv())) == spec
     assert "--phases" not in RunSpec("four_way").to_argv()
+
+
+def sumo_samples() -> list[Path]:
+    """The networks with traffic lights that SUMO's own distribution ships (tools/)."""
+    import sumo
+
+    tools = Path(sumo.SUMO_HOME) / "tools"
+    return sorted(p for p in tools.rglob("*.net.xml") if b"<tlLogic" in p.read_bytes())
+
+
+def test_every_sumo_sample_network_loads_with_pairs_and_stays_conflict_free() -> None:
+    samples = sumo_samples()
+    assert len(samples) >= 10
+    for path in samples:
+        try:
+            network = load_network(path)
+        except NetworkError:
+            continue  # no light controls a car lane
+        pairs = with_pair_phases(network, load_conflicts(path))
+        for tl, j in pairs.junctions.items():
+            for p in j.phases:
+                assert not conflicting_greens(p.state, pairs.conflicts[tl]), (path, tl, p)
+
+
+def test_the_matrix_is_sumos_on_a_network_with_pedestrian_crossings() -> None:
+    import libsumo
+
+    path = next(
+        p
+        for p in sumo_samples()
+        if p.name == "rilsa1.net.xml" and b'function="crossing"' in p.read_bytes()
+    )
+    network = load_network(path)
+    matrix = load_conflicts(path)
+    pairs = with_pair_phases(network, matrix)
+    libsumo.start(["sumo", "-n", str(path), "--no-step-log", "true", "--no-warnings", "true"])
+    try:
+        monitor = sumo_conflicts(libsumo, list(network.junctions))
+        crossings = {
+            tl: {
+                i
+                for i, group in enumerate(libsumo.trafficlight.getControlledLinks(tl))
+                if group and group[0][0].startswith(":")  # from a walking area
+            }
+            for tl in network.junctions
+        }
+    finally:
+        libsumo.close()
+    assert all(crossings.values())
+    for tl in network.junctions:
+        listed = {(i, j) for i, foes in matrix.of(tl).items() for j in foes}
+        seen = {(i, j) for i, foes in monitor[tl].items() for j in foes}
+        assert listed and listed <= seen, tl  # the file's rows, numbered as SUMO numbers them
+        program = {p.state for p in network.junctions[tl].phases}
+        for p in pairs.junctions[tl].phases:
+            if p.state in program:
+                continue
+            assert all(p.state[i] == "r" for i in crossings[tl]), p.state  # crossings stay red
+            major = [i for i, ch in enumerate(p.state) if ch == "G"]
+            assert not any(j in monitor[tl].get(i, ()) for i in major for j in major), p.state

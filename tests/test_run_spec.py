@@ -21,6 +21,7 @@ BAD = [
     (["--horizon", "inf"], "horizon must be a finite number"),
     (["--horizon", "1e7"], "horizon must be from 1 to 86400 s"),
     (["--timing", "resco", "--interval", "10"], "--timing resco sets the interval"),
+    (["--timing", "resco", "--yellow", "3"], "leave out --yellow, or use --timing default"),
 ]
 ENTRY_POINTS = {
     "run": ["run", "--network", "four_way"],

@@ -166,6 +166,13 @@ class ShippedPolicy(BatchedPolicy):
         self, name: str, weights: Path | str | None = None, network: NetworkModel | None = None
     ):
         self.name = name
+        if network is not None:
+            widest = max(len(j.phases) for j in network.junctions.values())
+            if widest > MAX_PHASES:
+                raise ValueError(
+                    f"{name} chooses among at most {MAX_PHASES} phases; a light of "
+                    f"{network.name!r} has {widest} (with --phases pairs, use --phases program)"
+                )
         if weights:
             path = weights_file(Path(weights), name)
         elif network is not None:
@@ -231,7 +238,8 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
     if trained != wanted:
         raise ValueError(
             f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "
-            f"not {wanted!r}: train it with {train} --phases {wanted}"
+            f"not {wanted!r}: run it with --phases {trained}, or train weights of your own with "
+            f"{train} --phases {wanted} --out DIR (without --out they replace these)"
         )
     return path
 
