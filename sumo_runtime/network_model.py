@@ -133,6 +133,8 @@ class NetworkModel:
     # per light, signal index -> the indices it conflicts with, when the phases were generated
     # from the conflict matrix (--phases pairs): the interlock checks every green against it
     conflicts: dict[str, dict[int, frozenset[int]]] | None = None
+    # edge -> the edges a connection leads to from it (for any vehicle class)
+    edge_successors: dict[str, frozenset[str]] = field(default_factory=dict)
     # the timing and phase set it is run under when not the defaults ("resco", "pairs",
     # "resco+pairs"): what ``auto`` finds its calibration by
     regime: str = ""
@@ -265,11 +267,13 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
     # four connections from one approach all share index 0), so keep every one of them
     links_by_tl: dict[str, dict[int, list[Link]]] = {}
     predecessors: dict[str, list[str]] = {}
+    successors: dict[str, set[str]] = {}
     for c in root.iter("connection"):
         tl = c.get("tl")
         frm = c.get("from", "")
         if frm.startswith(":"):
             continue
+        successors.setdefault(frm, set()).add(c.get("to", ""))
         from_lane = f"{frm}_{c.get('fromLane')}"
         if from_lane not in car_lanes:
             continue
@@ -315,6 +319,7 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
         {lane: tuple(p) for lane, p in predecessors.items()},
         name or path.name.removesuffix(".xml").removesuffix(".net"),
         {tl: links_by_tl[tl] for tl in junctions},
+        edge_successors={e: frozenset(to) for e, to in successors.items()},
     )
 
 

@@ -95,9 +95,12 @@ def read_vehicles(paths: Iterable[Path]) -> list[DemandVehicle]:
 def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict[str, str]]:
     """The vTypes the route files define (id -> attributes, the first definition of each);
     NetworkError names the vehicle and edge when the demand uses an edge ``network`` lacks,
-    which SUMO would only report as a failed start."""
+    which SUMO would only report as a failed start, or a route steps between two edges that
+    no connection joins, where its vehicles would stand at the dead end for the rest of the
+    run (the run ignores route errors, so SUMO would not say so)."""
     vtypes: dict[str, dict[str, str]] = {}
     unknown: dict[str, str] = {}  # edge -> the first vehicle or route using it
+    gap: tuple[str, str, str] | None = None  # the first route over edges no connection joins
     for path in paths:
         owner = ""  # the vehicle, trip or flow being read, for a route nested in it
         for event, el in _elements(path, ("start", "end")):
@@ -120,11 +123,24 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
             for edge in edges:
                 if edge and edge not in network.edge_from:
                     unknown.setdefault(edge, f"{path}: {user}")
+            if el.tag == "route" and gap is None:  # a trip's route SUMO finds itself
+                for a, b in zip(edges, edges[1:], strict=False):
+                    known = a in network.edge_from and b in network.edge_from
+                    if known and b not in network.edge_successors.get(a, ()):
+                        gap = (f"{path}: {user}", a, b)
+                        break
     if unknown:
         edge, user = next(iter(unknown.items()))
         more = f" ({len(unknown)} unknown edges in all)" if len(unknown) > 1 else ""
         raise NetworkError(
             f"{user} uses edge {edge!r}, which {network.path.name} does not have{more}"
+        )
+    if gap is not None:
+        user, a, b = gap
+        following = ", ".join(sorted(network.edge_successors.get(a, ()))) or "none"
+        raise NetworkError(
+            f"{user} goes from edge {a!r} to edge {b!r}, which no connection of "
+            f"{network.path.name} joins (edges that follow {a!r}: {following})"
         )
     return vtypes
 

@@ -37,7 +37,7 @@ def _edges() -> str:
 
     model = load_network(NET)
     into = next(e for e, n in model.edge_to.items() if n == "J")
-    out = next(e for e, n in model.edge_from.items() if n == "J")
+    out = sorted(model.edge_successors[into])[0]  # one a connection leads to
     return f"{into} {out}"
 
 
@@ -72,6 +72,11 @@ def files(tmp_path: Path) -> dict[str, str]:
         ),
         "bad_begin_cfg": sumocfg("b.sumocfg", net_file=str(NET), begin="soon"),
         "bad_xml": write("bad.rou.xml", "<routes><vehicle"),
+        # four_way has no U-turn: -E3 does not follow E1
+        "dead_end": write(
+            "dead_end.rou.xml",
+            '<routes><vehicle id="v1" depart="0"><route edges="E1 -E3 E3 -E1"/></vehicle></routes>',
+        ),
         "ghost": write(
             "ghost.rou.xml",
             '<routes><vehicle id="v1" depart="0"><route edges="ghost1 ghost2"/></vehicle>'
@@ -106,6 +111,10 @@ CASES = [
     (["run", "--network", "{bad_begin_cfg}"], "<begin> must be a number of seconds, got 'soon'"),
     (["run", "--network", "{net}", "--routes", "{bad_xml}"], "bad.rou.xml is not readable XML"),
     (["run", "--network", "{net}", "--routes", "{ghost}"], "vehicle 'v1' uses edge 'ghost1'"),
+    (
+        ["run", "--network", "{net}", "--routes", "{dead_end}"],
+        "vehicle 'v1' goes from edge '-E3' to edge 'E3', which no connection of",
+    ),
     (["run", "--network", "{net}", "--routes", "{clashing_vtype}"], "vType 'lalight_car'"),
     (
         ["run", "--network", "{net}", "--routes", "{own_demand}", "--out", "{own_out}"],
