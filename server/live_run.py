@@ -8,6 +8,7 @@ All methods are synchronous and must be called from one thread at a time.
 
 from __future__ import annotations
 
+import itertools
 import json
 from collections.abc import Callable
 from dataclasses import asdict
@@ -48,7 +49,10 @@ BACK_SLACK_M = 10.0  # m short of a link's detected length a queue still counts 
 
 
 class LiveRun:
+    _loaded = itertools.count(1)  # runs loaded in this process, for the view to tell apart
+
     def __init__(self, prepared: PreparedRun, settings: ServerSettings):
+        self.serial = next(LiveRun._loaded)
         self.spec = prepared.spec
         self.settings = settings
         self.prepared = prepared

@@ -19,9 +19,11 @@ PAGE = files("server").joinpath("view/index.html")
 
 
 def run_id(run: LiveRun) -> str:
-    """Which loaded scenario this is: a page seeing it change fetches the new geometry."""
+    """Which loaded scenario this is: a page seeing it change fetches the new geometry. A
+    count of the runs loaded, not a memory address (which a new run may reuse, and which
+    says nothing to a viewer)."""
     spec = run.spec
-    return f"{spec.network}|{spec.scenario}|{spec.seed}|{id(run)}"
+    return f"{spec.network}|{spec.scenario}|{spec.seed}|{run.serial}"
 
 
 def page() -> str:

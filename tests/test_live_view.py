@@ -51,6 +51,20 @@ def test_geometry_and_state_follow_the_simulation(served: str) -> None:
     assert [d["source"] for d in j["decisions"]][:1] == ["set_phase"]  # the timeline
 
 
+def test_a_reload_is_a_new_run_to_the_page_named_by_a_count(served: str) -> None:
+    async def reload() -> None:
+        http = httpx2.AsyncClient(timeout=60)
+        async with http, Client(streamable_http_client(served + "/mcp", http_client=http)) as c:
+            await c.call_tool("load_scenario", {"scenario": "normal", "seed": 2})
+
+    before = httpx2.get(served + "/view/state").json()["run"]
+    anyio.run(reload)
+    after = httpx2.get(served + "/view/state").json()["run"]
+    assert before != after and after.startswith("four_way|normal|2|")
+    # before: the run's memory address, which a new run may reuse; now a count of the loads
+    assert int(after.rsplit("|", 1)[1]) == int(before.rsplit("|", 1)[1]) + 1
+
+
 def test_the_view_has_the_host_and_origin_checks_of_mcp(served: str) -> None:
     assert httpx2.get(served + "/view/state", headers={"Host": "evil.example"}).status_code == 421
     cross = httpx2.get(served + "/view/state", headers={"Origin": "http://evil.example"})
