@@ -97,10 +97,12 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
     NetworkError names the vehicle and edge when the demand uses an edge ``network`` lacks,
     which SUMO would only report as a failed start, or a route steps between two edges that
     no connection joins, where its vehicles would stand at the dead end for the rest of the
-    run (the run ignores route errors, so SUMO would not say so)."""
+    run (the run ignores route errors, so SUMO would not say so), or when there is no demand
+    at all, which would report ATT 0 as if it were a perfect run."""
     vtypes: dict[str, dict[str, str]] = {}
     unknown: dict[str, str] = {}  # edge -> the first vehicle or route using it
     gap: tuple[str, str, str] | None = None  # the first route over edges no connection joins
+    demand = 0  # vehicles, trips and flows
     for path in paths:
         owner = ""  # the vehicle, trip or flow being read, for a route nested in it
         for event, el in _elements(path, ("start", "end")):
@@ -113,6 +115,7 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
                 vtypes.setdefault(el.get("id", ""), dict(el.attrib))
                 continue
             if el.tag in VEHICLE_TAGS:
+                demand += 1
                 owner = f"{el.tag} {el.get('id', '')!r}"
                 edges = [el.get(a, "") for a in ("from", "to")] + el.get("via", "").split()
             elif el.tag == "route":
@@ -134,6 +137,12 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
         more = f" ({len(unknown)} unknown edges in all)" if len(unknown) > 1 else ""
         raise NetworkError(
             f"{user} uses edge {edge!r}, which {network.path.name} does not have{more}"
+        )
+    if not demand:
+        names = ", ".join(str(p) for p in paths)
+        raise NetworkError(
+            f"the demand ({names}) has no <vehicle>, <trip> or <flow>: a run would measure "
+            "nothing (every metric 0)"
         )
     if gap is not None:
         user, a, b = gap

@@ -72,7 +72,8 @@ def files(tmp_path: Path) -> dict[str, str]:
         ),
         "bad_begin_cfg": sumocfg("b.sumocfg", net_file=str(NET), begin="soon"),
         "bad_xml": write("bad.rou.xml", "<routes><vehicle"),
-        # four_way has no U-turn: -E3 does not follow E1
+        "no_demand": write("vtypes.rou.xml", '<routes><vType id="car"/></routes>'),
+        # four_way has no U-turn: E3 does not follow -E3
         "dead_end": write(
             "dead_end.rou.xml",
             '<routes><vehicle id="v1" depart="0"><route edges="E1 -E3 E3 -E1"/></vehicle></routes>',
@@ -111,6 +112,10 @@ CASES = [
     (["run", "--network", "{bad_begin_cfg}"], "<begin> must be a number of seconds, got 'soon'"),
     (["run", "--network", "{net}", "--routes", "{bad_xml}"], "bad.rou.xml is not readable XML"),
     (["run", "--network", "{net}", "--routes", "{ghost}"], "vehicle 'v1' uses edge 'ghost1'"),
+    (
+        ["run", "--network", "{net}", "--routes", "{no_demand}"],
+        "has no <vehicle>, <trip> or <flow>: a run would measure nothing",
+    ),
     (
         ["run", "--network", "{net}", "--routes", "{dead_end}"],
         "vehicle 'v1' goes from edge '-E3' to edge 'E3', which no connection of",
