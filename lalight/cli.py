@@ -74,7 +74,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_bench_parser(sub)
     add_calibrate_parser(sub)
     agent = sub.add_parser("agent", help="run the bundled LA-Light agent over MCP")
-    add_run_arguments(agent)
+    add_run_arguments(agent, network_required=False, network_help=" (not needed with --url)")
     agent.add_argument(
         "--llm", default=None, help=f"{LLM_HELP} (default: $LALIGHT_LLM, else rule = no LLM)"
     )
@@ -207,7 +207,10 @@ def build_parser() -> argparse.ArgumentParser:
 def _cmd_agent(args: argparse.Namespace) -> int:
     from .agent_command import AgentOptions, default_llm, run_agent
 
-    spec = from_args(args)
+    if args.network is None and args.url is None:
+        raise ValueError("--network is needed (or --url, to drive a server's own run)")
+    # with --url the server runs its own scenario; the spec only carries the timings here
+    spec = from_args(args, network=args.network or "four_way")
     options = AgentOptions(
         mode=args.mode,
         llm=args.llm or default_llm(),

@@ -172,14 +172,16 @@ def add_run_arguments(
     network_default: str | None = None,
     single_run: bool = True,
     network_help: str = "",
+    network_required: bool = True,
 ) -> None:
     """Add the run options to ``parser``. ``single_run=False`` leaves out network, routes,
     scenario and seed, for commands that take lists of them (``bench``). ``network_help``
-    is added to the --network help."""
+    is added to the --network help; ``network_required=False`` leaves a missing --network
+    to the command (``agent --url`` drives the server's own)."""
     if single_run:
         parser.add_argument(
             "--network",
-            required=network_default is None,
+            required=network_default is None and network_required,
             default=network_default,
             help="three_way, four_way, shanghai, a .sumocfg file, or a .net.xml with --routes"
             + network_help,

@@ -140,6 +140,8 @@ CASES = [
     (["agent", "--network", "four_way", "--scenario", "fog"], "valid: normal, emv, rbi, so"),
     (["agent", "--network", "four_way", "--autopilot", "magic"], "valid: fixed_time, webster"),
     (["agent", "--network", "four_way", "--url", UNREACHABLE], "cannot reach the MCP server"),
+    (["agent", "--url", UNREACHABLE], "cannot reach the MCP server"),  # needs no --network
+    (["agent"], "--network is needed (or --url, to drive a server's own run)"),
     (["agent", "--network", "four_way", "--url", "localhost:8765"], "--url must be an http://"),
     (["agent", "--network", "four_way", "--mode", "vanilla-llm"], "vanilla-llm needs an LLM"),
     (["agent", "--network", "four_way", "--deadline", "nan"], "deadline must be a finite number"),
