@@ -85,16 +85,21 @@ def default_llm() -> str:
     return os.environ.get(LLM_ENV, "rule")
 
 
+def _url_target(url: str) -> Any:
+    """What a client connects to for the server at ``url``, with $LALIGHT_TOKEN if set."""
+    token = load_token(None)
+    if not token:
+        return url
+    import httpx2
+    from mcp.client.streamable_http import streamable_http_client
+
+    http = httpx2.AsyncClient(headers={"Authorization": f"Bearer {token}"}, timeout=120)
+    return streamable_http_client(url, http_client=http)
+
+
 def _target(spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO) -> Any:
     if options.url:
-        token = load_token(None)
-        if not token:
-            return options.url
-        import httpx2
-        from mcp.client.streamable_http import streamable_http_client
-
-        http = httpx2.AsyncClient(headers={"Authorization": f"Bearer {token}"}, timeout=120)
-        return streamable_http_client(options.url, http_client=http)
+        return _url_target(options.url)
     if options.transport == "memory":
         from server.app import build_server
         from server.settings import ServerSettings
@@ -110,6 +115,38 @@ def _target(spec: RunSpec, options: AgentOptions, sim_out: Path, errlog: TextIO)
         env=_server_env(),
     )
     return stdio_client(server, errlog=errlog)
+
+
+def served_run(options: AgentOptions) -> tuple[dict[str, Any], float]:
+    """The scenario the server at ``--url`` runs (``lalight://scenario``) and its simulation
+    clock now, read over a connection of their own before anything is written."""
+
+    async def read() -> tuple[dict[str, Any], float]:
+        async with Client(_url_target(str(options.url))) as client:
+            text = (await client.read_resource("lalight://scenario")).contents[0].text
+            metrics = await client.call_tool("get_metrics", {"detail": True})
+        return json.loads(text)["scenario"], float((metrics.structured_content or {})["time"])
+
+    try:
+        return anyio.run(read)
+    except Exception as exc:
+        error = _server_error(exc, options, Path(os.devnull))
+        if error is None:
+            raise
+        raise error from exc
+
+
+def check_served_run(asked: dict[str, Any], served: dict[str, Any], url: str) -> None:
+    """ValueError when the run options given beside ``--url`` (``asked``: option -> value,
+    only those given) name another run than the server's: it runs its own."""
+    differ = [f"--{k} {v}" for k, v in asked.items() if str(served.get(k)) != str(v)]
+    if differ:
+        runs = " / ".join(str(served.get(k)) for k in ("network", "scenario", "seed", "horizon"))
+        raise ValueError(
+            f"the MCP server at {url} runs {runs} (network / scenario / seed / horizon), not "
+            f"what {', '.join(differ)} asks for; leave those out to drive its run, or start "
+            "a server for that run"
+        )
 
 
 def _serve_argv(spec: RunSpec, options: AgentOptions, sim_out: Path) -> list[str]:
@@ -206,7 +243,9 @@ def _connect_and_run(
             server_log.unlink()  # no server of ours ran: it was in-process or at --url
 
 
-def agent_figures(agent: LaLightAgent, records: list[DecisionRecord]) -> AgentFigures:
+def agent_figures(
+    agent: LaLightAgent, records: list[DecisionRecord], started_at: float = 0.0
+) -> AgentFigures:
     """The run's counts; the LLM's from every request sent, one given up on at a deadline
     (whose answer no record holds) included."""
     pacer = getattr(agent, "pacer", None)
@@ -226,12 +265,16 @@ def agent_figures(agent: LaLightAgent, records: list[DecisionRecord]) -> AgentFi
         },
         pace=pacer.pace if pacer is not None else 0.0,
         wall_per_simulated=round(agent.wall_s / simulated, 4) if simulated else 0.0,
+        started_at=started_at,
     )
 
 
-def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
+def run_agent(
+    spec: RunSpec, options: AgentOptions, out: Path, started_at: float = 0.0
+) -> RunSummary:
     """Run the agent and write summary.json and trace.jsonl (plus the simulation's
-    tripinfo.xml and events.json when the server ran here) into ``out``."""
+    tripinfo.xml and events.json when the server ran here) into ``out``. ``started_at``: the
+    server's clock when the agent joined its run (``--url``; 0 for a run of its own)."""
     backend = make_backend(options.llm, base_url=options.base_url, timeout=options.deadline)
     config = AgentConfig(
         mode=options.mode,
@@ -268,7 +311,7 @@ def run_agent(spec: RunSpec, options: AgentOptions, out: Path) -> RunSummary:
         incidents=scenario.get("events", {}).get("roadblocks", 0),
         sensor_outage_share=scenario.get("sensor_outage_share", 0.0),
         synthetic_network=scenario.get("synthetic_network", False),
-        agent=agent_figures(agent, records),
+        agent=agent_figures(agent, records, started_at),
         spec=None if options.url else spec,
         wall_seconds=wall,
     )

@@ -226,8 +226,23 @@ def _cmd_agent(args: argparse.Namespace) -> int:
         gui=args.gui,
         pace=1.0 if args.realtime else args.pace,
     )
+    started_at = 0.0
+    if options.url:  # before --out is touched: is it the run asked for, and how far along
+        from sumo_runtime.sources import network_name
+
+        from .agent_command import check_served_run, served_run
+
+        served, started_at = served_run(options)
+        given = {
+            "network": None if args.network is None else network_name(args.network),
+            "scenario": None if args.scenario == "normal" else args.scenario,
+            "seed": None if args.seed == 1 else args.seed,
+            "horizon": None if args.horizon == 3600 else f"{args.horizon:g}",
+        }
+        served["horizon"] = f"{float(served['horizon']):g}"
+        check_served_run({k: v for k, v in given.items() if v is not None}, served, options.url)
     out = output_folder(args.out)
-    summary = run_agent(spec, options, out)
+    summary = run_agent(spec, options, out, started_at)
     print(summary.text())
     print(f"  wrote {out}/summary.json, trace.jsonl ({summary.wall_seconds:.2f} s wall)")
     return 0

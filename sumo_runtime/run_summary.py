@@ -34,6 +34,9 @@ class AgentFigures:
     tokens_cached: int = 0
     pace: float = 0.0  # network mode: simulated s per wall s asked for; 0 = unpaced
     wall_per_simulated: float = 0.0  # paced runs only: wall s per simulated s (1.0 on time)
+    # simulated s at which the agent joined the run: with --url another client, or the
+    # server's autopilot, may have driven it before (the metrics cover the whole run)
+    started_at: float = 0.0
 
     def rates(self, horizon: float) -> dict[str, float]:
         """Per simulated hour and per request, and the cacheable share of the requests."""
@@ -200,6 +203,11 @@ class RunSummary:
                 f"  decisions {a.decisions} by {a.llm}, fallbacks {a.fallbacks}, "
                 f"LLM calls {a.llm_calls}"
             )
+            if a.started_at:
+                lines.append(
+                    f"  the agent joined at t={a.started_at:g} s: before that the server's "
+                    "autopilot or another client drove, and the metrics cover the whole run"
+                )
             if a.llm_calls:
                 r = a.rates(self.horizon)
                 lines.append(

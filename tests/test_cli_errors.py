@@ -431,3 +431,47 @@ def test_agent_without_the_token_of_an_http_server(tmp_path: Path) -> None:
     finally:
         server.terminate()
         server.wait(timeout=30)
+
+
+@pytest.mark.slow
+def test_agent_at_a_url_names_the_servers_run_and_when_it_joined(tmp_path: Path) -> None:
+    import httpx2
+    from mcp import Client
+    from mcp.client.streamable_http import streamable_http_client
+
+    port = free_port()
+    env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
+    served = ["--network", "four_way", "--scenario", "rbi", "--seed", "2", "--horizon", "400"]
+    server = subprocess.Popen(
+        [sys.executable, "-m", "lalight.cli", "serve", "--transport", "http", "--port", str(port)]
+        + served,
+        cwd=ROOT,
+        env={**env, "PYTHONPATH": str(ROOT)},
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    url = f"http://127.0.0.1:{port}/mcp"
+    try:
+        wait_listening(port, 30)
+        out = tmp_path / "asked"
+        asked = _cli("agent", "--url", url, "--scenario", "emv", "--seed", "1", "--out", str(out))
+        # before: it silently drove the server's run and called it the one asked for
+        _one_error(asked, "runs four_way / rbi / 2 / 400 (network / scenario / seed / horizon)")
+        assert "--scenario emv" in asked.stderr and not out.exists()
+
+        async def step() -> None:
+            http = httpx2.AsyncClient(timeout=60)
+            async with http, Client(streamable_http_client(url, http_client=http)) as c:
+                await c.call_tool("step", {"seconds": 100})
+
+        anyio.run(step)
+        out = tmp_path / "joined"
+        proc = _cli("agent", "--url", url, "--network", "four_way", "--out", str(out))
+        assert proc.returncode == 0, proc.stderr
+        summary = json.loads((out / "summary.json").read_text())
+        assert (summary["scenario"], summary["seed"], summary["started_at"]) == ("rbi", 2, 100.0)
+        assert "the agent joined at t=100 s" in proc.stdout
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
