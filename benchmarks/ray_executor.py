@@ -21,6 +21,8 @@ from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from typing import Any, TypeVar
 
+from sumo_runtime.run_summary import SUMMARY_FILE
+
 from .harness import BenchRun, Runner, RunProcessDied, run_in_child
 
 EXTRA = "pip install -e '.[cluster]'"
@@ -75,10 +77,16 @@ def run_in_scratch(runner: Runner, run: BenchRun) -> tuple[dict, dict[str, bytes
 
 
 def write_files(folder: Path, files: dict[str, bytes]) -> None:
-    for name, data in files.items():
+    """A run's files into ``folder``, ``summary.json`` last and each whole or not at all (a
+    temporary name, then renamed), as the local executor leaves them: a driver killed half
+    way leaves a run without summary.json, which the next sweep runs again, not one that
+    counts as finished without its files."""
+    for name in sorted(files, key=lambda n: n == SUMMARY_FILE):
         path = folder / name
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_bytes(data)
+        part = path.with_name(path.name + ".part")
+        part.write_bytes(files[name])
+        os.replace(part, path)
 
 
 @contextlib.contextmanager

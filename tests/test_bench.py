@@ -444,3 +444,18 @@ def test_agent_bars_take_the_best_plain_controller_per_cell(tmp_path: Path) -> N
     assert normal_row[:3] == ["84.0", "80.0 (static)", "1.050"]
     _, autopilot = parse(autopilot_table(means, "max_pressure+emergency"))
     assert autopilot["four_way"][:4] == ["100.0 / 40.0", "101.0 / 20.0", "1.010", "0.500"]
+
+
+def test_a_ray_runs_files_are_written_with_the_summary_last(tmp_path: Path) -> None:
+    from benchmarks.ray_executor import write_files
+
+    (tmp_path / "blocker").write_text("a file where the run wants a folder")
+    files = {"summary.json": b"{}", "demand.rou.xml": b"<routes/>", "blocker/worker.log": b"x"}
+    with pytest.raises(OSError):
+        write_files(tmp_path, files)  # a driver stopped half way
+    # before: summary.json came first (rglob order), and the run counted as finished
+    assert not (tmp_path / "summary.json").exists()
+    assert (tmp_path / "demand.rou.xml").read_bytes() == b"<routes/>"
+    assert not list(tmp_path.glob("*.part"))
+    write_files(tmp_path / "whole", files)
+    assert (tmp_path / "whole" / "summary.json").read_bytes() == b"{}"
