@@ -62,6 +62,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=30.0,
         help="seconds an HTTP client has to send a request's body",
     )
+    p.add_argument(
+        "--max-sessions",
+        type=int,
+        default=100,
+        help="HTTP sessions open at once; a client beyond them is refused (503) until one "
+        "closes or idles out (default 100)",
+    )
 
 
 def add_gui_argument(p: argparse.ArgumentParser) -> None:
@@ -117,7 +124,7 @@ def serve(args: argparse.Namespace) -> int:
             server.run("stdio")
         else:
             extra = tuple(h for h in args.allowed_hosts.split(",") if h)
-            limits = HttpLimits(args.session_idle_timeout, args.request_timeout)
+            limits = HttpLimits(args.session_idle_timeout, args.request_timeout, args.max_sessions)
             serve_http(server, args.host, args.port, token, extra, limits)
     except Exception as exc:  # loading the scenario failed: say so as the caller's mistake
         error = innermost(exc)

@@ -105,6 +105,8 @@ class HttpLimits:
                 raise ValueError(
                     f"--{name.replace('_', '-')} must be a positive number of seconds, got {value}"
                 )
+        if self.max_sessions < 1:
+            raise ValueError(f"--max-sessions must be at least 1, got {self.max_sessions}")
 
 
 def http_app(
@@ -136,6 +138,7 @@ def http_app(
         session_idle_timeout=limits.session_idle_timeout,
         max_sessions=limits.max_sessions,
     )
+    app = StreamLease(app, limits.session_idle_timeout)
     app = ViewGuard(BodyDeadline(app, limits.request_timeout), hosts, port)
     return BearerAuth(app, token) if token else app
 
@@ -165,6 +168,62 @@ class ViewGuard:
                 )
                 return
         await self.app(scope, receive, send)
+
+
+class StreamLease:
+    """Ends a session's open ``GET /mcp`` stream once the session has sent no other request
+    for ``idle`` seconds. The SDK counts a session idle only while none of its requests is in
+    flight, and an open stream is one: without this, 100 clients holding a stream each kept
+    every session alive and every new client refused (503) for good. A client still at work
+    renews the lease with each request it sends; one that only listens is closed like an
+    idle one, and the SDK then ends its session after its own idle timeout."""
+
+    def __init__(self, app: ASGIApp, idle: float):
+        self.app, self.idle = app, idle
+        self.last: dict[str, float] = {}  # session id -> when it last sent a request
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http" or scope.get("path") != "/mcp":
+            await self.app(scope, receive, send)
+            return
+        now = anyio.current_time()
+        self.last = {s: t for s, t in self.last.items() if now - t < 4 * self.idle}
+        session = dict(scope["headers"]).get(b"mcp-session-id", b"").decode(errors="replace")
+        if scope.get("method") != "GET":
+            if session:
+                self.last[session] = now
+
+            async def noting_send(message: MutableMapping[str, Any]) -> None:
+                if message["type"] == "http.response.start":  # a new session's id
+                    for name, value in message.get("headers", []):
+                        if name.lower() == b"mcp-session-id":
+                            self.last[value.decode(errors="replace")] = anyio.current_time()
+                await send(message)
+
+            await self.app(scope, receive, noting_send)
+            return
+        self.last.setdefault(session, now)
+        started = expired = False
+
+        async def tracked_send(message: MutableMapping[str, Any]) -> None:
+            nonlocal started
+            started = started or message["type"] == "http.response.start"
+            await send(message)
+
+        async with anyio.create_task_group() as group:
+
+            async def expire() -> None:
+                nonlocal expired
+                while (left := self.last.get(session, 0.0) + self.idle - anyio.current_time()) > 0:
+                    await anyio.sleep(left)
+                expired = True
+                group.cancel_scope.cancel()
+
+            group.start_soon(expire)
+            await self.app(scope, receive, tracked_send)
+            group.cancel_scope.cancel()
+        if expired and started:  # the stream's last chunk, so the response ends cleanly
+            await send({"type": "http.response.body", "body": b"", "more_body": False})
 
 
 class BodyDeadline:

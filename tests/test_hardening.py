@@ -241,3 +241,59 @@ def test_http_connections_send_without_delay() -> None:
 
     with listening_socket("127.0.0.1", 0) as sock:
         assert sock.getsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY) != 0
+
+
+@pytest.mark.slow
+def test_sessions_that_only_hold_a_stream_expire_and_new_clients_get_in() -> None:
+    import threading
+
+    proc, url = start_http_server(
+        "--horizon", "60", "--session-idle-timeout", "1", "--max-sessions", "3"
+    )
+    headers = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
+
+    def hello(name: str) -> httpx2.Response:
+        body = {
+            "jsonrpc": "2.0",
+            "id": 1,
+            "method": "initialize",
+            "params": {
+                "protocolVersion": "2025-06-18",
+                "capabilities": {},
+                "clientInfo": {"name": name, "version": "0"},
+            },
+        }
+        return httpx2.post(url, json=body, headers=headers, timeout=10)
+
+    ended: list[str] = []
+
+    def hold(session: str) -> None:  # a GET stream kept open, and nothing else
+        with httpx2.stream(
+            "GET",
+            url,
+            headers={"Accept": "text/event-stream", "mcp-session-id": session},
+            timeout=30,
+        ) as stream:
+            for _ in stream.iter_bytes():
+                pass
+        ended.append(session)
+
+    try:
+        sessions = [hello(f"holder{k}").headers["mcp-session-id"] for k in range(3)]
+        holders = [threading.Thread(target=hold, args=(s,), daemon=True) for s in sessions]
+        for t in holders:
+            t.start()
+        time.sleep(0.3)
+        assert hello("newcomer").status_code == 503  # the limit is reached
+        time.sleep(3.5)  # past the stream's lease and the session's idle timeout
+        # before: the streams kept their sessions alive and every newcomer got 503 for good
+        assert hello("newcomer").status_code == 200
+        for t in holders:
+            t.join(timeout=10)
+        assert sorted(ended) == sorted(sessions)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
