@@ -26,6 +26,7 @@ from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
 from server.http_transport import TOKEN_ENV, load_token
 from server.settings import AUTOPILOT
+from sumo_runtime.events import parse_scenario
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import SERVER_FOLDER, clear_outputs
 from sumo_runtime.run_spec import RunSpec, finite
@@ -125,7 +126,14 @@ def served_run(options: AgentOptions) -> tuple[dict[str, Any], float]:
         async with Client(_url_target(str(options.url))) as client:
             text = (await client.read_resource("lalight://scenario")).contents[0].text
             metrics = await client.call_tool("get_metrics", {"detail": True})
-        return json.loads(text)["scenario"], float((metrics.structured_content or {})["time"])
+        clock = (metrics.structured_content or {}).get("time")
+        scenario = json.loads(text).get("scenario")
+        if metrics.is_error or clock is None or not isinstance(scenario, dict):
+            raise ValueError(
+                f"the MCP server at {options.url} did not say which run it serves and how far "
+                "along (lalight://scenario, get_metrics): is it an LA-Light server?"
+            )
+        return scenario, float(clock)
 
     try:
         return anyio.run(read)
@@ -139,7 +147,13 @@ def served_run(options: AgentOptions) -> tuple[dict[str, Any], float]:
 def check_served_run(asked: dict[str, Any], served: dict[str, Any], url: str) -> None:
     """ValueError when the run options given beside ``--url`` (``asked``: option -> value,
     only those given) name another run than the server's: it runs its own."""
-    differ = [f"--{k} {v}" for k, v in asked.items() if str(served.get(k)) != str(v)]
+
+    def same(key: str, value: Any) -> bool:
+        if key == "scenario":  # emv+so is so+emv
+            return parse_scenario(str(served.get(key))) == parse_scenario(str(value))
+        return str(served.get(key)) == str(value)
+
+    differ = [f"--{k} {v}" for k, v in asked.items() if not same(k, v)]
     if differ:
         runs = " / ".join(str(served.get(k)) for k in ("network", "scenario", "seed", "horizon"))
         raise ValueError(

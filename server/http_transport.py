@@ -171,59 +171,102 @@ class ViewGuard:
 
 
 class StreamLease:
-    """Ends a session's open ``GET /mcp`` stream once the session has sent no other request
-    for ``idle`` seconds. The SDK counts a session idle only while none of its requests is in
-    flight, and an open stream is one: without this, 100 clients holding a stream each kept
-    every session alive and every new client refused (503) for good. A client still at work
-    renews the lease with each request it sends; one that only listens is closed like an
-    idle one, and the SDK then ends its session after its own idle timeout."""
+    """Ends a session's open ``GET /mcp`` stream once the session has had no other request in
+    flight for ``idle`` seconds. The SDK counts a session idle only while none of its requests
+    is in flight, and an open stream is one: without this, 100 clients holding a stream each
+    kept every session alive and every new client refused (503) for good. A client still at
+    work renews the lease with each request (counted from when it ends, as the SDK counts);
+    one that only listens has its stream ended, and a new stream asked for on an expired
+    lease gets 405 (which the SDK's client takes as "no stream offered" instead of
+    reconnecting), so the SDK ends the session after its own idle timeout."""
 
     def __init__(self, app: ASGIApp, idle: float):
         self.app, self.idle = app, idle
-        self.last: dict[str, float] = {}  # session id -> when it last sent a request
+        self.last: dict[str, float] = {}  # session id -> when its last request ended
+        self.busy: dict[str, int] = {}  # session id -> its requests in flight (not streams)
+        self.pruned_at = 0.0
+
+    def _expired(self, session: str) -> bool:
+        return not self.busy.get(session) and self.last[session] + self.idle <= anyio.current_time()
+
+    def _prune(self) -> None:
+        now = anyio.current_time()
+        if now - self.pruned_at >= self.idle:  # sessions the SDK has reaped by now
+            self.pruned_at = now
+            self.last = {s: t for s, t in self.last.items() if now - t < 4 * self.idle}
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope.get("path") != "/mcp":
             await self.app(scope, receive, send)
             return
-        now = anyio.current_time()
-        self.last = {s: t for s, t in self.last.items() if now - t < 4 * self.idle}
+        self._prune()
         session = dict(scope["headers"]).get(b"mcp-session-id", b"").decode(errors="replace")
         if scope.get("method") != "GET":
-            if session:
-                self.last[session] = now
+            await self._request(session, scope, receive, send)
+        elif session not in self.last:  # none, or one the SDK will answer for itself
+            await self.app(scope, receive, send)
+        elif self._expired(session):
+            await send({"type": "http.response.start", "status": 405, "headers": []})
+            await send({"type": "http.response.body", "body": b"stream lease expired"})
+        else:
+            await self._stream(session, scope, receive, send)
 
-            async def noting_send(message: MutableMapping[str, Any]) -> None:
-                if message["type"] == "http.response.start":  # a new session's id
-                    for name, value in message.get("headers", []):
-                        if name.lower() == b"mcp-session-id":
-                            self.last[value.decode(errors="replace")] = anyio.current_time()
-                await send(message)
+    async def _request(self, session: str, scope: Scope, receive: Receive, send: Send) -> None:
+        opened: list[str] = []
 
-            await self.app(scope, receive, noting_send)
-            return
-        self.last.setdefault(session, now)
-        started = expired = False
-
-        async def tracked_send(message: MutableMapping[str, Any]) -> None:
-            nonlocal started
-            started = started or message["type"] == "http.response.start"
+        async def noting_send(message: MutableMapping[str, Any]) -> None:
+            if message["type"] == "http.response.start" and message.get("status", 500) < 400:
+                for name, value in message.get("headers", []):
+                    if name.lower() == b"mcp-session-id":  # a new session's id
+                        opened.append(value.decode(errors="replace"))
             await send(message)
 
-        async with anyio.create_task_group() as group:
+        known = session in self.last
+        if known:
+            self.busy[session] = self.busy.get(session, 0) + 1
+        try:
+            await self.app(scope, receive, noting_send)
+        finally:
+            if known:
+                self.busy[session] -= 1
+                if not self.busy[session]:
+                    del self.busy[session]
+            for sid in (session, *opened) if known else opened:
+                self.last[sid] = anyio.current_time()
+            if scope.get("method") == "DELETE":
+                self.last.pop(session, None)
+
+    async def _stream(self, session: str, scope: Scope, receive: Receive, send: Send) -> None:
+        started = completed = expired = False
+
+        async def tracked_send(message: MutableMapping[str, Any]) -> None:
+            nonlocal started, completed
+            started = started or message["type"] == "http.response.start"
+            completed = completed or (
+                message["type"] == "http.response.body" and not message.get("more_body")
+            )
+            await send(message)
+
+        with anyio.CancelScope() as lease:
 
             async def expire() -> None:
                 nonlocal expired
-                while (left := self.last.get(session, 0.0) + self.idle - anyio.current_time()) > 0:
-                    await anyio.sleep(left)
+                while session in self.last and not self._expired(session):
+                    await anyio.sleep(
+                        max(0.05, self.last[session] + self.idle - anyio.current_time())
+                    )
                 expired = True
-                group.cancel_scope.cancel()
+                lease.cancel()
 
-            group.start_soon(expire)
-            await self.app(scope, receive, tracked_send)
-            group.cancel_scope.cancel()
-        if expired and started:  # the stream's last chunk, so the response ends cleanly
+            async with anyio.create_task_group() as group:
+                group.start_soon(expire)
+                await self.app(scope, receive, tracked_send)
+                group.cancel_scope.cancel()
+        if expired and started and not completed:  # the last chunk: the response ends cleanly
             await send({"type": "http.response.body", "body": b"", "more_body": False})
+        elif expired and not started:
+            await send({"type": "http.response.start", "status": 405, "headers": []})
+            await send({"type": "http.response.body", "body": b"stream lease expired"})
 
 
 class BodyDeadline:

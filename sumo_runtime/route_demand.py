@@ -92,17 +92,22 @@ def read_vehicles(paths: Iterable[Path]) -> list[DemandVehicle]:
     return out
 
 
-def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict[str, str]]:
+def check_routes(
+    paths: Sequence[Path], network: NetworkModel, more_demand: Sequence[Path] = ()
+) -> dict[str, dict[str, str]]:
     """The vTypes the route files define (id -> attributes, the first definition of each);
     NetworkError names the vehicle and edge when the demand uses an edge ``network`` lacks,
     which SUMO would only report as a failed start, or a route steps between two edges that
     no connection joins, where its vehicles would stand at the dead end for the rest of the
-    run (the run ignores route errors, so SUMO would not say so), or when there is no demand
-    at all, which would report ATT 0 as if it were a perfect run."""
+    run (the run ignores route errors, so SUMO would not say so; only routes a vehicle, trip
+    or flow drives are checked), or when there is no demand at all in them or in
+    ``more_demand`` (additional files, which may hold vehicles too), which would report ATT 0
+    as if it were a perfect run."""
     vtypes: dict[str, dict[str, str]] = {}
     unknown: dict[str, str] = {}  # edge -> the first vehicle or route using it
-    gap: tuple[str, str, str] | None = None  # the first route over edges no connection joins
-    demand = 0  # vehicles, trips and flows
+    gaps: dict[str, tuple[str, str, str]] = {}  # route -> (user, a, b): no connection a -> b
+    driven: list[str] = []  # routes a vehicle, trip or flow drives, in file order
+    demand = sum(_demand_elements(p) for p in more_demand)  # vehicles, trips and flows
     for path in paths:
         owner = ""  # the vehicle, trip or flow being read, for a route nested in it
         for event, el in _elements(path, ("start", "end")):
@@ -117,6 +122,8 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
             if el.tag in VEHICLE_TAGS:
                 demand += 1
                 owner = f"{el.tag} {el.get('id', '')!r}"
+                if el.get("route"):
+                    driven.append(el.get("route", ""))
                 edges = [el.get(a, "") for a in ("from", "to")] + el.get("via", "").split()
             elif el.tag == "route":
                 edges = el.get("edges", "").split()
@@ -126,11 +133,15 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
             for edge in edges:
                 if edge and edge not in network.edge_from:
                     unknown.setdefault(edge, f"{path}: {user}")
-            if el.tag == "route" and gap is None:  # a trip's route SUMO finds itself
+            if el.tag == "route":  # a trip's route SUMO finds itself
+                name = f"{path}: {user}"
+                key = f"\0{name}" if owner else el.get("id", "")  # nested: driven by its owner
+                if owner:
+                    driven.append(key)
                 for a, b in zip(edges, edges[1:], strict=False):
                     known = a in network.edge_from and b in network.edge_from
                     if known and b not in network.edge_successors.get(a, ()):
-                        gap = (f"{path}: {user}", a, b)
+                        gaps.setdefault(key, (name, a, b))
                         break
     if unknown:
         edge, user = next(iter(unknown.items()))
@@ -144,6 +155,7 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
             f"the demand ({names}) has no <vehicle>, <trip> or <flow>: a run would measure "
             "nothing (every metric 0)"
         )
+    gap = next((gaps[r] for r in driven if r in gaps), None)
     if gap is not None:
         user, a, b = gap
         following = ", ".join(sorted(network.edge_successors.get(a, ()))) or "none"
@@ -152,6 +164,15 @@ def check_routes(paths: Sequence[Path], network: NetworkModel) -> dict[str, dict
             f"{network.path.name} joins (edges that follow {a!r}: {following})"
         )
     return vtypes
+
+
+def _demand_elements(path: Path) -> int:
+    """How many vehicles, trips and flows a file holds."""
+    count = 0
+    for _, el in _elements(path):
+        count += el.tag in VEHICLE_TAGS
+        el.clear()
+    return count
 
 
 def pick_emergency(

@@ -118,7 +118,7 @@ def prepare_run(
         base = generate_trips(demand, seed)
         emv = emergency_trips(demand, len(base), seed)
     else:
-        defined = check_routes(own_routes, model)
+        defined = check_routes(own_routes, model, source.additional_files)
         vehicles = read_vehicles(own_routes)
         base = []
         emv = [

@@ -285,12 +285,16 @@ def test_sessions_that_only_hold_a_stream_expire_and_new_clients_get_in() -> Non
             t.start()
         time.sleep(0.3)
         assert hello("newcomer").status_code == 503  # the limit is reached
-        time.sleep(3.5)  # past the stream's lease and the session's idle timeout
-        # before: the streams kept their sessions alive and every newcomer got 503 for good
-        assert hello("newcomer").status_code == 200
-        for t in holders:
+        for t in holders:  # each stream ends once its lease runs out
             t.join(timeout=10)
         assert sorted(ended) == sorted(sessions)
+        # a client asking again on the expired lease is told no stream is offered (the SDK's
+        # client then stops reconnecting), so the session can idle out
+        again = {"Accept": "text/event-stream", "mcp-session-id": sessions[0]}
+        assert httpx2.get(url, headers=again, timeout=10).status_code == 405
+        time.sleep(2.5)  # past the session's idle timeout
+        # before: the streams kept their sessions alive and every newcomer got 503 for good
+        assert hello("newcomer").status_code == 200
     finally:
         proc.send_signal(signal.SIGINT)
         try:

@@ -132,3 +132,29 @@ def test_emergency_vehicles_are_seen_on_the_whole_approach(tmp_path: Path) -> No
     # on this map most stop-line edges are short: vehicles are seen before they reach them
     assert upstream
     assert before
+
+
+def test_only_driven_routes_must_be_connected_and_demand_may_be_in_additional_files(
+    tmp_path: Path,
+) -> None:
+    from sumo_runtime.network_model import NetworkError
+    from sumo_runtime.route_demand import check_routes
+
+    network = load_network(BUNDLED["four_way"].net_file)
+    dead = '<route id="dead" edges="-E3 E3"/>'  # four_way has no U-turn
+    unused = tmp_path / "unused.rou.xml"
+    unused.write_text(f'<routes>{dead}<trip id="t" depart="0" from="E1" to="-E3"/></routes>')
+    check_routes([unused], network)  # SUMO never drives a route no vehicle names
+    driven = tmp_path / "driven.rou.xml"
+    driven.write_text(f'<routes>{dead}<vehicle id="v" depart="0" route="dead"/></routes>')
+    with pytest.raises(NetworkError, match="route 'dead' goes from edge '-E3' to edge 'E3'"):
+        check_routes([driven], network)
+    only_types = tmp_path / "types.rou.xml"
+    only_types.write_text('<routes><vType id="car"/></routes>')
+    flows = tmp_path / "flows.add.xml"
+    flows.write_text(
+        '<additional><flow id="f" begin="0" end="60" number="3" from="E1" to="-E3"/></additional>'
+    )
+    check_routes([only_types], network, [flows])  # the demand is in an additional file
+    with pytest.raises(NetworkError, match="has no <vehicle>, <trip> or <flow>"):
+        check_routes([only_types], network)
