@@ -12,6 +12,7 @@ from advisors.emergency_service import EmergencyAware
 from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
 from advisors.max_wave import MaxWave
+from advisors.rl import trained_phase_set
 from advisors.sotl import SOTL
 from advisors.webster import Webster
 from sumo_runtime.network_model import NetworkModel
@@ -77,7 +78,7 @@ def _trained_phases(weights: Path) -> str | None:
     record = weights.with_suffix(".json")
     if not weights.with_suffix(".pt").is_file() or not record.is_file():
         return None
-    return json.loads(record.read_text()).get("phases", "program")
+    return trained_phase_set(json.loads(record.read_text()))
 
 
 def controller_advisor_names() -> list[str]:

@@ -139,6 +139,11 @@ class NetworkModel:
     # "resco+pairs"): what ``auto`` finds its calibration by
     regime: str = ""
 
+    @property
+    def phase_set(self) -> str:
+        """ "pairs" when the phases were generated from the conflict matrix, else "program"."""
+        return "program" if self.conflicts is None else "pairs"
+
     def fringe_origins(self) -> list[str]:
         """Edges entering the network from a node that is not a junction of its interior."""
         return [e for e, n in self.edge_from.items() if self._is_fringe(n)]

@@ -10,10 +10,10 @@ from __future__ import annotations
 import argparse
 import math
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 from .events import SCENARIOS_HELP, parse_scenario
 from .interlock import InterlockConfig
+from .sources import network_name
 
 MAX_HORIZON = 86400.0  # one simulated day
 MAX_INTERVAL = 600
@@ -29,11 +29,6 @@ RESCO_TIMING = {"interval": 10.0, "yellow": 3.0, "detector_length": 200.0}
 RESCO_TIMING_BY_NETWORK = {"arterial4x4": {"interval": 5.0, "yellow": 2.0}}
 TIMED_OPTIONS = {"interval": 5.0, "yellow": 3.0, "detector_length": 150.0}  # their defaults
 PHASE_SETS = ("program", "pairs")
-
-
-def network_stem(network: str) -> str:
-    """A network's name without .sumocfg or .net.xml (a bundled name is its own)."""
-    return Path(network).name.removesuffix(".sumocfg").removesuffix(".net.xml")
 
 
 class RunSpecError(ValueError):
@@ -93,7 +88,7 @@ class RunSpec:
         if self.phases not in PHASE_SETS:
             raise RunSpecError(f"unknown phase set {self.phases!r}; valid: {', '.join(PHASE_SETS)}")
         if self.timing == "resco":  # RESCO's values for this network replace the fields
-            resco = RESCO_TIMING | RESCO_TIMING_BY_NETWORK.get(network_stem(self.network), {})
+            resco = RESCO_TIMING | RESCO_TIMING_BY_NETWORK.get(network_name(self.network), {})
             object.__setattr__(self, "interval", resco["interval"])
             object.__setattr__(self, "detector_length", resco["detector_length"])
             object.__setattr__(self, "interlock", replace(self.interlock, yellow=resco["yellow"]))

@@ -26,6 +26,7 @@ from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.scenarios import BUNDLED
 
 from .conftest import ROOT
+from .server_helpers import start_http_server
 
 NET = BUNDLED["four_way"].net_file
 OWN_DEMAND = '<routes><vehicle id="v0" depart="0"><route edges="{edges}"/></vehicle></routes>'
@@ -439,21 +440,10 @@ def test_agent_at_a_url_names_the_servers_run_and_when_it_joined(tmp_path: Path)
     from mcp import Client
     from mcp.client.streamable_http import streamable_http_client
 
-    port = free_port()
-    env = {k: v for k, v in os.environ.items() if k != "LALIGHT_TOKEN"}
-    served = ["--network", "four_way", "--scenario", "rbi", "--seed", "2", "--horizon", "400"]
-    server = subprocess.Popen(
-        [sys.executable, "-m", "lalight.cli", "serve", "--transport", "http", "--port", str(port)]
-        + served,
-        cwd=ROOT,
-        env={**env, "PYTHONPATH": str(ROOT)},
-        stdin=subprocess.DEVNULL,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
+    server, url = start_http_server(
+        "--network", "four_way", "--scenario", "rbi", "--seed", "2", "--horizon", "400"
     )
-    url = f"http://127.0.0.1:{port}/mcp"
     try:
-        wait_listening(port, 30)
         out = tmp_path / "asked"
         asked = _cli("agent", "--url", url, "--scenario", "emv", "--seed", "1", "--out", str(out))
         # before: it silently drove the server's run and called it the one asked for

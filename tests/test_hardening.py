@@ -195,28 +195,40 @@ def test_the_prompt_refuses_an_overlong_or_unknown_junction_in_one_short_error()
     assert "unknown junction 'nowhere'; valid junction ids: J" in unknown
 
 
-@pytest.mark.slow
-def test_idle_sessions_are_closed_and_slow_bodies_refused() -> None:
-    proc, url = start_http_server(
-        "--horizon", "60", "--session-idle-timeout", "1", "--request-timeout", "1"
-    )
-    headers = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
-    hello = {
+JSON_RPC_HEADERS = {
+    "Accept": "application/json, text/event-stream",
+    "Content-Type": "application/json",
+}
+
+
+def initialize(url: str, name: str) -> httpx2.Response:
+    """A new MCP session's initialize request, by hand."""
+    body = {
         "jsonrpc": "2.0",
         "id": 1,
         "method": "initialize",
         "params": {
             "protocolVersion": "2025-06-18",
             "capabilities": {},
-            "clientInfo": {"name": "idle", "version": "0"},
+            "clientInfo": {"name": name, "version": "0"},
         },
     }
+    return httpx2.post(url, json=body, headers=JSON_RPC_HEADERS, timeout=10)
+
+
+@pytest.mark.slow
+def test_idle_sessions_are_closed_and_slow_bodies_refused() -> None:
+    proc, url = start_http_server(
+        "--horizon", "60", "--session-idle-timeout", "1", "--request-timeout", "1"
+    )
     try:
-        opened = httpx2.post(url, json=hello, headers=headers, timeout=10)
+        opened = initialize(url, "idle")
         session = opened.headers["mcp-session-id"]
         listing = {"jsonrpc": "2.0", "id": 2, "method": "tools/list", "params": {}}
         time.sleep(3)  # idle for longer than its timeout
-        again = httpx2.post(url, json=listing, headers={**headers, "mcp-session-id": session})
+        again = httpx2.post(
+            url, json=listing, headers={**JSON_RPC_HEADERS, "mcp-session-id": session}
+        )
         assert again.status_code == 404  # the session is gone
 
         port = int(url.split(":")[2].split("/")[0])
@@ -250,20 +262,6 @@ def test_sessions_that_only_hold_a_stream_expire_and_new_clients_get_in() -> Non
     proc, url = start_http_server(
         "--horizon", "60", "--session-idle-timeout", "1", "--max-sessions", "3"
     )
-    headers = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
-
-    def hello(name: str) -> httpx2.Response:
-        body = {
-            "jsonrpc": "2.0",
-            "id": 1,
-            "method": "initialize",
-            "params": {
-                "protocolVersion": "2025-06-18",
-                "capabilities": {},
-                "clientInfo": {"name": name, "version": "0"},
-            },
-        }
-        return httpx2.post(url, json=body, headers=headers, timeout=10)
 
     ended: list[str] = []
 
@@ -279,12 +277,12 @@ def test_sessions_that_only_hold_a_stream_expire_and_new_clients_get_in() -> Non
         ended.append(session)
 
     try:
-        sessions = [hello(f"holder{k}").headers["mcp-session-id"] for k in range(3)]
+        sessions = [initialize(url, f"holder{k}").headers["mcp-session-id"] for k in range(3)]
         holders = [threading.Thread(target=hold, args=(s,), daemon=True) for s in sessions]
         for t in holders:
             t.start()
         time.sleep(0.3)
-        assert hello("newcomer").status_code == 503  # the limit is reached
+        assert initialize(url, "newcomer").status_code == 503  # the limit is reached
         for t in holders:  # each stream ends once its lease runs out
             t.join(timeout=10)
         assert sorted(ended) == sorted(sessions)
@@ -294,7 +292,7 @@ def test_sessions_that_only_hold_a_stream_expire_and_new_clients_get_in() -> Non
         assert httpx2.get(url, headers=again, timeout=10).status_code == 405
         time.sleep(2.5)  # past the session's idle timeout
         # before: the streams kept their sessions alive and every newcomer got 503 for good
-        assert hello("newcomer").status_code == 200
+        assert initialize(url, "newcomer").status_code == 200
     finally:
         proc.send_signal(signal.SIGINT)
         try:

@@ -43,6 +43,7 @@ from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.scenarios import BUNDLED
 from sumo_runtime.sources import file_sha256
 
+from . import trained_phase_set
 from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MAX_MOVEMENTS, rows_of
 
@@ -233,8 +234,7 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
             f"name, not on {network.path}: give this network a file name of its own and train "
             f"it with lalight train --advisor {name} --network <that .sumocfg>"
         )
-    trained = record.get("phases", "program")  # records before --phases: the programs'
-    wanted = "program" if network.conflicts is None else "pairs"
+    trained, wanted = trained_phase_set(record), network.phase_set
     if trained != wanted:
         raise ValueError(
             f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "
