@@ -40,6 +40,21 @@ class EmergencyMark:
     distance_m: float  # back from the end of that lane
 
 
+@dataclass(frozen=True)
+class PictureParts:
+    """One junction's picture before it is drawn: read from the run under its lock, drawn
+    (the costly part) without it."""
+
+    junction_id: str
+    time: float
+    lanes: list[LaneDrawing]
+    marks: list[EmergencyMark]
+    caption: str
+
+    def draw(self) -> bytes:
+        return draw_junction(self.lanes, self.marks, self.caption)
+
+
 def lane_signal(states: Sequence[str]) -> str:
     """The most permissive of a lane's signal states."""
     known = [s for s in states if s in RANK]

@@ -39,7 +39,7 @@ from .evaluation import (
     phase_options,
 )
 from .junction_names import JunctionNames
-from .junction_picture import draw_junction, junction_drawing
+from .junction_picture import PictureParts, junction_drawing
 from .settings import ServerSettings
 from .stepping import Stepper
 
@@ -204,7 +204,8 @@ class LiveRun:
             actions=self._actions(j, facts),
         )
 
-    def render_junction(self, junction_id: str) -> pm.JunctionPicture:
+    def picture_parts(self, junction_id: str) -> PictureParts:
+        """What ``render_junction`` draws, read from the run; the drawing needs no SUMO."""
         j = self._live(junction_id)
         il = self.sim.interlocks[j.id]
         facts = junction_situation(self.sim, j.id)
@@ -215,14 +216,10 @@ class LiveRun:
         situation = self._situation(j, facts).summary() or "normal"
         state = pm.PhaseState.of(self.name(j), il, self.sim.time).to_text().split(";")[0]
         caption = f"{self.name(j)} t={self.sim.time:g}: {state}; {situation}"
-        png = draw_junction(lanes, marks, caption)
-        return pm.JunctionPicture(
-            junction_id=self.name(j),
-            time=self.sim.time,
-            caption=caption,
-            png_bytes=len(png),
-            png=png,
-        )
+        return PictureParts(self.name(j), self.sim.time, lanes, marks, caption)
+
+    def render_junction(self, junction_id: str) -> pm.JunctionPicture:
+        return pm.JunctionPicture.of(self.picture_parts(junction_id))
 
     # decision support and evaluation ------------------------------------------------
     def get_auxiliary_decision(self, junction_id: str, advisor: str | None) -> dm.AuxiliaryDecision:

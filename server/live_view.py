@@ -4,7 +4,7 @@ and the signals, queues, emergency vehicles, incidents, sensors, decisions and m
 
 from __future__ import annotations
 
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from importlib.resources import files
 from typing import Any
 
@@ -61,23 +61,61 @@ def network_geometry(run: LiveRun) -> dict[str, Any]:
     }
 
 
-def view_state(run: LiveRun) -> dict[str, Any]:
-    """The state of every junction now, with the newest decisions and the running metrics."""
+@dataclass(frozen=True)
+class StateFacts:
+    """What the view's state needs from a running run, read under its lock; turning it into
+    JSON (the larger part of the work on a big network) needs no SUMO and no lock."""
+
+    run: LiveRun
+    time: float
+    readings: dict[str, tuple[float, float, float, float]]
+    closed: set[str]
+    signals: dict[str, tuple[int, bool, str]]  # per junction: phase, changing, signal state
+    unusual: dict[str, str]
+    decisions: list[LogEntry]
+    metrics: dict[str, Any]
+    emergency: list[list[Any]]
+
+
+def state_facts(run: LiveRun) -> StateFacts | dict[str, Any]:
+    """The facts of the state now, or, once the simulation is closed, the whole state (only
+    its final metrics remain)."""
     sim = run.sim
-    if run.final is not None:  # the simulation is closed: only its final metrics remain
+    if run.final is not None:
         return {"run": run_id(run), "time": sim.time, "final": True,
                 "metrics": run.final.as_dict(), "emergency": [], "junctions": {}}  # fmt: skip
-    readings = sim.lane_readings_all()
-    closed = sim.schedule.closed_lanes(sim.time)
-    unusual = run.get_network_situation().unusual
+    signals = {
+        jid: (il.phase, il.stage.value != "green", il.state) for jid, il in sim.interlocks.items()
+    }
+    return StateFacts(
+        run=run,
+        time=sim.time,
+        readings=sim.lane_readings_all(),
+        closed=set(sim.schedule.closed_lanes(sim.time)),
+        signals=signals,
+        unusual=run.get_network_situation().unusual,
+        decisions=list(run.log.entries),
+        metrics=sim.live_metrics().as_dict(),
+        emergency=[list(p) for p in sim.emergency_positions()],
+    )
+
+
+def state_json(facts: StateFacts | dict[str, Any]) -> dict[str, Any]:
+    """The state of every junction, with the newest decisions and the running metrics."""
+    if isinstance(facts, dict):
+        return facts
+    run = facts.run
     decisions: dict[str, list[LogEntry]] = {}
-    for entry in run.log.entries:
-        decisions.setdefault(entry.junction_id, []).append(entry)
+    for entry in reversed(facts.decisions):  # the newest few of each junction, newest first
+        shown = decisions.setdefault(entry.junction_id, [])
+        if len(shown) < DECISIONS_SHOWN:
+            shown.append(entry)
     junctions = {}
     for jid, j in run.network.junctions.items():
-        name, il = run.names.name[jid], sim.interlocks[jid]
+        name = run.names.name[jid]
+        phase, changing, state = facts.signals[jid]
         # the lanes as the junction picture draws them
-        drawn, _ = junction_drawing(j, run.network.lanes, il.state, readings, closed, ())
+        drawn, _ = junction_drawing(j, run.network.lanes, state, facts.readings, facts.closed, ())
         lanes = {
             d.lane: {
                 "signal": d.signal,
@@ -89,17 +127,17 @@ def view_state(run: LiveRun) -> dict[str, Any]:
             if d.incoming
         }
         junctions[name] = {
-            "phase": phase_label(il.phase),
-            "changing": il.stage.value != "green",
+            "phase": phase_label(phase),
+            "changing": changing,
             "lanes": lanes,
-            "situation": unusual.get(name, ""),
-            "decisions": [asdict(e) for e in decisions.get(name, [])[-DECISIONS_SHOWN:]],
+            "situation": facts.unusual.get(name, ""),
+            "decisions": [asdict(e) for e in reversed(decisions.get(name, []))],
         }
     return {
         "run": run_id(run),
-        "time": sim.time,
+        "time": facts.time,
         "final": False,
-        "metrics": sim.live_metrics().as_dict(),
-        "emergency": [list(p) for p in sim.emergency_positions()],
+        "metrics": facts.metrics,
+        "emergency": facts.emergency,
         "junctions": junctions,
     }

@@ -15,6 +15,7 @@ from sumo_runtime.network_model import Junction
 
 from .decision_models import ActionOption, AvailableActions
 from .evaluation import lane_sharers
+from .junction_picture import PictureParts
 from .situation_models import JunctionSituation
 
 
@@ -250,6 +251,17 @@ class JunctionPicture(BaseModel):
     caption: str
     png_bytes: int = Field(description="size of the PNG sent as image content")
     png: bytes = Field(exclude=True, repr=False)
+
+    @classmethod
+    def of(cls, parts: PictureParts) -> JunctionPicture:
+        png = parts.draw()
+        return cls(
+            junction_id=parts.junction_id,
+            time=parts.time,
+            caption=parts.caption,
+            png_bytes=len(png),
+            png=png,
+        )
 
     def to_text(self) -> str:
         return self.caption

@@ -1,11 +1,22 @@
 """The live view's routes over anything that holds a run as the server's ``Session`` does:
-registered beside /mcp by the MCP server, and served alone for ``lalight run --view``."""
+registered beside /mcp by the MCP server, and served alone for ``lalight run --view``.
+
+Viewers must never starve the clients that drive the run. Every page polls, so each view (the
+state, one junction's picture) is made once and shared by all pages, and made again only once
+the run has moved on and a pause has passed that keeps the view's work (reading the run under
+its lock, building the JSON or drawing beside it) to ``VIEW_SHARE`` of the wall time. At most
+``MAX_VIEW_REQUESTS`` wait at once; more are told to come back."""
 
 from __future__ import annotations
 
+import json
+import time
 from collections.abc import Awaitable, Callable
-from typing import Protocol, TypeVar
+from dataclasses import dataclass
+from typing import Any, Protocol, TypeVar
 
+import anyio
+import anyio.to_thread
 from starlette.requests import Request
 from starlette.responses import HTMLResponse, JSONResponse, Response
 
@@ -16,6 +27,10 @@ from .live_run import LiveRun
 
 T = TypeVar("T")
 Handler = Callable[[Request], Awaitable[Response]]
+Version = tuple[int, float, int, bool]
+VIEW_SHARE = 0.05  # of the wall time each kind of view may spend being made
+MAX_PAUSE_S = 5.0  # a view is never older than this while the run moves (a slow first draw)
+MAX_VIEW_REQUESTS = 64  # view requests waiting at once; more are answered 503
 
 
 class RunHolder(Protocol):
@@ -25,12 +40,107 @@ class RunHolder(Protocol):
     def current(self) -> LiveRun: ...
 
 
-def view_handlers(holder: RunHolder) -> dict[str, Handler]:
-    """Each view path and its GET handler."""
+def run_version(run: LiveRun) -> Version:
+    """What tells one state of the run from the next: the run loaded, its clock, the
+    decisions recorded, whether it has ended (read without the run's lock: each is one
+    attribute)."""
+    log = run.log
+    return run.serial, run.sim.time, log.dropped + len(log.entries), run.final is not None
 
-    async def run_json(read: Callable[[LiveRun], object]) -> Response:
+
+def timed(fn: Callable[[], T]) -> tuple[T, float]:
+    """``fn()`` and the seconds it took."""
+    started = time.perf_counter()
+    value = fn()
+    return value, time.perf_counter() - started
+
+
+@dataclass(frozen=True)
+class Made:
+    version: Version
+    value: Any
+
+
+class SharedViews:
+    """Each view made once and served to every page until the run has moved on and its
+    kind's pause has passed: ``cost / share - cost`` (at most MAX_PAUSE_S) after a view of
+    that kind that took ``cost`` seconds of work. One view of a kind is made at a time, so pages that ask
+    together wait for the same one."""
+
+    def __init__(self, share: float = VIEW_SHARE, clock: Callable[[], float] = time.monotonic):
+        self.share, self.clock = share, clock
+        self._made: dict[tuple[str, str], Made] = {}
+        self._locks: dict[str, anyio.Lock] = {}
+        self._next: dict[str, float] = {}  # per kind, when one may be made again
+        self.made = 0  # views made (not served from what was made before)
+
+    async def get(
+        self,
+        kind: str,
+        name: str,
+        run: LiveRun,
+        make: Callable[[], Awaitable[tuple[T, float]]],
+        lasting: bool = False,
+    ) -> T:
+        """The view ``kind``/``name`` of ``run``; ``make`` gives it and its seconds of work;
+        ``lasting``: it changes only with the run loaded (the network's geometry)."""
+        async with self._locks.setdefault(kind, anyio.Lock()):
+            version = run_version(run)
+            if lasting:
+                version = (version[0], 0.0, 0, False)
+            old = self._made.get((kind, name))
+            same_run = old is not None and old.version[0] == version[0]
+            wait = self._next.get(kind, 0.0) - self.clock()
+            if same_run and (old.version == version or wait > 0):
+                return old.value
+            if wait > 0:  # nothing to share yet: this one waits its turn
+                await anyio.sleep(wait)
+            value, cost = await make()
+            pause = min(cost * (1 / self.share - 1), MAX_PAUSE_S)
+            self._next[kind] = self.clock() + pause
+            if not same_run:  # a new run: the old one's go
+                self._made = {k: m for k, m in self._made.items() if m.version[0] == version[0]}
+            self._made[(kind, name)] = Made(version, value)
+            self.made += 1
+            return value
+
+
+def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[str, Handler]:
+    """Each view path and its GET handler."""
+    views = views or SharedViews()
+    waiting = [0]
+
+    async def bounded(respond: Callable[[], Awaitable[Response]]) -> Response:
+        if waiting[0] >= MAX_VIEW_REQUESTS:
+            return JSONResponse(
+                {"error": f"more than {MAX_VIEW_REQUESTS} view requests at once; retry"},
+                status_code=503,
+                headers={"Retry-After": "1"},
+            )
+        waiting[0] += 1
         try:
-            return JSONResponse(await holder.call(lambda: read(holder.current())))
+            return await respond()
+        finally:
+            waiting[0] -= 1
+
+    async def made(read: Callable[[], Any], build: Callable[[Any], T]) -> tuple[T, float]:
+        """``build(read())``: the reading on the run's thread under its lock, the building
+        on a worker thread; and the seconds both worked (not those spent waiting)."""
+        facts, reading = await holder.call(lambda: timed(read))
+        value, building = await anyio.to_thread.run_sync(lambda: timed(lambda: build(facts)))
+        return value, reading + building
+
+    async def run_json(
+        kind: str, read: Callable[[LiveRun], Any], build: Callable[[Any], Any], lasting: bool
+    ) -> Response:
+        try:
+            run = holder.current()
+
+            def encoded(facts: Any) -> bytes:  # once for every page that is sent it
+                return json.dumps(build(facts)).encode()
+
+            body = await views.get(kind, "", run, lambda: made(lambda: read(run), encoded), lasting)
+            return Response(body, media_type="application/json")
         except UserError as exc:
             return JSONResponse({"error": str(exc)}, status_code=503)
 
@@ -38,19 +148,30 @@ def view_handlers(holder: RunHolder) -> dict[str, Handler]:
         return HTMLResponse(live_view.page())
 
     async def network(_: Request) -> Response:
-        return await run_json(live_view.network_geometry)
+        geometry = live_view.network_geometry
+        return await bounded(lambda: run_json("network", geometry, lambda g: g, lasting=True))
 
     async def state(_: Request) -> Response:
-        return await run_json(live_view.view_state)
+        facts, build = live_view.state_facts, live_view.state_json
+        return await bounded(lambda: run_json("state", facts, build, lasting=False))
 
     async def junction(request: Request) -> Response:
         # the junction's detail: render_junction's picture, drawn by the same renderer
         name = request.query_params.get("name", "")
-        try:
-            picture = await holder.call(lambda: holder.current().render_junction(name))
-        except UserError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=404)
-        return Response(picture.png, media_type="image/png", headers={"Cache-Control": "no-store"})
+
+        async def respond() -> Response:
+            try:
+                run = holder.current()
+
+                def make() -> Awaitable[tuple[bytes, float]]:
+                    return made(lambda: run.picture_parts(name), lambda parts: parts.draw())
+
+                png = await views.get("junction", name, run, make)
+            except UserError as exc:
+                return JSONResponse({"error": str(exc)}, status_code=404)
+            return Response(png, media_type="image/png", headers={"Cache-Control": "no-store"})
+
+        return await bounded(respond)
 
     return {
         VIEW: page,

@@ -299,3 +299,60 @@ def test_sessions_that_only_hold_a_stream_expire_and_new_clients_get_in() -> Non
             proc.wait(timeout=15)
         except subprocess.TimeoutExpired:
             proc.kill()
+
+
+def test_many_pages_at_once_cost_the_run_one_reading_each_view() -> None:
+    """20 pages polling the state and the selected junction's picture used to read the
+    simulation 40 times a second between the client's steps; the views are now made once,
+    shared, and made again only once the run has moved on and a pause has passed."""
+    from starlette.applications import Starlette
+    from starlette.routing import Route
+
+    from server.session import Session
+    from server.view_routes import SharedViews, view_handlers
+    from sumo_runtime.run_spec import RunSpec
+
+    session = Session(RunSpec(network="shanghai", horizon=600))
+    session.load()
+    readings = []
+
+    class Counted:
+        def current(self):
+            return session.current()
+
+        async def call(self, fn, *args):
+            readings.append(fn)
+            return await session.call(fn, *args)
+
+    now = [0.0]
+    views = SharedViews(clock=lambda: now[0])
+    app = Starlette(routes=[Route(p, h) for p, h in view_handlers(Counted(), views).items()])
+
+    async def pages(count: int) -> list[httpx2.Response]:
+        transport = httpx2.ASGITransport(app=app)
+        async with httpx2.AsyncClient(transport=transport, base_url="http://view") as http:
+            answers: list[httpx2.Response] = []
+
+            async def page() -> None:
+                answers.append(await http.get("/view/state"))
+                answers.append(await http.get("/view/junction", params={"name": "J00"}))
+
+            async with anyio.create_task_group() as tasks:
+                for _ in range(count):
+                    tasks.start_soon(page)
+            return answers
+
+    try:
+        answers = anyio.run(pages, 20)
+        assert [a.status_code for a in answers] == [200] * 40
+        assert len(readings) == 2  # one state, one picture, for 40 requests
+        states = [a.json() for a in answers if a.headers["content-type"] == "application/json"]
+        assert len(states) == 20 and all(s == states[0] for s in states)
+        session.run.step(60)
+        assert len(anyio.run(pages, 3)) == 6 and len(readings) == 2  # moved on, but too soon
+        now[0] += 100.0  # well past the pause a state and a picture take
+        again = anyio.run(pages, 3)
+        assert len(readings) == 4
+        assert {a.json()["time"] for a in again if "json" in a.headers["content-type"]} == {60.0}
+    finally:
+        session.close()
