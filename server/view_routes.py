@@ -64,8 +64,8 @@ class Made:
 class SharedViews:
     """Each view made once and served to every page until the run has moved on and its
     kind's pause has passed: ``cost / share - cost`` (at most MAX_PAUSE_S) after a view of
-    that kind that took ``cost`` seconds of work. One view of a kind is made at a time, so pages that ask
-    together wait for the same one."""
+    that kind that took ``cost`` seconds of work. One view of a kind is made at a time, so
+    pages that ask together wait for the same one."""
 
     def __init__(self, share: float = VIEW_SHARE, clock: Callable[[], float] = time.monotonic):
         self.share, self.clock = share, clock
