@@ -61,12 +61,28 @@ class Autopilot:
         self.held: set[str] = set()  # junctions whose client request is still deferred
         self.holds: dict[str, list[Hold]] = {}  # per junction, oldest first
         self.ended: list[tuple[str, str]] = []  # holds ended since the last drain: (jid, why)
+        self.last_set: dict[str, tuple[str, str]] = {}  # per junction: (client, phase label)
 
-    def client_set(self, junction_id: str, status: str, hold: Hold | None = None) -> None:
+    def owner(self, sim: Simulation, junction_id: str) -> tuple[str, str] | None:
+        """(client, phase label) of the set_phase that keeps the autopilot off
+        ``junction_id`` now: one made before this step, or the newest hold that lasts."""
+        if junction_id in self.manual:
+            return self.last_set[junction_id]
+        live = [h for h in self.holds.get(junction_id, []) if h.over(sim, junction_id) is None]
+        return (live[-1].client, live[-1].label) if live else None
+
+    def client_set(
+        self,
+        junction_id: str,
+        status: str,
+        hold: Hold | None = None,
+        by: tuple[str, str] = ("", ""),
+    ) -> None:
         """A client's set_phase on ``junction_id`` was answered with ``status``: without a
         hold it ends the junction's holds, with one it goes on top of them (replacing one
-        for the same vehicle)."""
+        for the same vehicle). ``by``: the client and the phase it asked for."""
         self.manual.add(junction_id)
+        self.last_set[junction_id] = by
         if hold is None:
             self.holds.pop(junction_id, None)
         else:

@@ -143,11 +143,13 @@ class SetPhaseResult(BaseModel):
     green_at: float
     reason: str
     holds: str = Field(description="how long this request keeps the autopilot off")
+    replaced: str | None = Field(None, description="another client's request this replaced")
 
     def to_text(self) -> str:
+        replaced = f"; replaces {self.replaced}" if self.replaced else ""
         return (
             f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}; "
-            f"{self.holds}"
+            f"{self.holds}{replaced}"
         )
 
 

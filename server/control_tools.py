@@ -94,7 +94,7 @@ async def load_scenario(
     doc(
         "Request the next green. The interlock runs yellow, all-red and minimum green; "
         "an early request is deferred (a newer one replaces it). The junction is yours "
-        "until your next step ends, or hold_s seconds, or until emergency vehicle "
+        "until the next step ends, or hold_s seconds, or until emergency vehicle "
         "until_left has left it.",
         "junction_id, phase_id, explanation (logged), hold_s, until_left (optional).",
         "applied | kept | deferred, green_at, reason, hold.",
@@ -141,9 +141,10 @@ async def step(
     seconds: Annotated[int | None, Field(strict=True, ge=1, le=MAX_STEP)] = None,
     detail: Detail = False,
 ) -> CallToolResult:
+    client = client_name(ctx)
     # a few seconds of simulation take milliseconds: only long steps report progress
     if (seconds or session_of(ctx).spec.interval) <= 60:
-        return await call_run(ctx, LiveRun.step, seconds, None, detail=detail)
+        return await call_run(ctx, LiveRun.step, seconds, None, gone_never, client, detail=detail)
     # The run's thread holds the session lock while it steps, so it must never wait on
     # the client: it drops progress into a small buffer, and a task here relays it (each
     # report bounded in time, dropped if the client is slow or gone).
@@ -164,6 +165,7 @@ async def step(
                     seconds,
                     _progress(send, loop),
                     gone.is_set,
+                    client,
                     detail=detail,
                 )
             )
@@ -205,6 +207,10 @@ def _progress(
                 anyio.from_thread.run_sync(send.send_nowait, (done, total), token=loop)
 
     return progress
+
+
+def gone_never() -> bool:
+    return False
 
 
 async def _set_when_cancelled(event: threading.Event) -> None:

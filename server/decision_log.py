@@ -25,7 +25,7 @@ class LogEntry:
     phase_id: str
     status: str
     explanation: str = ""
-    client: str = ""  # for set_phase and justify: the MCP client's name (its clientInfo)
+    client: str = ""  # for set_phase and justify: the client (server.client_labels)
 
 
 class DecisionLog:

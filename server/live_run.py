@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 import json
+from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict
 
@@ -46,6 +47,7 @@ from .stepping import Stepper
 QUEUES_SHOWN = 3  # longest queues in get_network_situation
 FED_WITHIN = 500.0  # m through unsignalised junctions within which a light feeds the next
 BACK_SLACK_M = 10.0  # m short of a link's detected length a queue still counts as filling it
+OVERRIDES_KEPT = 20  # notices kept for a client that does not step
 
 
 class LiveRun:
@@ -53,6 +55,8 @@ class LiveRun:
 
     def __init__(self, prepared: PreparedRun, settings: ServerSettings):
         self.serial = next(LiveRun._loaded)
+        # per client: its requests another client replaced, told at its next step
+        self.overridden: dict[str, deque[str]] = {}
         self.spec = prepared.spec
         self.settings = settings
         self.prepared = prepared
@@ -304,12 +308,19 @@ class LiveRun:
         label = phase_label(index)
         name = self.name(j)
         hold = self._hold(j, index, hold_s, until_left, client)
+        before = self.autopilot.owner(self.sim, j.id)
         result = self.sim.request_phase(j.id, index)
-        self.autopilot.client_set(j.id, result.status, hold)
+        self.autopilot.client_set(j.id, result.status, hold, (client, label))
         self.log.record(
             LogEntry(self.sim.time, name, "set_phase", label, result.status, explanation, client)
         )
-        yours = hold.ends() if hold else "until your next step ends"
+        replaced = None
+        if before is not None and before[0] != client:  # another client's request is undone
+            replaced = f"{before[0]}'s {before[1]}"
+            self.overridden.setdefault(before[0], deque(maxlen=OVERRIDES_KEPT)).append(
+                f"{client} replaced your {before[1]} on {name} with {label} t={self.sim.time:g}"
+            )
+        yours = hold.ends() if hold else "until the next step ends"
         below = len(self.autopilot.holds.get(j.id, [])) - 1
         then = (
             f"then its {below} earlier hold(s)"
@@ -324,6 +335,7 @@ class LiveRun:
             green_at=result.green_at,
             reason=result.reason,
             holds=f"{name} is yours {yours}, {then}",
+            replaced=replaced,
         )
 
     def _hold(
@@ -348,9 +360,13 @@ class LiveRun:
         seconds: int | None,
         progress: Callable[[float, float], None] | None = None,
         abandoned: Callable[[], bool] = lambda: False,
+        client: str = "",
     ) -> cm.StepResult:
+        """``client``'s step: its reply's events also say which of its requests another
+        client has replaced since its last step."""
         self._running()
         result = self.stepper.step(seconds, progress, abandoned)
+        result.new_events[:0] = self.overridden.pop(client, ())
         if self.sim.done:
             self.close()
         return result

@@ -50,7 +50,7 @@ get_network_situation (which junctions of the map need attention).
 Decision support: get_auxiliary_decision (a conventional controller's choice and its reason),
 get_available_actions. Evaluation: evaluate_action_feasibility (check your decision before it
 is executed), justify_decision_logic (record your reasoning; returns facts for and against).
-Control: set_phase, step. A set_phase holds the junction until your next step ends; a
+Control: set_phase, step. A set_phase holds the junction until the next step ends; a
 junction you do not set before a step is driven by the autopilot ({autopilot}) during it.
 
 ## Observations
@@ -99,7 +99,7 @@ Watch: get_network_situation (the lights that need you, one line each); step (on
 interval; its events name emergency vehicles "approaching" or "left" a light, and roadblocks);
 get_metrics. A light in trouble: get_junction_situation or get_junction_snapshot,
 get_available_actions, evaluate_action_feasibility (check a decision before set_phase).
-Act: set_phase holds a light until your next step ends; set_phase(..., hold_s=N) or
+Act: set_phase holds a light until the next step ends; set_phase(..., hold_s=N) or
 until_left=<vehicle> holds it N s or until that emergency vehicle has left the junction.
 justify_decision_logic records your reasoning.
 

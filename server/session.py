@@ -23,6 +23,7 @@ from sumo_runtime.simulation import SimulationError
 from sumo_runtime.simulation_thread import SimulationThread, release_memory
 from sumo_runtime.sources import network_name, resolve_network
 
+from .client_labels import ClientLabels
 from .control_models import ScenarioLoaded
 from .errors import UserError
 from .live_run import LiveRun
@@ -73,6 +74,7 @@ class Session:
         self.run: LiveRun | None = None
         # called with each new run before any tool sees it (tests attach safety monitors)
         self.on_load: list[Callable[[LiveRun], None]] = []
+        self.clients = ClientLabels()  # a name per MCP session, kept over reloads
         self._lock = anyio.Lock()
         self._thread = SimulationThread()  # the current run's (the first load starts one)
 

@@ -11,11 +11,13 @@ from typing import Annotated, Any, Protocol, TypeVar
 
 from mcp.server.mcpserver import Context
 from mcp.server.mcpserver.exceptions import ToolError
+from mcp.server.streamable_http import MCP_SESSION_ID_HEADER
 from mcp.types import CallToolResult, ImageContent, TextContent, ToolAnnotations
 from pydantic import BaseModel, Field
 
 from sumo_runtime.simulation import SimulationError
 
+from .client_labels import UNNAMED
 from .errors import UserError
 from .session import Session
 from .tool_server import ToolServer
@@ -135,9 +137,12 @@ def session_of(ctx: Context) -> Session:
 
 
 def client_name(ctx: Context) -> str:
-    """The name the MCP client gave in its ``initialize`` (for the decision log), cut to 80."""
+    """The client's label: the name it gave in its ``initialize``, numbered when another
+    session gave the same one (for the decision log and the replies)."""
     params = ctx.session.client_params
-    return params.client_info.name[:80] if params is not None else ""
+    name = params.client_info.name if params is not None else UNNAMED
+    session_id = (ctx.headers or {}).get(MCP_SESSION_ID_HEADER)
+    return session_of(ctx).clients.label(session_id, name)
 
 
 async def call_run(

@@ -16,6 +16,7 @@ import httpx2
 import pytest
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
+from mcp.types import Implementation
 
 from .conftest import ROOT
 from .server_helpers import start_http_server
@@ -356,3 +357,48 @@ def test_many_pages_at_once_cost_the_run_one_reading_each_view() -> None:
         assert {a.json()["time"] for a in again if "json" in a.headers["content-type"]} == {60.0}
     finally:
         session.close()
+
+
+@pytest.mark.parametrize("mode", ["legacy", "2026-07-28"])
+def test_two_clients_on_one_junction_are_told_of_the_override_and_logged_apart(
+    tmp_path, mode: str
+) -> None:
+    """Two HTTP clients set J in turn: the second reply names the request it replaced, the
+    first client's next step says its request was replaced and by whom, and the decision
+    log tells the two apart. With sessions (the initialize handshake) both keep the SDK's
+    default name "mcp" and the second session is numbered; stateless requests carry no
+    session, so there the clients are told apart by the names they give."""
+    proc, url = start_http_server("--network", "four_way", "--out", str(tmp_path / "out"))
+    names = ["mcp", "mcp"] if mode == "legacy" else ["mcp", "mcp#2"]
+
+    def client(http: httpx2.AsyncClient, name: str) -> Client:
+        info = Implementation(name=name, version="1")
+        return Client(streamable_http_client(url, http_client=http), mode=mode, client_info=info)
+
+    async def main() -> None:
+        h1, h2 = httpx2.AsyncClient(timeout=60), httpx2.AsyncClient(timeout=60)
+        async with h1, h2, client(h1, names[0]) as first, client(h2, names[1]) as second:
+            one = await first.call_tool("set_phase", {"junction_id": "J", "phase_id": "P3"})
+            assert "replaces" not in one.content[0].text
+            two = await second.call_tool(
+                "set_phase", {"junction_id": "J", "phase_id": "P1", "detail": True}
+            )
+            assert two.structured_content["replaced"] == "mcp's P3"
+            assert two.content[0].text.endswith("; replaces mcp's P3")
+            other = (await second.call_tool("step", {"detail": True})).structured_content
+            assert not any("replaced" in e for e in other["new_events"])
+            mine = (await first.call_tool("step", {"detail": True})).structured_content
+            assert mine["new_events"][0] == "mcp#2 replaced your P3 on J with P1 t=0"
+            again = (await first.call_tool("step", {"detail": True})).structured_content
+            assert not any("replaced" in e for e in again["new_events"])  # told once
+            own = await first.call_tool("set_phase", {"junction_id": "J", "phase_id": "P2"})
+            assert "replaces" not in own.content[0].text  # its own request, nobody's undone
+            log = (await first.read_resource("lalight://decision-log")).contents[0].text
+            clients = [json.loads(line)["client"] for line in log.splitlines()]
+            assert [c for c in clients if c] == ["mcp", "mcp#2", "mcp"]
+
+    try:
+        anyio.run(main)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=30)

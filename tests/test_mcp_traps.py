@@ -100,8 +100,7 @@ def test_a_set_phase_holds_through_a_long_step_and_the_autopilot_resumes_after(c
     assert not [e for e in log if e["source"] == "autopilot" and 10 <= e["time"] < 130]
     assert state["phase_id"] == "P3"
     assert (
-        "J is yours until your next step ends, then autopilot sotl+emergency (auto)"
-        in held["holds"]
+        "J is yours until the next step ends, then autopilot sotl+emergency (auto)" in held["holds"]
     )
     assert long["autopilot_drove"] == [] and long["autopilot_switches"] == []
     assert after["autopilot_drove"] == ["J"] and after["autopilot"] == "sotl+emergency (auto)"
