@@ -13,6 +13,7 @@ from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
 from advisors.max_wave import MaxWave
 from advisors.rl import trained_phase_set
+from advisors.rl.weights_folders import network_weights, unitsa_weights
 from advisors.sotl import SOTL
 from advisors.webster import Webster
 from sumo_runtime.network_model import NetworkModel
@@ -56,19 +57,16 @@ def advisor_names() -> list[str]:
     return [*ADVISORS, AUTO]
 
 
-# where the RL advisors' weights are shipped (advisors.rl.baseline_models: one folder a network)
-RL_WEIGHTS = Path(__file__).resolve().parent / "rl" / "weights"
-
-
 def usable_advisor_names(network: str, phases: str = "program") -> list[str]:
-    """``advisor_names`` less the per-network advisors shipped with no weights for the network
-    named ``network`` and its phase set ``phases``. Told without PyTorch (the server lists
-    these at start); making one still checks that its weights were trained on that very
-    network file."""
+    """``advisor_names`` less the per-network advisors with no weights (the user's or the
+    package's) for the network named ``network`` and its phase set ``phases``. Told without
+    PyTorch (the server lists these at start); making one still checks that its weights were
+    trained on that very network file."""
     return [
         name
         for name in advisor_names()
-        if name not in PER_NETWORK or _trained_phases(RL_WEIGHTS / network / name) == phases
+        if name not in PER_NETWORK
+        or any(_trained_phases(w) == phases for w in network_weights(name, network))
     ]
 
 
@@ -138,9 +136,8 @@ def check_advisor(name: str, network: NetworkModel) -> None:
     name = plain_advisor(name, network)
     if name == "unitsa":
         from advisors.rl.inference import weights_file
-        from advisors.rl.unitsa import WEIGHTS
 
-        weights_file(WEIGHTS / "unitsa.pt", name)
+        weights_file(unitsa_weights(), name)
     elif name in PER_NETWORK:
         from advisors.rl.baseline_models import shipped_weights
 

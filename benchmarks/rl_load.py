@@ -45,7 +45,8 @@ def main() -> int:
     from advisors import make_advisor
     from advisors.registry import RL_ADVISORS
     from advisors.rl import baseline_models, unitsa
-    from advisors.rl.baseline_models import WEIGHTS, shipped_weights
+    from advisors.rl.baseline_models import shipped_weights
+    from advisors.rl.weights_folders import SHIPPED, unitsa_weights
 
     obs, four_way = _observation()
     result: dict[str, object] = {"torch_import_ms": round(1000 * torch_import, 1)}
@@ -57,12 +58,12 @@ def main() -> int:
             t = time.perf_counter()
             make_advisor(name, four_way).decide(obs)
             samples.append(time.perf_counter() - t)
-        weights = WEIGHTS / "unitsa.pt" if name == "unitsa" else shipped_weights(name, four_way)
+        weights = unitsa_weights() if name == "unitsa" else shipped_weights(name, four_way)
         result[name] = {
             "load_and_decide_median_ms": round(1000 * statistics.median(samples), 2),
             "weights_bytes": weights.stat().st_size,
         }
-    result["total_weights_bytes"] = sum(p.stat().st_size for p in WEIGHTS.rglob("*.pt"))
+    result["total_weights_bytes"] = sum(p.stat().st_size for p in SHIPPED.rglob("*.pt"))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=1))
     json.dump(result, sys.stdout, indent=1)

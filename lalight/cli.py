@@ -155,7 +155,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument(
         "--out",
         default=None,
-        help="weights folder (default: the package's; a baseline's: one named after its network)",
+        help="weights folder (default: the user's, $LALIGHT_WEIGHTS or "
+        "~/.local/share/lalight/weights, where runs look before the package's; a baseline's "
+        "in a folder named after its network)",
     )
     train.add_argument("--tensorboard", default=None, help="TensorBoard log folder")
     train.add_argument(

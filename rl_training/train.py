@@ -31,7 +31,7 @@ from advisors import ADVISORS
 from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
-from advisors.rl.unitsa import WEIGHTS
+from advisors.rl.weights_folders import user_weights
 from sumo_runtime.run_spec import RunSpec, with_junction_blocker
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
@@ -393,9 +393,11 @@ class ResumePoint:
 
 
 def weights_folder(advisor: str, spec: RunSpec) -> Path:
-    """Where the package keeps ``advisor``'s weights: UniTSA's one model for every layout in
-    WEIGHTS, a baseline's in WEIGHTS/<name of the network it is trained on>."""
-    return WEIGHTS / network_name(spec.network) if advisor in PER_NETWORK else WEIGHTS
+    """Where a training without ``--out`` puts ``advisor``'s weights, in the user's weights
+    folder (never the package's): UniTSA's one model for every layout at its top, a
+    baseline's in <name of the network it is trained on>/."""
+    user = user_weights()
+    return user / network_name(spec.network) if advisor in PER_NETWORK else user
 
 
 def own_command() -> str:

@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -13,6 +14,19 @@ needs_cologne1 = pytest.mark.skipif(
 )
 
 SHARED = ROOT.parent / "shared" / "networks"
+
+
+@pytest.fixture(autouse=True, scope="session")
+def users_weights_folder(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The user's weights folder of every test and the commands it starts: an empty one of
+    its own, so a test neither reads weights a developer trained nor writes into theirs."""
+    from advisors.rl.weights_folders import USER_ENV
+
+    folder = tmp_path_factory.mktemp("users-weights")
+    os.environ[USER_ENV] = str(folder)
+    return folder
+
+
 REAL_NETWORKS = ("cologne1", "ingolstadt21", "arterial4x4", "grid4x4")
 
 

@@ -18,12 +18,12 @@ from advisors.registry import PER_NETWORK
 from advisors.rl.baseline_models import (
     MAX_PHASES,
     NO_PHASE,
-    WEIGHTS,
     ShippedPolicy,
     attendlight_state,
     build_network,
     shipped_weights,
 )
+from advisors.rl.weights_folders import SHIPPED, user_weights
 from rl_training.train import _make_env, _model, inference_network, weights_folder
 from server.settings import ServerSettings
 from sumo_runtime.network_model import load_network
@@ -31,7 +31,7 @@ from sumo_runtime.observation import JunctionObservation, MovementObservation
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.scenarios import BUNDLED
 
-from .conftest import ROOT, bundled_model, cologne1_named, needs_cologne1
+from .conftest import COLOGNE1, ROOT, bundled_model, cologne1_named, needs_cologne1
 from .server_helpers import MonitoredServer
 from .test_cli_errors import _cli, _one_error
 
@@ -39,7 +39,7 @@ from .test_cli_errors import _cli, _one_error
 @pytest.mark.parametrize("name", PER_NETWORK)
 def test_a_baseline_loads_the_weights_of_its_network(name: str) -> None:
     four_way = bundled_model("four_way")
-    assert shipped_weights(name, four_way) == WEIGHTS / "four_way" / f"{name}.pt"
+    assert shipped_weights(name, four_way) == SHIPPED / "four_way" / f"{name}.pt"
     assert isinstance(make_advisor(name, four_way), ShippedPolicy)
     with pytest.raises(ValueError) as missing:
         make_advisor(name, load_network(BUNDLED["four_way"].net_file, "atlantis"))
@@ -59,9 +59,11 @@ def test_another_network_of_the_same_name_does_not_get_its_weights(name: str) ->
         make_advisor(name, impostor)
 
 
-def test_training_writes_a_baseline_beside_its_network_name() -> None:
-    assert weights_folder("presslight", RunSpec(network="three_way")) == WEIGHTS / "three_way"
-    assert weights_folder("unitsa", RunSpec(network="three_way")) == WEIGHTS  # one model
+def test_training_writes_a_baseline_beside_its_network_name_in_the_users_folder() -> None:
+    user = user_weights()
+    assert weights_folder("presslight", RunSpec(network="three_way")) == user / "three_way"
+    assert weights_folder("unitsa", RunSpec(network="three_way")) == user  # one model
+    assert not user.is_relative_to(SHIPPED.parent)
 
 
 @needs_cologne1
@@ -132,3 +134,27 @@ def test_attendlight_judges_a_phase_by_its_movements_not_its_index(tmp_path: Pat
     assert one[0] != one[1]  # the two phases' queues differ, and so do their logits
     advisor = ShippedPolicy("attendlight", tmp_path / "attendlight.pt")
     assert advisor.decide(_junction((ns, ew))).phase in (0, 1)
+
+
+@needs_cologne1
+def test_training_a_copy_under_a_bundled_name_leaves_the_shipped_weights_alone(
+    tmp_path: Path, users_weights_folder: Path
+) -> None:
+    """cologne1 under the bundled name four_way, trained without --out: the weights go to
+    the user's folder, the package's four_way weights stay byte for byte, and each network
+    still runs on the weights trained on its own file."""
+    shipped = SHIPPED / "four_way" / "presslight.pt"
+    before = {p.name: p.read_bytes() for p in shipped.parent.iterdir()}
+    city = cologne1_named(tmp_path, "four_way")
+    trained = _cli("train", "--advisor", "presslight", "--network", str(city), "--steps", "60",
+                   "--eval-every", "60", "--horizon", "120")  # fmt: skip
+    assert trained.returncode == 0, trained.stderr
+    assert {p.name: p.read_bytes() for p in shipped.parent.iterdir()} == before
+    mine = users_weights_folder / "four_way" / "presslight.pt"
+    assert mine.is_file() and not list(mine.parent.glob("*.resume.*"))
+    nets = {"four_way": BUNDLED["four_way"].net_file, str(city): COLOGNE1 / "cologne1.net.xml"}
+    for network, weights in (("four_way", shipped), (str(city), mine)):
+        assert shipped_weights("presslight", load_network(nets[network], "four_way")) == weights
+        run = _cli("run", "--network", network, "--controller", "presslight", "--horizon", "60",
+                   "--out", str(tmp_path / Path(network).stem / "run"))  # fmt: skip
+        assert run.returncode == 0, run.stderr

@@ -13,7 +13,7 @@ from advisors.controller import AdvisorController
 from advisors.registry import PER_NETWORK, RL_ADVISORS
 from advisors.rl.attention_model import PolicyHead
 from advisors.rl.baseline_models import build_network, shipped_weights
-from advisors.rl.unitsa import WEIGHTS
+from advisors.rl.weights_folders import SHIPPED as WEIGHTS
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec

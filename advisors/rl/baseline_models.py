@@ -29,7 +29,6 @@ both gridlocked four_way, ATT over 400 s, within their training budget).
 
 from __future__ import annotations
 
-import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -46,10 +45,10 @@ from sumo_runtime.sources import file_sha256
 from . import trained_phase_set
 from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MAX_MOVEMENTS, rows_of
+from .weights_folders import network_weights, record_of, user_weights, weights_folders
 
 MAX_PHASES = 8
 PHASE_SLOT = 10.0  # seconds a chosen phase is held before the policy chooses again
-WEIGHTS = Path(__file__).resolve().parent / "weights"
 
 
 def _current_one_hot(obs: JunctionObservation) -> np.ndarray:
@@ -214,34 +213,39 @@ class ShippedPolicy(BatchedPolicy):
 
 
 def shipped_weights(name: str, network: NetworkModel) -> Path:
-    """The weights of baseline ``name`` shipped for ``network``: ``WEIGHTS/<its name>/``, and
-    trained on that very network file (the record's ``net_sha256``). ValueError naming the
+    """The weights of baseline ``name`` for ``network``: in the first weights folder (the
+    user's, then the package's: ``weights_folders``) that holds weights trained on that very
+    network file (the record's ``net_sha256``) for its phase set. ValueError naming the
     networks it has weights for and the command that trains it."""
-    path = WEIGHTS / network.name / f"{name}.pt"
+    found = network_weights(name, network.name)
     where = network.name if network.name in BUNDLED else f"<{network.name}'s .sumocfg>"
     train = f"lalight train --advisor {name} --network {where}"
-    if not path.is_file():
-        have = sorted(p.parent.name for p in WEIGHTS.glob(f"*/{name}.pt"))
+    if not found:
+        have = sorted({p.parent.name for f in weights_folders() for p in f.glob(f"*/{name}.pt")})
         shipped = f"has weights for {', '.join(have)}" if have else "has weights for no network yet"
         raise ValueError(
             f"{name} has no weights for network {network.name!r}: it is trained per network, "
             f"and {shipped}; train it for {network.name!r} with {train}"
         )
-    record = json.loads(path.with_suffix(".json").read_text())
-    if record.get("net_sha256") != file_sha256(network.path):
+    sha = file_sha256(network.path)
+    same_file = [p for p in found if record_of(p).get("net_sha256") == sha]
+    if not same_file:
         raise ValueError(
-            f"{name}'s weights for {network.name!r} were trained on another network of that "
-            f"name, not on {network.path}: give this network a file name of its own and train "
-            f"it with lalight train --advisor {name} --network <that .sumocfg>"
+            f"{name}'s weights for {network.name!r} ({', '.join(map(str, found))}) were trained "
+            f"on another network of that name, not on {network.path}: give this network a file "
+            f"name of its own and train it with lalight train --advisor {name} --network <that "
+            ".sumocfg>"
         )
-    trained, wanted = trained_phase_set(record), network.phase_set
-    if trained != wanted:
-        raise ValueError(
-            f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "
-            f"not {wanted!r}: run it with --phases {trained}, or train weights of your own with "
-            f"{train} --phases {wanted} --out DIR (without --out they replace these)"
-        )
-    return path
+    wanted = network.phase_set
+    for path in same_file:
+        if trained_phase_set(record_of(path)) == wanted:
+            return path
+    trained = trained_phase_set(record_of(same_file[0]))
+    raise ValueError(
+        f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "
+        f"not {wanted!r}: run it with --phases {trained}, or train weights of your own with "
+        f"{train} --phases {wanted} (they go to {user_weights() / network.name})"
+    )
 
 
 @lru_cache(maxsize=8)

@@ -19,8 +19,8 @@ from sumo_runtime.observation import JunctionObservation
 from .attention_model import PolicyHead
 from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MatrixHistory, junction_matrix, next_phase
+from .weights_folders import unitsa_weights
 
-WEIGHTS = Path(__file__).resolve().parent / "weights"
 STALE_AFTER = 10.0  # seconds between decisions after which the history starts afresh
 
 
@@ -43,7 +43,7 @@ class UniTSA(BatchedPolicy):
     name = "unitsa"
 
     def __init__(self, weights: Path | str | None = None):
-        self.net = load_policy(Path(weights) if weights else WEIGHTS / "unitsa.pt")
+        self.net = load_policy(Path(weights) if weights else unitsa_weights())
         self.history = MatrixHistory()
         self.frames = np.zeros(0, dtype=np.float32)  # the history with the newest observation
         self.last_time: float | None = None
