@@ -32,13 +32,14 @@ from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
 from advisors.rl.weights_folders import user_weights
-from sumo_runtime.run_spec import RunSpec, with_junction_blocker
+from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 from .evaluation import VALIDATION_SEEDS, mean_att
 from .imitation import TEACHERS, dagger
 from .junction_env import JunctionEnv
+from .resume_point import ResumeError, ResumePoint
 
 
 class _NetworkExtractor(BaseFeaturesExtractor):
@@ -319,77 +320,51 @@ class Progress(BaseCallback):
         return ", ".join(parts)
 
 
-@dataclass
-class ResumePoint:
-    """What ``--resume`` continues from, saved beside the weights at every validation: the
-    SB3 model (with its optimiser, and a DQN's replay buffer), the validation scores, the best
-    policy so far and the wall time spent."""
-
-    folder: Path
-    advisor: str
-
-    def _file(self, suffix: str) -> Path:
-        return self.folder / f"{self.advisor}.resume{suffix}"
-
-    @property
-    def files(self) -> list[Path]:
-        """The point's files, its record last."""
-        return [self._file(s) for s in (".zip", ".best.pt", ".buffer.pkl", ".json")]
-
-    def exists(self) -> bool:
-        return self._file(".json").is_file() and self._file(".zip").is_file()
-
-    def save(self, model, checkpoints: BestCheckpoint, state: dict) -> None:
-        """Every file is written aside, then all are moved in place, the record last: an
-        interruption while saving leaves the previous point whole or the new one."""
-        assert checkpoints.best is not None
-        aside = {path: path.with_name(path.name + ".new") for path in self.files}
-        model.save(aside[self._file(".zip")])
-        if isinstance(model, DQN):
-            model.save_replay_buffer(aside[self._file(".buffer.pkl")])
-        torch.save(checkpoints.best[2], aside[self._file(".best.pt")])
-        best = {"att": checkpoints.best[0], "steps": checkpoints.best[1]}
-        record = {**state, "at_steps": model.num_timesteps}
-        record |= {"scores": checkpoints.scores, "best": best}
-        record |= {"reference": checkpoints.reference, "by_network": checkpoints.by_network}
-        aside[self._file(".json")].write_text(json.dumps(record, indent=1))
-        for final, new in aside.items():
-            if new.exists():
-                new.replace(final)
-
-    def load(
-        self, vec, checkpoints: BestCheckpoint, expected: dict, tensorboard: str | None
-    ) -> tuple[object, dict]:
-        """The saved model on ``vec`` and the saved state, after checking it is the same
-        training (advisor, run specification, seed, steps)."""
-        state = json.loads(self._file(".json").read_text())
-        if isinstance(state.get("run"), list):
-            state["run"] = with_junction_blocker(state["run"])
-        differs = [k for k, v in expected.items() if state.get(k) != v]
-        if differs:
-            raise ValueError(
-                f"the training to resume in {self.folder} differs in {', '.join(differs)}; "
-                "give the command it was started with, or drop --resume to start afresh"
-            )
-        algorithm = RECIPES[self.advisor].algorithm
-        model = algorithm.load(
-            self._file(".zip"), env=vec, device="cpu", tensorboard_log=tensorboard
+def resume_point(
+    point: ResumePoint,
+    fresh,
+    vec,
+    checkpoints: BestCheckpoint,
+    expected: dict,
+    tensorboard: str | None,
+) -> tuple[object, dict]:
+    """The saved model on ``vec`` and the saved state, after checking it is the same
+    training (advisor, run specification, seed, steps); ``fresh``: a new model of the
+    recipe."""
+    state = point.record()
+    differs = [k for k, v in expected.items() if state.get(k) != v]
+    if differs:
+        raise ValueError(
+            f"the training to resume in {point.folder} differs in {', '.join(differs)}; "
+            "give the command it was started with, or drop --resume to start afresh"
         )
-        if model.num_timesteps != state["at_steps"]:
-            raise ValueError(f"the resume point in {self.folder} is incomplete; start afresh")
-        if isinstance(model, DQN) and self._file(".buffer.pkl").is_file():
-            model.load_replay_buffer(self._file(".buffer.pkl"))
+    model = point.load_model(fresh, vec, tensorboard)
+    if model.num_timesteps != state.get("at_steps"):
+        raise ValueError(f"the resume point in {point.folder} is incomplete; start afresh")
+    try:
         checkpoints.scores = [tuple(s) for s in state["scores"]]
         checkpoints.reference = state.get("reference", {})
         checkpoints.by_network = [(k, dict(v)) for k, v in state.get("by_network", [])]
-        best = torch.load(self._file(".best.pt"), weights_only=True)
-        checkpoints.best = (state["best"]["att"], state["best"]["steps"], best)
+        checkpoints.best = (state["best"]["att"], state["best"]["steps"], point.best())
+        state["wall_seconds"] = float(state["wall_seconds"])
+        state["resumed_at_steps"] = list(state["resumed_at_steps"])
+        state["warm_start"] = state.get("warm_start")
         return model, state
+    except ResumeError:
+        raise
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(
+            f"{point.file('.json')} lacks what a resume needs ({exc}); start afresh"
+        ) from None
 
-    def remove(self) -> None:
-        for path in self.files:
-            path.unlink(missing_ok=True)
-            path.with_name(path.name + ".new").unlink(missing_ok=True)
+
+def save_point(point: ResumePoint, model, checkpoints: BestCheckpoint, state: dict) -> None:
+    assert checkpoints.best is not None
+    best = {"att": checkpoints.best[0], "steps": checkpoints.best[1]}
+    record = {**state, "at_steps": model.num_timesteps}
+    record |= {"scores": checkpoints.scores, "best": best}
+    record |= {"reference": checkpoints.reference, "by_network": checkpoints.by_network}
+    point.save(model, checkpoints.best, record)
 
 
 def weights_folder(advisor: str, spec: RunSpec) -> Path:
@@ -466,7 +441,8 @@ def train(
     vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
     try:
         if resume:
-            model, state = point.load(vec, checkpoints, same, tensorboard)
+            fresh = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
+            model, state = resume_point(point, fresh, vec, checkpoints, same, tensorboard)
             imitation, spent = state["warm_start"], state["wall_seconds"]
             resumed = [*state["resumed_at_steps"], model.num_timesteps]
         else:
@@ -476,12 +452,12 @@ def train(
                 teacher_env = _make_env(99, specs, advisor)()
                 imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
 
-        def save_point() -> None:
+        def save() -> None:
             wall = spent + time.perf_counter() - started
             state = {**same, "warm_start": imitation, "wall_seconds": wall}
-            point.save(model, checkpoints, {**state, "resumed_at_steps": resumed})
+            save_point(point, model, checkpoints, {**state, "resumed_at_steps": resumed})
 
-        checkpoints.after_score = save_point
+        checkpoints.after_score = save
         if imitation and not resume:
             checkpoints.score(model, 0)
         progress = Progress(advisor, steps, checkpoints, started - spent)

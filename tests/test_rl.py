@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import json
+import pickle
 import re
 from dataclasses import replace
 from pathlib import Path
@@ -296,3 +297,95 @@ def test_unitsa_trains_over_several_networks_and_scores_them_against_max_pressur
     assert score == pytest.approx(sum(relative) / len(relative), abs=1e-3)
     assert validation["shipped_att"] == min(s for _, s in validation["att_by_steps"])
     UniTSA(weights=str(tmp_path / "unitsa.pt"))  # the shipped file loads as a UniTSA
+
+
+class _Planted:
+    """A pickle that, when read, leaves a file behind (as a hostile one would run code)."""
+
+    def __init__(self, marker: Path):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (Path.touch, (self.marker,))
+
+
+@pytest.mark.slow
+def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
+    tmp_path: Path, monkeypatch
+) -> None:
+    """--resume once unpickled the SB3 zip's ``:serialized:`` entries and the replay buffer,
+    so a planted file ran code; now neither is unpickled, and a damaged file is one error
+    naming it."""
+    import base64
+    import shutil
+    import zipfile
+
+    import cloudpickle
+
+    from rl_training import train as training
+    from rl_training.resume_point import ResumeError
+
+    spec = RunSpec(seed=7, horizon=600)
+    saved = training.ResumePoint.save
+
+    def save_then_stop(self, *args) -> None:
+        saved(self, *args)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(training.ResumePoint, "save", save_then_stop)
+    with pytest.raises(KeyboardInterrupt):
+        train("intellilight", 1_300, 1, spec, out_dir=tmp_path / "good", eval_every=600)
+    monkeypatch.setattr(training.ResumePoint, "save", saved)
+    marker = tmp_path / "code-ran"
+    planted = base64.b64encode(cloudpickle.dumps(_Planted(marker))).decode()
+
+    def damaged(name: str) -> Path:
+        folder = tmp_path / name
+        shutil.copytree(tmp_path / "good", folder)
+        return folder
+
+    def rewrite_data(folder: Path, change) -> None:
+        path = folder / "intellilight.resume.zip"
+        with zipfile.ZipFile(path) as archive:
+            entries = {n: archive.read(n) for n in archive.namelist()}
+        data = json.loads(entries["data"])
+        change(data)
+        entries["data"] = json.dumps(data).encode()
+        with zipfile.ZipFile(path, "w") as archive:
+            for n, content in entries.items():
+                archive.writestr(n, content)
+
+    def resumed(folder: Path):
+        return train("intellilight", 1_300, 1, spec, out_dir=folder, eval_every=600, resume=True)
+
+    # a pickle in place of a setting the recipe makes: never read, the recipe's own stands in
+    swapped = damaged("swapped")
+    rewrite_data(swapped, lambda d: d.update(lr_schedule={":serialized:": planted}))
+    (swapped / "intellilight.resume.buffer.pkl").write_bytes(pickle.dumps(_Planted(marker)))
+    record = resumed(swapped)
+    assert record["resumed_at_steps"] == [600] and not marker.exists()
+
+    foreign = damaged("foreign")
+    rewrite_data(foreign, lambda d: d.update(evil={":serialized:": planted}))
+    with pytest.raises(ResumeError, match=r"holds pickled entries this training does not make"):
+        resumed(foreign)
+    assert not marker.exists()
+
+    for suffix, content in (
+        (".zip", b"PK\x03\x04 truncated"),
+        (".best.pt", b"not torch"),
+        (".buffer.npz", b"not numpy"),
+        (".json", b"{"),
+    ):
+        folder = damaged("bad" + suffix)
+        (folder / f"intellilight.resume{suffix}").write_bytes(content)
+        with pytest.raises(ResumeError) as error:
+            resumed(folder)
+        assert f"intellilight.resume{suffix} cannot be read" in str(error.value)
+        assert "start afresh" in str(error.value)
+    objects = damaged("objects")
+    np.savez(objects / "intellilight.resume.buffer.npz", meta=np.array([0, 0]),
+             observations=np.array([object()], dtype=object))  # fmt: skip
+    with pytest.raises(ResumeError, match="buffer.npz cannot be read"):
+        resumed(objects)
+    assert not marker.exists()
