@@ -163,13 +163,15 @@ def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[s
             try:
                 run = holder.current()
 
-                def make() -> Awaitable[tuple[bytes, float]]:
-                    return made(lambda: run.picture_parts(name), lambda parts: parts.draw())
+                def make() -> Awaitable[tuple[tuple[bytes, float], float]]:
+                    return made(lambda: run.picture_parts(name), lambda p: (p.draw(), p.time))
 
-                png = await views.get("junction", name, run, make)
+                png, at = await views.get("junction", name, run, make)
             except UserError as exc:
                 return JSONResponse({"error": str(exc)}, status_code=404)
-            return Response(png, media_type="image/png", headers={"Cache-Control": "no-store"})
+            # the simulated second it shows: a shared picture may be older than the state
+            headers = {"Cache-Control": "no-store", "X-Time": f"{at:g}"}
+            return Response(png, media_type="image/png", headers=headers)
 
         return await bounded(respond)
 

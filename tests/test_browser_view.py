@@ -152,3 +152,15 @@ def test_the_page_follows_the_simulation_in_a_real_browser(served, page) -> None
     page.screenshot(path=str(shot))
     assert shot.stat().st_size > 10_000
     assert page.errors == []
+
+
+def test_a_select_that_names_no_junction_leaves_the_page_working(served, page) -> None:
+    """``?select=__proto__`` once picked the object prototype as the selected junction and
+    broke the page; a name that is no junction now selects none."""
+    served, lights = served
+    base = served.removesuffix("/mcp")
+    page.goto(f"{base}/view?select=__proto__")
+    rows = "#junctions tr[data-junction]"
+    page.wait_for_function(f"document.querySelectorAll('{rows}').length === {lights}")
+    assert page.inner_text("#jtitle") == "Click a junction"
+    assert shown_time(page) == "t = 0 s" and page.errors == []
