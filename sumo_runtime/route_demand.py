@@ -28,6 +28,8 @@ from .network_model import NetworkError, NetworkModel
 DEFAULT_VCLASS = "passenger"  # SUMO's class for a vehicle without a vType of its own
 CONVERTIBLE = {"passenger", "private", "taxi", "evehicle"}  # classes that drive where cars do
 VEHICLE_TAGS = ("vehicle", "trip", "flow")
+# characters SUMO writes into its XML outputs as they are (tripinfo), which leaves them unreadable
+UNWRITTEN = ("<", "&", '"')
 
 
 @dataclass(frozen=True)
@@ -116,6 +118,8 @@ def check_routes(
                     owner = ""
                 el.clear()  # attributes are read at the start; keeps big files small
                 continue
+            if el.tag in ("vType", *VEHICLE_TAGS):
+                _check_written(path, el)
             if el.tag == "vType":
                 vtypes.setdefault(el.get("id", ""), dict(el.attrib))
                 continue
@@ -164,6 +168,21 @@ def check_routes(
             f"{network.path.name} joins (edges that follow {a!r}: {following})"
         )
     return vtypes
+
+
+def _check_written(path: Path, el: ET.Element) -> None:
+    """NetworkError when a vehicle's or vType's id (or a vehicle's type) holds a character
+    SUMO's trip records would carry unescaped."""
+    for attribute in ("id", "type"):
+        value = el.get(attribute, "")
+        bad = [c for c in UNWRITTEN if c in value]
+        if bad:
+            shown = value if len(value) <= 60 else value[:60] + "..."
+            raise NetworkError(
+                f"{path}: {el.tag} {attribute} {shown!r} holds {' and '.join(map(repr, bad))}, "
+                "which SUMO writes unescaped into its trip records (they could not be read); "
+                "rename it without < & \""
+            )
 
 
 def _demand_elements(path: Path) -> int:

@@ -74,6 +74,15 @@ def files(tmp_path: Path) -> dict[str, str]:
         "bad_begin_cfg": sumocfg("b.sumocfg", net_file=str(NET), begin="soon"),
         "bad_xml": write("bad.rou.xml", "<routes><vehicle"),
         "no_demand": write("vtypes.rou.xml", '<routes><vType id="car"/></routes>'),
+        # SUMO would write these ids into tripinfo.xml unescaped
+        "amp_id": write(
+            "amp.rou.xml", OWN_DEMAND.replace('"v0"', '"a&amp;b"').format(edges=_edges())
+        ),
+        "quote_type": write(
+            "quote.rou.xml",
+            '<routes><vType id="c&quot;1"/><vehicle id="v0" type="c&quot;1" depart="0">'
+            f'<route edges="{_edges()}"/></vehicle></routes>',
+        ),
         # four_way has no U-turn: E3 does not follow -E3
         "dead_end": write(
             "dead_end.rou.xml",
@@ -122,6 +131,11 @@ CASES = [
         "vehicle 'v1' goes from edge '-E3' to edge 'E3', which no connection of",
     ),
     (["run", "--network", "{net}", "--routes", "{clashing_vtype}"], "vType 'lalight_car'"),
+    (
+        ["run", "--network", "{net}", "--routes", "{amp_id}"],
+        "vehicle id 'a&b' holds '&', which SUMO",
+    ),
+    (["run", "--network", "{net}", "--routes", "{quote_type}"], "vType id 'c\"1' holds '\"'"),
     (
         ["run", "--network", "{net}", "--routes", "{own_demand}", "--out", "{own_out}"],
         "is an output of a run into",
