@@ -19,7 +19,13 @@ from mcp import Client, MCPError, StdioServerParameters
 from mcp.client.stdio import stdio_client
 
 from advisors import check_name
-from client_examples.agent_loop import MODES, AgentConfig, LaLightAgent, trace_path
+from client_examples.agent_loop import (
+    MODES,
+    AgentConfig,
+    DecisionAborted,
+    LaLightAgent,
+    trace_path,
+)
 from client_examples.agent_loop import run_agent as run_loop
 from client_examples.decision_trace import DecisionRecord, TraceWriter
 from client_examples.llm_backends import make_backend
@@ -133,6 +139,11 @@ def served_run(options: AgentOptions) -> tuple[dict[str, Any], float]:
                 f"the MCP server at {options.url} did not say which run it serves and how far "
                 "along (lalight://scenario, get_metrics): is it an LA-Light server?"
             )
+        if (metrics.structured_content or {}).get("final"):
+            raise ValueError(
+                f"the run the MCP server at {options.url} serves is over (t={clock:g} s, its "
+                "horizon): call its load_scenario for a new one, or start another server"
+            )
         return scenario, float(clock)
 
     try:
@@ -161,6 +172,11 @@ def check_served_run(asked: dict[str, Any], served: dict[str, Any], url: str) ->
             f"what {', '.join(differ)} asks for; leave those out to drive its run, or start "
             "a server for that run"
         )
+
+
+class ServerStopped(RuntimeError):
+    """Our own MCP server ended under the agent (killed, or out of memory): no mistake of
+    the caller's and no bug of the agent's; said in one line with where its output is."""
 
 
 def _serve_argv(spec: RunSpec, options: AgentOptions, sim_out: Path) -> list[str]:
@@ -197,7 +213,7 @@ def _http_server(
                 said = _said_error(Path(errlog.name))
                 if said is not None:
                     raise said
-                raise RuntimeError(f"the MCP server did not start; its output is in {errlog.name}")
+                raise ServerStopped(f"the MCP server did not start; its output is in {errlog.name}")
         print(f"live view: http://127.0.0.1:{port}/view", file=sys.stderr, flush=True)
         yield f"http://127.0.0.1:{port}/mcp"
     finally:
@@ -220,14 +236,20 @@ def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Ex
     import httpx2
 
     error = innermost(exc)
+    said = str(error).strip() or type(error).__name__
+    if isinstance(error, DecisionAborted):  # the server refused a call the loop needs
+        where = f"at {options.url} " if options.url else ""
+        return ValueError(f"the MCP server {where}refused a call: {said}")
+    if options.url and isinstance(error, httpx2.ConnectError):
+        return ValueError(f"cannot reach the MCP server at {options.url}: {said}")
     if options.url and isinstance(error, httpx2.HTTPError):
-        return ValueError(f"cannot reach the MCP server at {options.url}: {error}")
+        return ValueError(f"the MCP server at {options.url} stopped answering ({said})")
     if options.url and isinstance(error, MCPError):
         hint = "" if os.environ.get(TOKEN_ENV) else f"; if it needs a token, set ${TOKEN_ENV}"
         return ValueError(f"the MCP server at {options.url} failed: {error}{hint}")
     if options.url or options.transport != "stdio" or not isinstance(error, MCPError):
         return None
-    return _said_error(server_log) or RuntimeError(
+    return _said_error(server_log) or ServerStopped(
         f"the MCP server stopped ({error}); its output is in {server_log}"
     )
 

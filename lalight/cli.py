@@ -383,6 +383,11 @@ def main(argv: list[str] | None = None) -> int:
         if isinstance(error, USER_ERRORS):
             print(f"lalight: error: {_one_line(error)}", file=sys.stderr)
             return 2
+        from .agent_command import ServerStopped  # loaded already when it raised one
+
+        if isinstance(error, ServerStopped):
+            print(f"lalight: error: {_one_line(error)}", file=sys.stderr)
+            return 1
         line = internal_error(exc, sys.argv[1:] if argv is None else argv)
         print(f"lalight: {line}", file=sys.stderr)
         return 1

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import asyncio
 import logging
 import sys
+from collections.abc import Iterator
 
 from advisors import advisor_names, controller_advisor_names
 from sumo_runtime.run_setup import clear_outputs, output_folder
@@ -91,11 +93,23 @@ def port_number(text: str) -> int:
 
 
 def innermost(exc: BaseException) -> BaseException:
-    """The one exception inside nested exception groups of one member each (task groups of
-    the MCP SDK and anyio wrap what went wrong), else ``exc`` itself."""
-    while isinstance(exc, BaseExceptionGroup) and len(exc.exceptions) == 1:
-        exc = exc.exceptions[0]
-    return exc
+    """What went wrong, from inside nested exception groups (task groups of the MCP SDK and
+    anyio wrap it, and a server that dies fails several tasks at once): of their members,
+    the first that is no cancellation and says something, else the first; ``exc`` itself
+    when it is no group."""
+    leaves = list(_leaves(exc))
+    if not leaves:
+        return exc
+    pool = [e for e in leaves if not isinstance(e, asyncio.CancelledError)] or leaves
+    return next((e for e in pool if str(e).strip()), pool[0])
+
+
+def _leaves(exc: BaseException) -> Iterator[BaseException]:
+    if isinstance(exc, BaseExceptionGroup):
+        for member in exc.exceptions:
+            yield from _leaves(member)
+    else:
+        yield exc
 
 
 def settings_from(args: argparse.Namespace, spec: RunSpec) -> ServerSettings:

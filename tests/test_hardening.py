@@ -402,3 +402,48 @@ def test_two_clients_on_one_junction_are_told_of_the_override_and_logged_apart(
     finally:
         proc.send_signal(signal.SIGINT)
         proc.wait(timeout=30)
+
+
+@pytest.mark.slow
+def test_an_agent_on_a_finished_run_or_a_server_that_dies_says_so_in_one_line(tmp_path) -> None:
+    """An agent against a run already at its horizon ended in "internal error:
+    DecisionAborted", and one whose server died in "internal error: ExceptionGroup ... (4
+    sub-exceptions)"; each is now one line saying what happened."""
+    from .test_cli_errors import _cli
+
+    proc, url = start_http_server("--network", "four_way", "--horizon", "60")
+
+    async def finish() -> None:
+        http = httpx2.AsyncClient(timeout=60)
+        async with http, Client(streamable_http_client(url, http_client=http)) as c:
+            await c.call_tool("step", {"seconds": 60})
+
+    try:
+        anyio.run(finish)
+        over = _cli("agent", "--url", url, "--out", str(tmp_path / "over"))
+    finally:
+        proc.kill()
+    assert over.returncode == 2 and "Traceback" not in over.stderr
+    assert over.stderr.strip().endswith(
+        "serves is over (t=60 s, its horizon): call its load_scenario for a new one, or start "
+        "another server"
+    )
+    assert not (tmp_path / "over").exists()
+
+    proc, url = start_http_server("--network", "shanghai", "--horizon", "3600")
+    agent = subprocess.Popen(
+        [sys.executable, "-m", "lalight.cli", "agent", "--url", url, "--out", str(tmp_path / "a")],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 60
+    while not (tmp_path / "a").exists() and time.monotonic() < deadline:
+        time.sleep(0.2)  # the agent has read the run and started its loop
+    time.sleep(2)
+    proc.kill()
+    said = agent.communicate(timeout=60)[1].strip().splitlines()
+    assert agent.returncode == 2, said
+    assert said[-1].startswith(f"lalight: error: the MCP server at {url} stopped answering ("), said
+    assert not any("internal error" in line for line in said)
