@@ -16,12 +16,10 @@ from __future__ import annotations
 
 import contextlib
 import csv
-import ctypes
 import fcntl
 import json
 import multiprocessing
 import os
-import signal
 import sys
 import time
 import traceback
@@ -35,6 +33,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import SUMMARY_FILE, RunSummary
 from sumo_runtime.sources import network_name
@@ -76,7 +75,6 @@ EXECUTORS = ("local", "ray")
 STATUSES = ("ran", "resumed", "failed")
 TIMING_FILE = "bench_timing.json"  # run() does not store its wall time in summary.json
 LOCK_FILE = "sweep.lock"  # held (flock) by the one process running a sweep in this folder
-PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when its parent dies
 LOG_FILE = "worker.log"  # the worker's stdout/stderr, so SUMO chatter stays off the bar
 
 
@@ -164,16 +162,6 @@ def execute_run(runner: Runner, run: BenchRun, folder: str) -> dict:
     return {**summary.as_dict(), "wall_seconds": summary.wall_seconds}
 
 
-def _die_with_parent(parent: int) -> None:
-    """Worker initializer: end this worker when the sweep's process ends, however it ends
-    (a killed parent must not leave workers writing into the sweep folder)."""
-    if sys.platform.startswith("linux"):
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
-    if os.getppid() != parent:  # the parent died before the signal was armed
-        os._exit(1)
-
-
 def _redirect_output(path: Path) -> None:
     # At file-descriptor level, so SUMO's C++ output is caught too; the worker is ours alone.
     sys.stdout.flush()
@@ -215,7 +203,7 @@ def _run_pool() -> ProcessPoolExecutor:
     return ProcessPoolExecutor(
         max_workers=1,
         mp_context=multiprocessing.get_context("spawn"),
-        initializer=_die_with_parent,
+        initializer=die_with_parent,
         initargs=(os.getpid(),),
     )
 
@@ -225,7 +213,9 @@ def run_in_child(runner: Runner, run: BenchRun, folder: str) -> dict:
     RunProcessDied when that process dies."""
     with _run_pool() as pool:
         try:
-            return pool.submit(execute_run, runner, run, folder).result()
+            with ctrl_c_held_from_children():
+                future = pool.submit(execute_run, runner, run, folder)
+            return future.result()
         except BrokenProcessPool:
             raise RunProcessDied(f"the process running {run.controller} died") from None
 
@@ -254,7 +244,8 @@ def execute_all(
             while queue and len(in_flight) < jobs:
                 spec = queue.popleft()
                 pool = _run_pool()
-                future = pool.submit(execute_run, runner, spec, str(spec.folder(out_dir)))
+                with ctrl_c_held_from_children():  # the process starts at the submit
+                    future = pool.submit(execute_run, runner, spec, str(spec.folder(out_dir)))
                 in_flight[future] = (spec, pool)
             done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
             for future in done:

@@ -352,6 +352,10 @@ COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "report": _cmd_report,
     "train": _cmd_train,
 }
+INTERRUPTED = {
+    "train": "; the same command with --resume continues from the last validation",
+    "bench": "; the same command again keeps the runs that finished and runs the rest",
+}
 # the caller's mistakes (each names what is wrong and what is valid); anything else is a bug
 USER_ERRORS = (NetworkError, SimulationError, UserError, ValueError)
 
@@ -378,6 +382,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return COMMANDS[args.command](args)
+    except KeyboardInterrupt:  # Ctrl-C: what the command keeps for a rerun, not a traceback
+        print(f"lalight: interrupted{INTERRUPTED.get(args.command, '')}", file=sys.stderr)
+        return 130
     except Exception as exc:
         error = innermost(exc)
         if isinstance(error, USER_ERRORS):

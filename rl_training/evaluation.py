@@ -4,12 +4,14 @@ runs its hour in libsumo at full speed (see ``sumo_runtime.simulation`` on later
 
 from __future__ import annotations
 
+import os
 import tempfile
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from multiprocessing import get_context
 from pathlib import Path
 
+from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent
 from sumo_runtime.run_spec import RunSpec
 
 VALIDATION_SEEDS = (1001, 1002)  # apart from the seeds results are reported on (1-3)
@@ -38,6 +40,19 @@ def mean_att(
     """Mean ATT over ``seeds`` of ``spec`` (its own seed is not used)."""
     context = get_context("spawn")
     path = str(weights) if weights is not None else None
-    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
-        futures = [pool.submit(episode_att, advisor, path, replace(spec, seed=s)) for s in seeds]
-        return sum(f.result() for f in futures) / len(futures)
+    with ProcessPoolExecutor(
+        workers,
+        mp_context=context,
+        max_tasks_per_child=1,
+        initializer=die_with_parent,  # a killed training takes its validation along
+        initargs=(os.getpid(),),
+    ) as pool:
+        try:
+            with ctrl_c_held_from_children():  # the workers start at the submits
+                futures = [
+                    pool.submit(episode_att, advisor, path, replace(spec, seed=s)) for s in seeds
+                ]
+            return sum(f.result() for f in futures) / len(futures)
+        except BaseException:  # Ctrl-C: do not wait for the hours (the workers die with us)
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise

@@ -32,6 +32,7 @@ from advisors.registry import PER_NETWORK
 from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
 from advisors.rl.weights_folders import user_weights
+from sumo_runtime.child_process import ctrl_c_held_from_children
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
@@ -284,6 +285,8 @@ class BestCheckpoint(BaseCallback):
         assert self.best is not None
         self.path.parent.mkdir(parents=True, exist_ok=True)
         torch.save(self.best[2], self.path)
+
+    def remove_scratch(self) -> None:
         shutil.rmtree(self.scratch.parent, ignore_errors=True)
 
 
@@ -438,8 +441,12 @@ def train(
     weights = out_dir / f"{advisor}.pt"
     checkpoints = BestCheckpoint(advisor, specs, weights, eval_every)
     envs = [_make_env(k, specs, advisor) for k in range(jobs)]
-    vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
+    vec = None
     try:
+        # a Ctrl-C is ours to answer, not each environment's; one held while they start is
+        # raised here, inside the try that closes them
+        with ctrl_c_held_from_children():
+            vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
         if resume:
             fresh = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
             model, state = resume_point(point, fresh, vec, checkpoints, same, tensorboard)
@@ -470,7 +477,9 @@ def train(
         if not checkpoints.scores or checkpoints.scores[-1][0] != model.num_timesteps:
             checkpoints.score(model, model.num_timesteps)
     finally:
-        vec.close()
+        if vec is not None:
+            vec.close()
+        checkpoints.remove_scratch()  # a failed or interrupted training leaves no folder
     wall = spent + time.perf_counter() - started
     checkpoints.save_best()
     point.remove()

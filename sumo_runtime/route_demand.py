@@ -181,7 +181,7 @@ def _check_written(path: Path, el: ET.Element) -> None:
             raise NetworkError(
                 f"{path}: {el.tag} {attribute} {shown!r} holds {' and '.join(map(repr, bad))}, "
                 "which SUMO writes unescaped into its trip records (they could not be read); "
-                "rename it without < & \""
+                'rename it without < & "'
             )
 
 

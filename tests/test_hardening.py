@@ -447,3 +447,75 @@ def test_an_agent_on_a_finished_run_or_a_server_that_dies_says_so_in_one_line(tm
     assert agent.returncode == 2, said
     assert said[-1].startswith(f"lalight: error: the MCP server at {url} stopped answering ("), said
     assert not any("internal error" in line for line in said)
+
+
+def _children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid``."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.slow
+def test_ctrl_c_of_train_and_bench_is_one_line_and_kill_9_leaves_no_worker(tmp_path) -> None:
+    """Ctrl-C printed a traceback and left lalight-train-* folders; kill -9 of a training left
+    its validation workers running."""
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "TMPDIR": str(scratch)}
+
+    def start(*args: str) -> subprocess.Popen:
+        return subprocess.Popen(
+            [sys.executable, "-m", "lalight.cli", *args],
+            cwd=ROOT,
+            env=env,
+            stderr=subprocess.PIPE,
+            text=True,
+            start_new_session=True,  # a group of its own, as a terminal's Ctrl-C reaches it
+        )
+
+    def until_a_child(proc: subprocess.Popen) -> None:
+        deadline = time.monotonic() + 120
+        while not _children(proc.pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert _children(proc.pid), "no worker started"
+
+    train = ["train", "--advisor", "intellilight", "--steps", "400", "--eval-every", "200"]
+    for command in (
+        [*train, "--out", str(tmp_path / "weights")],
+        ["bench", "--networks", "shanghai", "--controllers", "max_pressure,sotl",
+         "--seeds", "1,2", "--jobs", "2", "--no-progress", "--out", str(tmp_path / "sweep")],
+    ):  # fmt: skip
+        proc = start(*command)
+        until_a_child(proc)  # the validation hours, the sweep's workers
+        os.killpg(proc.pid, signal.SIGINT)
+        said = proc.communicate(timeout=120)[1]
+        assert proc.returncode == 130, said
+        assert "Traceback" not in said and said.strip().splitlines()[-1].startswith(
+            "lalight: interrupted; the same command"
+        ), said
+        assert not list(scratch.glob("lalight-train-*"))
+
+    proc = start(*train, "--out", str(tmp_path / "killed"))
+    until_a_child(proc)
+    workers = _children(proc.pid)
+    proc.kill()
+    proc.wait(timeout=30)
+    deadline = time.monotonic() + 30
+    while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(_alive(w) for w in workers)
