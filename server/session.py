@@ -7,6 +7,7 @@ import logging
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
+from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import replace
 from pathlib import Path
@@ -30,6 +31,7 @@ from .live_run import LiveRun
 from .settings import ServerSettings
 
 T = TypeVar("T")
+MAX_THREADS = 32  # simulation threads one server keeps (``Session._next_thread``)
 TEMP_PREFIX = "lalight-serve-"  # SUMO's outputs when the server was given no --out
 log = logging.getLogger("lalight.server")
 
@@ -76,7 +78,9 @@ class Session:
         self.on_load: list[Callable[[LiveRun], None]] = []
         self.clients = ClientLabels()  # a name per MCP session, kept over reloads
         self._lock = anyio.Lock()
-        self._thread = SimulationThread()  # the current run's (the first load starts one)
+        self._thread = SimulationThread()  # the current run's
+        self._threads: deque[SimulationThread] = deque([self._thread])  # oldest first
+        self._reused = False  # whether a load has reused a thread (said once)
 
     async def call(self, fn: Callable[..., T], *args: object) -> T:
         """``fn(*args)`` on the current run's thread."""
@@ -124,7 +128,7 @@ class Session:
             raise UserError(str(exc)) from None
         prepared = prepare(spec, self.settings)  # a bad request leaves the current run as is
         self.close()
-        thread = SimulationThread()  # a thread, and so a memory arena, SUMO has not used
+        thread = self._next_thread()
         try:
             self.run = thread.run(lambda: LiveRun(prepared, self.settings))
             self._thread = thread
@@ -137,6 +141,25 @@ class Session:
             hook(self.run)
         log.info("loaded %s/%s seed %s", spec.network, spec.scenario, spec.seed)
         return self.run
+
+    def _next_thread(self) -> SimulationThread:
+        """A thread, and so a memory arena, SUMO has not used (``SimulationThread``); after
+        MAX_THREADS of them, the one idle longest: a server reloaded thousands of times must
+        not keep thousands of threads and arenas. Runs on a reused arena may differ from a
+        fresh process's figures (SUMO orders some objects by address); the log says so."""
+        if len(self._threads) < MAX_THREADS:
+            thread = SimulationThread()
+        else:
+            if not self._reused:
+                self._reused = True
+                log.warning(
+                    "more than %d runs loaded: from now on each reuses a thread and memory of "
+                    "an earlier one, and its figures may differ from a fresh process's",
+                    MAX_THREADS,
+                )
+            thread = self._threads.popleft()
+        self._threads.append(thread)
+        return thread
 
     def close(self) -> None:
         """End the current run; its outputs go too when they are in a temporary folder."""

@@ -12,6 +12,10 @@ the thread (idle) after the run: a thread that ends hands its arena, with the ol
 leftovers, to the next thread. Other threads end too (a server's worker threads), so a new
 thread is kept for a simulation only when glibc made a new arena for it; one that was handed
 a used arena is parked, which takes that arena out of circulation, and another is started.
+
+Parked threads are not kept without bound (``MAX_PARKED``); past them a thread is taken with
+the arena it got. How many simulation threads one user keeps is its own bound
+(``server.session``).
 """
 
 from __future__ import annotations
@@ -52,6 +56,7 @@ if _LIBC is not None:
     _LIBC.free.argtypes = [ctypes.c_void_p]
 _PARKED: list[ThreadPoolExecutor] = []  # threads holding arenas other threads had used
 TRIES = 64  # new threads at most before one without a fresh arena is taken
+MAX_PARKED = 256  # parked threads kept; past them a thread is taken with the arena it got
 
 
 def _arena_count() -> int | None:
@@ -74,12 +79,12 @@ def _allocate() -> None:
 
 
 def _fresh_thread() -> ThreadPoolExecutor:
-    for _ in range(TRIES):
+    for _ in range(TRIES if len(_PARKED) < MAX_PARKED else 1):
         before = _arena_count()
         pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="sumo")
         pool.submit(_allocate).result()
         after = _arena_count()
-        if before is None or after is None or after > before:
+        if before is None or after is None or after > before or len(_PARKED) >= MAX_PARKED:
             return pool
         _PARKED.append(pool)
     return pool

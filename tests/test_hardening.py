@@ -519,3 +519,27 @@ def test_ctrl_c_of_train_and_bench_is_one_line_and_kill_9_leaves_no_worker(tmp_p
     while any(_alive(w) for w in workers) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not any(_alive(w) for w in workers)
+
+
+def test_reloads_keep_a_bounded_number_of_simulation_threads(monkeypatch, caplog) -> None:
+    """Each load_scenario started a thread (and a memory arena) for good: 150 reloads, 153
+    threads. A server keeps MAX_THREADS of them and reuses the one idle longest after that,
+    and says once that reused runs may differ from a fresh process's figures."""
+    import threading
+
+    from server import session as session_module
+    from server.session import Session
+    from sumo_runtime.run_spec import RunSpec
+
+    monkeypatch.setattr(session_module, "MAX_THREADS", 3)
+    session = Session(RunSpec(network="four_way", horizon=60))
+    before = threading.active_count()
+    try:
+        for seed in range(1, 9):
+            session.load(seed=seed)
+            anyio.run(session.call, lambda: session.current().step(30))
+        assert threading.active_count() <= before + 3
+        said = [r.message for r in caplog.records if "reuses a thread" in r.message]
+        assert len(said) == 1 and said[0].startswith("more than 3 runs loaded")
+    finally:
+        session.close()
