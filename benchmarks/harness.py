@@ -73,6 +73,7 @@ TIMING_COLUMNS: tuple[str, ...] = ("network", "scenario", "controller", "seed", 
 TIMING_COLUMNS += ("wall_seconds",)
 EXECUTORS = ("local", "ray")
 STATUSES = ("ran", "resumed", "failed")
+OUTPUT_FILES = ("results.csv", "timings.csv", "tables.md", "sweep.json")  # of the sweep whole
 TIMING_FILE = "bench_timing.json"  # run() does not store its wall time in summary.json
 LOCK_FILE = "sweep.lock"  # held (flock) by the one process running a sweep in this folder
 LOG_FILE = "worker.log"  # the worker's stdout/stderr, so SUMO chatter stays off the bar
@@ -443,6 +444,10 @@ def _run_locked(
         (run.folder(out) / SUMMARY_FILE).unlink(missing_ok=True)
         pending.append(run)
 
+    if pending:  # the tables of the sweep before no longer describe the folders
+        for name in OUTPUT_FILES:
+            (out / name).unlink(missing_ok=True)
+
     def finished(run: BenchRun, outcome: dict) -> None:
         results[run] = make_row(run, "failed" if "error" in outcome else "ran", outcome)
         bar.update()
@@ -452,8 +457,8 @@ def _run_locked(
 
     try:
         execute(pending, out, jobs, runner, finished)
-    finally:
+    finally:  # after an interrupt too: the runs that are done, as their folders hold them
         bar.close()
-    rows = sorted(results.values(), key=sort_key)
-    write_outputs(rows, sweep, time.perf_counter() - started, command)
+        rows = sorted(results.values(), key=sort_key)
+        write_outputs(rows, sweep, time.perf_counter() - started, command)
     return rows

@@ -459,3 +459,35 @@ def test_a_ray_runs_files_are_written_with_the_summary_last(tmp_path: Path) -> N
     assert not list(tmp_path.glob("*.part"))
     write_files(tmp_path / "whole", files)
     assert (tmp_path / "whole" / "summary.json").read_bytes() == b"{}"
+
+
+@pytest.mark.slow
+def test_an_interrupted_rerun_leaves_results_csv_in_step_with_the_run_folders(
+    tmp_path: Path, monkeypatch
+) -> None:
+    """A rerun with another horizon, interrupted after its first run, left the first sweep's
+    results.csv beside run folders of the second; the table now lists what the folders
+    hold, written on the interrupt too."""
+    from benchmarks import harness
+
+    out = tmp_path / "sweep"
+    run_sweep(**SWEEP, out_dir=out, progress=False)
+    real = harness.execute_all
+
+    def one_then_ctrl_c(pending, *args) -> None:
+        real(pending[:1], *args)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(harness, "execute_all", one_then_ctrl_c)
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(**{**SWEEP, "base": RunSpec(horizon=200)}, out_dir=out, progress=False)
+    rows = read_csv(out / "results.csv")
+    held = {
+        str(p.relative_to(out)): json.loads(p.read_text())["horizon"]
+        for p in out.glob("runs/**/summary.json")
+    }
+    assert [(r["controller"], r["seed"], r["status"]) for r in rows] == [
+        ("static", "1", "ran")
+    ]
+    assert held == {"runs/four_way/normal/static/seed1/summary.json": 200}
+    assert json.loads((out / "sweep.json").read_text())["arguments"]["horizon"] == 200
