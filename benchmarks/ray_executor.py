@@ -16,6 +16,8 @@ from __future__ import annotations
 import contextlib
 import os
 import shutil
+import subprocess
+import sys
 import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
@@ -40,6 +42,7 @@ def ray_module() -> Any:
 
 
 SCRATCH = "lalight-ray-"  # + the worker's pid: a folder of a dead worker is removed later
+CLUSTER_SCRATCH = "lalight-raycluster-"  # a local Ray's own folder (benchmarks.ray_reaper)
 
 
 def clear_dead_scratch(base: Path) -> None:
@@ -96,16 +99,33 @@ def ray_session(address: str | None, local_cpus: int) -> Iterator[Any]:
     (and stopped on leaving)."""
     ray = ray_module()
     started_here = not ray.is_initialized()
+    reaper, folder = None, None
     if started_here:
         options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
-        if address is None:
-            options["num_cpus"] = local_cpus
+        if address is None:  # a local Ray, in a folder of its own that a reaper watches
+            # short: Ray's socket paths under it must stay within 107 characters
+            base = "/tmp" if Path("/tmp").is_dir() else None
+            folder = Path(tempfile.mkdtemp(prefix=CLUSTER_SCRATCH, dir=base))
+            options |= {"num_cpus": local_cpus, "_temp_dir": str(folder)}
+            reaper = subprocess.Popen(
+                [sys.executable, "-m", "benchmarks.ray_reaper", str(os.getpid()), str(folder)],
+                cwd=Path(__file__).resolve().parent.parent,
+                stdin=subprocess.DEVNULL,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+                start_new_session=True,  # neither a Ctrl-C nor the driver's end reach it
+            )
         ray.init(address=address, configure_logging=False, **options)
     try:
         yield ray
     finally:
         if started_here:
             ray.shutdown()
+        if reaper is not None:
+            reaper.kill()
+            reaper.wait()
+        if folder is not None:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 def as_completed(ray: Any, task: Any, calls: dict[Key, tuple]) -> Iterator[tuple[Key, Any]]:

@@ -137,3 +137,40 @@ def test_a_dead_workers_scratch_folder_is_removed_by_the_next_task(tmp_path: Pat
         (folder / "runs").mkdir(parents=True)
     clear_dead_scratch(tmp_path)
     assert not dead.exists() and alive.exists()
+
+
+def test_a_killed_driver_leaves_no_ray_process_nor_folder(tmp_path: Path) -> None:
+    """kill -9 of a driver that started a local Ray left Ray's agents running and its
+    session folder behind; the reaper that watches the driver ends and removes both."""
+    import subprocess
+    import time
+
+    from benchmarks.ray_reaper import alive, holders
+
+    driver = (
+        "import time\n"
+        "from benchmarks.ray_executor import ray_session\n"
+        "with ray_session(None, 1) as ray:\n"
+        "    print('up', flush=True)\n"
+        "    time.sleep(600)\n"
+    )
+    before = set(Path("/tmp").glob("lalight-raycluster-*"))
+    proc = subprocess.Popen(
+        [sys.executable, "-c", driver],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        text=True,
+    )
+    assert proc.stdout.readline().strip() == "up"
+    (folder,) = set(Path("/tmp").glob("lalight-raycluster-*")) - before
+    ray_processes = holders(folder)
+    assert ray_processes  # Ray's own processes write their logs there
+    proc.kill()
+    proc.wait()
+    deadline = time.monotonic() + 60
+    while (folder.exists() or any(map(alive, ray_processes))) and time.monotonic() < deadline:
+        time.sleep(0.5)
+    assert not [p for p in ray_processes if alive(p)]
+    assert not folder.exists()
