@@ -127,6 +127,11 @@ CASES = [
         "has no <vehicle>, <trip> or <flow>: a run would measure nothing",
     ),
     (
+        ["train", "--advisor", "presslight", "--network", "{net}", "--routes", "{no_demand}",
+         "--out", "{own_out}"],
+        "has no <vehicle>, <trip> or <flow>: a run would measure nothing",
+    ),  # fmt: skip
+    (
         ["run", "--network", "{net}", "--routes", "{dead_end}"],
         "vehicle 'v1' goes from edge '-E3' to edge 'E3', which no connection of",
     ),
