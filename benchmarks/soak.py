@@ -1,6 +1,8 @@
-"""Soak: one HTTP server under many reloads and mixed (partly hostile) calls.
+"""Soak: one HTTP server under many reloads, mixed (partly hostile) calls and sessions that
+hold their streams open.
 
-    python -m benchmarks.soak [--loads 50] [--calls 20000] [--network four_way] [--out FILE]
+    python -m benchmarks.soak [--loads 150] [--calls 20000] [--streams 100]
+        [--session-idle-timeout 5] [--network four_way] [--out FILE]
 
 The server runs in a process of its own with an independent safety monitor on every
 junction (SUMO's displayed signal state checked every simulated second). One MCP client
@@ -9,11 +11,19 @@ unknown and malformed phases), justifications, feasibility checks and steps, wit
 ``load_scenario`` every ``calls / loads`` calls. Reported: the server's resident memory and
 its temporary run folders (in a TMPDIR of its own) at the start and at the end, call
 latencies, and the monitor's violations (expected: 0).
+
+Meanwhile ``--streams`` sessions (the initialize handshake) each hold a ``GET /mcp`` stream
+open and send nothing else, as many as the server admits at once (its ``--max-sessions``,
+100); every 50 calls a newcomer initializes a session. Reported: the newcomers admitted and
+refused, and the longest time newcomers were refused (a hog session's stream must end
+``--session-idle-timeout`` after its last request), and the server's threads at the start and
+the end (one per simulation loaded, at most ``server.session.MAX_THREADS``).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import random
@@ -22,10 +32,12 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
 import anyio
+import anyio.to_thread
 import httpx2
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
@@ -36,12 +48,13 @@ from benchmarks.safety_monitor import SafetyMonitor
 from server.session import TEMP_PREFIX
 
 ROOT = Path(__file__).resolve().parent.parent
+NEWCOMER_EVERY = 50  # calls between two newcomers' initialize
 
 
-def serve(network: str, port: int, report_path: Path) -> None:
+def serve(network: str, port: int, report_path: Path, idle_timeout: float) -> None:
     """The server side: a monitored server over HTTP until SIGINT, then the monitors' count."""
     from server.app import build_server
-    from server.http_transport import serve_http
+    from server.http_transport import HttpLimits, serve_http
     from server.live_run import LiveRun
     from server.session import Session
     from sumo_runtime.run_spec import RunSpec
@@ -68,7 +81,7 @@ def serve(network: str, port: int, report_path: Path) -> None:
     session.on_load.append(attach)
     server = build_server(session.spec, session=session, log_level="WARNING")
     try:
-        serve_http(server, "127.0.0.1", port, None)
+        serve_http(server, "127.0.0.1", port, None, limits=HttpLimits(idle_timeout))
     finally:
         violations = [v for m in monitors for v in m.violations]
         report_path.write_text(
@@ -82,11 +95,86 @@ def serve(network: str, port: int, report_path: Path) -> None:
         )
 
 
-def _rss_mb(pid: int) -> float:
+def _status(pid: int, field: str) -> int:
     for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return round(int(line.split()[1]) / 1024, 1)
-    raise RuntimeError("no VmRSS")
+        if line.startswith(f"{field}:"):
+            return int(line.split()[1])
+    raise RuntimeError(f"no {field}")
+
+
+def _rss_mb(pid: int) -> float:
+    return round(_status(pid, "VmRSS") / 1024, 1)
+
+
+def _snapshot(pid: int, tmp: Path) -> dict:
+    return {
+        "rss_mb": _rss_mb(pid),
+        "threads": _status(pid, "Threads"),
+        "temp_folders": len(_temp_folders(tmp)),
+    }
+
+
+HANDSHAKE = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
+
+
+def initialize(url: str, name: str) -> httpx2.Response:
+    """A new session's initialize request (the handshake protocol, which has sessions)."""
+    body = {
+        "jsonrpc": "2.0",
+        "id": 1,
+        "method": "initialize",
+        "params": {
+            "protocolVersion": "2025-06-18",
+            "capabilities": {},
+            "clientInfo": {"name": name, "version": "0"},
+        },
+    }
+    return httpx2.post(url, json=body, headers=HANDSHAKE, timeout=30)
+
+
+class Hogs:
+    """Sessions that each hold their GET stream open and send nothing more, in threads."""
+
+    def __init__(self, url: str, count: int):
+        self.url, self.opened = url, 0
+        self.threads = []
+        for k in range(count):
+            answer = initialize(url, f"hog{k}")
+            if answer.status_code != 200:
+                break
+            self.opened += 1
+            session = answer.headers["mcp-session-id"]
+            thread = threading.Thread(target=self._hold, args=(session,), daemon=True)
+            thread.start()
+            self.threads.append(thread)
+
+    def _hold(self, session: str) -> None:
+        headers = {"Accept": "text/event-stream", "mcp-session-id": session}
+        stream = httpx2.stream("GET", self.url, headers=headers, timeout=None)
+        with contextlib.suppress(httpx2.HTTPError), stream as answer:
+            for _ in answer.iter_bytes():
+                pass
+
+
+class Newcomers:
+    """A new session now and then: which were admitted, and the longest refusal."""
+
+    def __init__(self, url: str):
+        self.url = url
+        self.admitted = self.refused = 0
+        self.refused_since: float | None = None
+        self.longest_refusal_s = 0.0
+
+    def knock(self) -> None:
+        now = time.perf_counter()
+        if initialize(self.url, "newcomer").status_code == 200:
+            self.admitted += 1
+            if self.refused_since is not None:
+                self.longest_refusal_s = max(self.longest_refusal_s, now - self.refused_since)
+            self.refused_since = None
+        else:
+            self.refused += 1
+            self.refused_since = self.refused_since or now
 
 
 def _temp_folders(tmp: Path) -> set[str]:
@@ -117,7 +205,7 @@ def _call(rng: random.Random, junctions: list[str]) -> tuple[str, dict]:
 
 
 async def _drive(
-    url: str, pid: int, calls: int, loads: int, network: str, seed: int, tmp: Path
+    url: str, pid: int, calls: int, loads: int, network: str, seed: int, tmp: Path, streams: int
 ) -> dict:
     rng = random.Random(seed)
     latencies: list[float] = []
@@ -126,9 +214,13 @@ async def _drive(
     async with http, Client(streamable_http_client(url, http_client=http)) as c:
         listed = (await c.call_tool("list_junctions", {"detail": True})).structured_content
         junctions = [j["junction_id"] for j in listed["junctions"]]
-        start = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders(tmp))}
+        start = _snapshot(pid, tmp)
+        hogs = await anyio.to_thread.run_sync(Hogs, url, streams)
+        newcomers = Newcomers(url)
         every = max(1, calls // loads)
         for k in range(calls):
+            if k % NEWCOMER_EVERY == 0:
+                await anyio.to_thread.run_sync(newcomers.knock)
             if k % every == 0:
                 name, args = "load_scenario", {"network": network, "seed": k // every + 1}
             else:
@@ -139,7 +231,7 @@ async def _drive(
             errors += result.is_error
             if name == "step" and not result.is_error and result.structured_content["done"]:
                 await c.call_tool("load_scenario", {"detail": True, "network": network, "seed": k})
-        end = {"rss_mb": _rss_mb(pid), "temp_folders": len(_temp_folders(tmp))}
+        end = _snapshot(pid, tmp)
     latencies.sort()
     return {
         "start": start,
@@ -147,6 +239,13 @@ async def _drive(
         "calls": calls,
         "loads": loads,
         "tool_errors": errors,  # the hostile calls, answered with a ToolError
+        "streams_held": hogs.opened,
+        "newcomers": {
+            "admitted": newcomers.admitted,
+            "refused": newcomers.refused,
+            "longest_refusal_s": round(newcomers.longest_refusal_s, 1),
+            "refused_at_the_end": newcomers.refused_since is not None,
+        },
         "latency_ms": {
             "median": round(statistics.median(latencies) * 1000, 2),
             "p99": round(latencies[int(0.99 * (len(latencies) - 1))] * 1000, 2),
@@ -156,16 +255,18 @@ async def _drive(
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.soak")
-    parser.add_argument("--loads", type=int, default=50)
+    parser.add_argument("--loads", type=int, default=150)
     parser.add_argument("--calls", type=int, default=20_000)
     parser.add_argument("--network", default="four_way")
+    parser.add_argument("--streams", type=int, default=100)
+    parser.add_argument("--session-idle-timeout", type=float, default=5.0)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--out", default=None)
     parser.add_argument("--serve", type=int, default=None, help=argparse.SUPPRESS)
     parser.add_argument("--report", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.serve is not None:  # the server process
-        serve(args.network, args.serve, Path(args.report))
+        serve(args.network, args.serve, Path(args.report), args.session_idle_timeout)
         return 0
     port = free_port()
     scratch = Path(tempfile.mkdtemp(prefix="lalight-soak-"))
@@ -183,6 +284,8 @@ def main(argv: list[str] | None = None) -> int:
             str(monitor_report),
             "--network",
             args.network,
+            "--session-idle-timeout",
+            str(args.session_idle_timeout),
         ],  # fmt: skip
         cwd=ROOT,
         env={**os.environ, "PYTHONPATH": str(ROOT), "TMPDIR": str(server_tmp)},
@@ -192,13 +295,15 @@ def main(argv: list[str] | None = None) -> int:
         wait_listening(port)
         started = time.perf_counter()
         url = f"http://127.0.0.1:{port}/mcp"
-        drive = (url, proc.pid, args.calls, args.loads, args.network, args.seed, server_tmp)
+        drive = (url, proc.pid, args.calls, args.loads, args.network, args.seed, server_tmp,
+                 args.streams)  # fmt: skip
         result = anyio.run(_drive, *drive)
         result["wall_seconds"] = round(time.perf_counter() - started, 1)
     finally:
         proc.send_signal(signal.SIGINT)
         proc.wait(timeout=60)
     result["rss_growth_mb"] = round(result["end"]["rss_mb"] - result["start"]["rss_mb"], 1)
+    result["thread_growth"] = result["end"]["threads"] - result["start"]["threads"]
     result["temp_folders_left_after_exit"] = len(_temp_folders(server_tmp))
     result["safety_monitor"] = json.loads(monitor_report.read_text())
     return report(result, args.out)
