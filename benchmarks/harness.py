@@ -33,7 +33,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent
+from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent, end_workers
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import SUMMARY_FILE, RunSummary
 from sumo_runtime.sources import network_name
@@ -212,13 +212,18 @@ def _run_pool() -> ProcessPoolExecutor:
 def run_in_child(runner: Runner, run: BenchRun, folder: str) -> dict:
     """``execute_run`` in a fresh process of its own (libsumo: one simulation per process);
     RunProcessDied when that process dies."""
-    with _run_pool() as pool:
-        try:
-            with ctrl_c_held_from_children():
-                future = pool.submit(execute_run, runner, run, folder)
-            return future.result()
-        except BrokenProcessPool:
-            raise RunProcessDied(f"the process running {run.controller} died") from None
+    pool = _run_pool()
+    try:
+        with ctrl_c_held_from_children():
+            future = pool.submit(execute_run, runner, run, folder)
+        result = future.result()
+    except BrokenProcessPool:
+        raise RunProcessDied(f"the process running {run.controller} died") from None
+    except BaseException:  # an interrupt: the run is not waited for
+        end_workers(pool)
+        raise
+    pool.shutdown(wait=True)
+    return result
 
 
 def _outcome(future: Future) -> dict:
@@ -255,7 +260,7 @@ def execute_all(
                 on_done(spec, _outcome(future))
     finally:
         for _, pool in in_flight.values():  # only left over on an interrupt
-            pool.shutdown(wait=False, cancel_futures=True)
+            end_workers(pool)
 
 
 # --- rows and outputs ---------------------------------------------------------------------

@@ -100,26 +100,26 @@ def ray_session(address: str | None, local_cpus: int) -> Iterator[Any]:
     ray = ray_module()
     started_here = not ray.is_initialized()
     reaper, folder = None, None
-    if started_here:
-        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
-        if address is None:  # a local Ray, in a folder of its own that a reaper watches
-            # short: Ray's socket paths under it must stay within 107 characters
-            base = "/tmp" if Path("/tmp").is_dir() else None
-            folder = Path(tempfile.mkdtemp(prefix=CLUSTER_SCRATCH, dir=base))
-            options |= {"num_cpus": local_cpus, "_temp_dir": str(folder)}
-            reaper = subprocess.Popen(
-                [sys.executable, "-m", "benchmarks.ray_reaper", str(os.getpid()), str(folder)],
-                cwd=Path(__file__).resolve().parent.parent,
-                stdin=subprocess.DEVNULL,
-                stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL,
-                start_new_session=True,  # neither a Ctrl-C nor the driver's end reach it
-            )
-        ray.init(address=address, configure_logging=False, **options)
     try:
+        if started_here:
+            options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
+            if address is None:  # a local Ray, in a folder of its own that a reaper watches
+                # short: Ray's socket paths under it must stay within 107 characters
+                base = "/tmp" if Path("/tmp").is_dir() else None
+                folder = Path(tempfile.mkdtemp(prefix=CLUSTER_SCRATCH, dir=base))
+                options |= {"num_cpus": local_cpus, "_temp_dir": str(folder)}
+                reaper = subprocess.Popen(
+                    [sys.executable, "-m", "benchmarks.ray_reaper", str(os.getpid()), str(folder)],
+                    cwd=Path(__file__).resolve().parent.parent,
+                    stdin=subprocess.DEVNULL,
+                    stdout=subprocess.DEVNULL,
+                    stderr=subprocess.DEVNULL,
+                    start_new_session=True,  # neither a Ctrl-C nor the driver's end reach it
+                )
+            ray.init(address=address, configure_logging=False, **options)
         yield ray
     finally:
-        if started_here:
+        if started_here and ray.is_initialized():
             ray.shutdown()
         if reaper is not None:
             reaper.kill()

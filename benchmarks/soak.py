@@ -49,6 +49,7 @@ from server.session import TEMP_PREFIX
 
 ROOT = Path(__file__).resolve().parent.parent
 NEWCOMER_EVERY = 50  # calls between two newcomers' initialize
+RSS_EVERY = 25  # loads between two readings of the server's memory and threads
 
 
 def serve(network: str, port: int, report_path: Path, idle_timeout: float) -> None:
@@ -215,6 +216,7 @@ async def _drive(
         listed = (await c.call_tool("list_junctions", {"detail": True})).structured_content
         junctions = [j["junction_id"] for j in listed["junctions"]]
         start = _snapshot(pid, tmp)
+        by_loads: dict[int, dict] = {}  # the server after so many loads
         hogs = await anyio.to_thread.run_sync(Hogs, url, streams)
         newcomers = Newcomers(url)
         every = max(1, calls // loads)
@@ -223,6 +225,8 @@ async def _drive(
                 await anyio.to_thread.run_sync(newcomers.knock)
             if k % every == 0:
                 name, args = "load_scenario", {"network": network, "seed": k // every + 1}
+                if (k // every) % RSS_EVERY == 0:
+                    by_loads[k // every] = _snapshot(pid, tmp)
             else:
                 name, args = _call(rng, junctions)
             started = time.perf_counter()
@@ -239,6 +243,7 @@ async def _drive(
         "calls": calls,
         "loads": loads,
         "tool_errors": errors,  # the hostile calls, answered with a ToolError
+        "by_loads": by_loads,
         "streams_held": hogs.opened,
         "newcomers": {
             "admitted": newcomers.admitted,

@@ -237,9 +237,8 @@ def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Ex
 
     error = innermost(exc)
     said = str(error).strip() or type(error).__name__
-    if isinstance(error, DecisionAborted):  # the server refused a call the loop needs
-        where = f"at {options.url} " if options.url else ""
-        return ValueError(f"the MCP server {where}refused a call: {said}")
+    if options.url and isinstance(error, DecisionAborted):  # a call the loop needs, refused
+        return ValueError(f"the MCP server at {options.url} refused a call: {said}")
     if options.url and isinstance(error, httpx2.ConnectError):
         return ValueError(f"cannot reach the MCP server at {options.url}: {said}")
     if options.url and isinstance(error, httpx2.HTTPError):

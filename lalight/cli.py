@@ -15,7 +15,7 @@ from pathlib import Path
 from client_examples.llm_backends import LLM_HELP
 from client_examples.modes import MODES
 from server.cli_serve import add_arguments as add_serve_arguments
-from server.cli_serve import add_gui_argument, innermost, serve
+from server.cli_serve import add_gui_argument, innermost, serve, telling_members
 from server.host_config import HOSTS, host_config
 from server.live_run import UserError
 from server.settings import AUTOPILOT
@@ -387,7 +387,8 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except Exception as exc:
         error = innermost(exc)
-        if isinstance(error, USER_ERRORS):
+        # a caller's mistake only when nothing else went wrong beside it (a task group)
+        if all(isinstance(e, USER_ERRORS) for e in telling_members(exc)):
             print(f"lalight: error: {_one_line(error)}", file=sys.stderr)
             return 2
         from .agent_command import ServerStopped  # loaded already when it raised one

@@ -11,7 +11,7 @@ from dataclasses import replace
 from multiprocessing import get_context
 from pathlib import Path
 
-from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent
+from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent, end_workers
 from sumo_runtime.run_spec import RunSpec
 
 VALIDATION_SEEDS = (1001, 1002)  # apart from the seeds results are reported on (1-3)
@@ -53,6 +53,6 @@ def mean_att(
                     pool.submit(episode_att, advisor, path, replace(spec, seed=s)) for s in seeds
                 ]
             return sum(f.result() for f in futures) / len(futures)
-        except BaseException:  # Ctrl-C: do not wait for the hours (the workers die with us)
-            pool.shutdown(wait=False, cancel_futures=True)
+        except BaseException:  # Ctrl-C: the hours are not waited for
+            end_workers(pool)
             raise

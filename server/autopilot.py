@@ -65,9 +65,10 @@ class Autopilot:
 
     def owner(self, sim: Simulation, junction_id: str) -> tuple[str, str] | None:
         """(client, phase label) of the set_phase that keeps the autopilot off
-        ``junction_id`` now: one made before this step, or the newest hold that lasts."""
-        if junction_id in self.manual:
-            return self.last_set[junction_id]
+        ``junction_id`` now: one made before this step or still deferred, or the newest
+        hold that lasts."""
+        if junction_id in self.manual or junction_id in self.held:  # held: still deferred
+            return self.last_set.get(junction_id)
         live = [h for h in self.holds.get(junction_id, []) if h.over(sim, junction_id) is None]
         return (live[-1].client, live[-1].label) if live else None
 

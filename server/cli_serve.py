@@ -97,11 +97,15 @@ def innermost(exc: BaseException) -> BaseException:
     anyio wrap it, and a server that dies fails several tasks at once): of their members,
     the first that is no cancellation and says something, else the first; ``exc`` itself
     when it is no group."""
+    told = telling_members(exc)
+    return next((e for e in told if str(e).strip()), told[0])
+
+
+def telling_members(exc: BaseException) -> list[BaseException]:
+    """The exceptions inside nested exception groups, less cancellations (unless nothing
+    else is there); ``[exc]`` when it is no group."""
     leaves = list(_leaves(exc))
-    if not leaves:
-        return exc
-    pool = [e for e in leaves if not isinstance(e, asyncio.CancelledError)] or leaves
-    return next((e for e in pool if str(e).strip()), pool[0])
+    return [e for e in leaves if not isinstance(e, asyncio.CancelledError)] or leaves
 
 
 def _leaves(exc: BaseException) -> Iterator[BaseException]:

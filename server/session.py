@@ -158,6 +158,9 @@ class Session:
                     MAX_THREADS,
                 )
             thread = self._threads.popleft()
+            if thread is self._thread:  # a failed load left the current run's the oldest
+                self._threads.append(thread)
+                thread = self._threads.popleft()
         self._threads.append(thread)
         return thread
 

@@ -64,13 +64,14 @@ class Made:
 class SharedViews:
     """Each view made once and served to every page until the run has moved on and its
     kind's pause has passed: ``cost / share - cost`` (at most MAX_PAUSE_S) after a view of
-    that kind that took ``cost`` seconds of work. One view of a kind is made at a time, so
-    pages that ask together wait for the same one."""
+    that kind that took ``cost`` seconds of work. One view (a kind and a name) is made at a
+    time, so pages that ask together wait for the same one; a view of a run nothing has been
+    made of waits for its kind's pause, holding only its own lock."""
 
     def __init__(self, share: float = VIEW_SHARE, clock: Callable[[], float] = time.monotonic):
         self.share, self.clock = share, clock
         self._made: dict[tuple[str, str], Made] = {}
-        self._locks: dict[str, anyio.Lock] = {}
+        self._locks: dict[tuple[str, str], tuple[anyio.Lock, int]] = {}  # with their users
         self._next: dict[str, float] = {}  # per kind, when one may be made again
         self.made = 0  # views made (not served from what was made before)
 
@@ -78,31 +79,44 @@ class SharedViews:
         self,
         kind: str,
         name: str,
-        run: LiveRun,
-        make: Callable[[], Awaitable[tuple[T, float]]],
+        current: Callable[[], LiveRun],
+        make: Callable[[LiveRun], Awaitable[tuple[T, float]]],
         lasting: bool = False,
     ) -> T:
-        """The view ``kind``/``name`` of ``run``; ``make`` gives it and its seconds of work;
-        ``lasting``: it changes only with the run loaded (the network's geometry)."""
-        async with self._locks.setdefault(kind, anyio.Lock()):
-            version = run_version(run)
-            if lasting:
-                version = (version[0], 0.0, 0, False)
-            old = self._made.get((kind, name))
-            same_run = old is not None and old.version[0] == version[0]
-            wait = self._next.get(kind, 0.0) - self.clock()
-            if same_run and (old.version == version or wait > 0):
-                return old.value
-            if wait > 0:  # nothing to share yet: this one waits its turn
-                await anyio.sleep(wait)
-            value, cost = await make()
-            pause = min(cost * (1 / self.share - 1), MAX_PAUSE_S)
-            self._next[kind] = self.clock() + pause
-            if not same_run:  # a new run: the old one's go
-                self._made = {k: m for k, m in self._made.items() if m.version[0] == version[0]}
-            self._made[(kind, name)] = Made(version, value)
-            self.made += 1
-            return value
+        """The view ``kind``/``name`` of the run ``current()`` gives (read again after a
+        wait: a scenario may be loaded meanwhile); ``make`` gives it and its seconds of
+        work; ``lasting``: it changes only with the run loaded (the network's geometry)."""
+        key = (kind, name)
+        lock, users = self._locks.get(key, (anyio.Lock(), 0))
+        self._locks[key] = (lock, users + 1)
+        try:
+            async with lock:
+                while True:
+                    run = current()
+                    version = run_version(run)
+                    if lasting:
+                        version = (version[0], 0.0, 0, False)
+                    old = self._made.get(key)
+                    same_run = old is not None and old.version[0] == version[0]
+                    wait = self._next.get(kind, 0.0) - self.clock()
+                    if same_run and (old.version == version or wait > 0):
+                        return old.value
+                    if wait <= 0:
+                        break
+                    await anyio.sleep(wait)  # nothing of this run to share yet
+                value, cost = await make(run)
+                self._next[kind] = self.clock() + min(cost * (1 / self.share - 1), MAX_PAUSE_S)
+                if not same_run:  # a new run: the old one's go
+                    self._made = {k: m for k, m in self._made.items() if m.version[0] == version[0]}
+                self._made[key] = Made(version, value)
+                self.made += 1
+                return value
+        finally:
+            lock, users = self._locks[key]
+            if users == 1:  # a name nobody asks for any more (a wrong one) keeps no lock
+                del self._locks[key]
+            else:
+                self._locks[key] = (lock, users - 1)
 
 
 def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[str, Handler]:
@@ -133,13 +147,13 @@ def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[s
     async def run_json(
         kind: str, read: Callable[[LiveRun], Any], build: Callable[[Any], Any], lasting: bool
     ) -> Response:
+        def encoded(facts: Any) -> bytes:  # once for every page that is sent it
+            return json.dumps(build(facts)).encode()
+
         try:
-            run = holder.current()
-
-            def encoded(facts: Any) -> bytes:  # once for every page that is sent it
-                return json.dumps(build(facts)).encode()
-
-            body = await views.get(kind, "", run, lambda: made(lambda: read(run), encoded), lasting)
+            body = await views.get(
+                kind, "", holder.current, lambda run: made(lambda: read(run), encoded), lasting
+            )
             return Response(body, media_type="application/json")
         except UserError as exc:
             return JSONResponse({"error": str(exc)}, status_code=503)
@@ -160,17 +174,15 @@ def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[s
         name = request.query_params.get("name", "")
 
         async def respond() -> Response:
+            def make(run: LiveRun) -> Awaitable[tuple[tuple[bytes, float], float]]:
+                return made(lambda: run.picture_parts(name), lambda p: (p.draw(), p.time))
+
             try:
-                run = holder.current()
-
-                def make() -> Awaitable[tuple[tuple[bytes, float], float]]:
-                    return made(lambda: run.picture_parts(name), lambda p: (p.draw(), p.time))
-
-                png, at = await views.get("junction", name, run, make)
+                png, at = await views.get("junction", name, holder.current, make)
             except UserError as exc:
                 return JSONResponse({"error": str(exc)}, status_code=404)
             # the simulated second it shows: a shared picture may be older than the state
-            headers = {"Cache-Control": "no-store", "X-Time": f"{at:g}"}
+            headers = {"Cache-Control": "no-store", "X-Time": repr(at)}
             return Response(png, media_type="image/png", headers=headers)
 
         return await bounded(respond)

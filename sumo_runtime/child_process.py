@@ -9,7 +9,8 @@ import signal
 import sys
 import threading
 from collections.abc import Iterator
-from contextlib import contextmanager
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import contextmanager, suppress
 from multiprocessing import resource_tracker
 
 PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when its parent dies
@@ -48,3 +49,12 @@ def ctrl_c_held_from_children() -> Iterator[None]:
             signal.signal(signal.SIGINT, previous)
         if caught:
             raise KeyboardInterrupt
+
+
+def end_workers(pool: ProcessPoolExecutor) -> None:
+    """End ``pool`` now, its workers killed: on an interrupt they ignore Ctrl-C
+    (``ctrl_c_held_from_children``), and shutting down would wait for the runs they hold."""
+    for process in list((getattr(pool, "_processes", None) or {}).values()):  # CPython's
+        with suppress(OSError):
+            process.kill()
+    pool.shutdown(wait=False, cancel_futures=True)

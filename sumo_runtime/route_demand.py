@@ -30,6 +30,7 @@ CONVERTIBLE = {"passenger", "private", "taxi", "evehicle"}  # classes that drive
 VEHICLE_TAGS = ("vehicle", "trip", "flow")
 # characters SUMO writes into its XML outputs as they are (tripinfo), which leaves them unreadable
 UNWRITTEN = ("<", "&", '"')
+CHECKED_TAGS = ("vType", "person", *VEHICLE_TAGS)  # whose ids and types SUMO writes back
 
 
 @dataclass(frozen=True)
@@ -118,7 +119,7 @@ def check_routes(
                     owner = ""
                 el.clear()  # attributes are read at the start; keeps big files small
                 continue
-            if el.tag in ("vType", *VEHICLE_TAGS):
+            if el.tag in CHECKED_TAGS:
                 _check_written(path, el)
             if el.tag == "vType":
                 vtypes.setdefault(el.get("id", ""), dict(el.attrib))
@@ -189,6 +190,8 @@ def _demand_elements(path: Path) -> int:
     """How many vehicles, trips and flows a file holds."""
     count = 0
     for _, el in _elements(path):
+        if el.tag in CHECKED_TAGS:
+            _check_written(path, el)
         count += el.tag in VEHICLE_TAGS
         el.clear()
     return count

@@ -486,8 +486,6 @@ def test_an_interrupted_rerun_leaves_results_csv_in_step_with_the_run_folders(
         str(p.relative_to(out)): json.loads(p.read_text())["horizon"]
         for p in out.glob("runs/**/summary.json")
     }
-    assert [(r["controller"], r["seed"], r["status"]) for r in rows] == [
-        ("static", "1", "ran")
-    ]
+    assert [(r["controller"], r["seed"], r["status"]) for r in rows] == [("static", "1", "ran")]
     assert held == {"runs/four_way/normal/static/seed1/summary.json": 200}
     assert json.loads((out / "sweep.json").read_text())["arguments"]["horizon"] == 200

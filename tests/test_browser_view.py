@@ -143,7 +143,7 @@ def test_the_page_follows_the_simulation_in_a_real_browser(served, page) -> None
     assert page.inner_text("#jtitle").startswith(f"{chosen} (")
     # the junction's picture of t = 60 s, from the render_junction renderer
     page.wait_for_function(
-        "(p => p.dataset.time === '60' && p.complete && p.naturalWidth > 0)"
+        "(p => Number(p.dataset.time) === 60 && p.complete && p.naturalWidth > 0)"
         "(document.getElementById('picture'))",
         timeout=WAIT_MS,
     )

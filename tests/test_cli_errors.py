@@ -127,8 +127,17 @@ CASES = [
         "has no <vehicle>, <trip> or <flow>: a run would measure nothing",
     ),
     (
-        ["train", "--advisor", "presslight", "--network", "{net}", "--routes", "{no_demand}",
-         "--out", "{own_out}"],
+        [
+            "train",
+            "--advisor",
+            "presslight",
+            "--network",
+            "{net}",
+            "--routes",
+            "{no_demand}",
+            "--out",
+            "{own_out}",
+        ],
         "has no <vehicle>, <trip> or <flow>: a run would measure nothing",
     ),  # fmt: skip
     (

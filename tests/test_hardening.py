@@ -470,10 +470,23 @@ def _alive(pid: int) -> bool:
     return state != "Z"
 
 
+def _workers(pid: int) -> list[int]:
+    """The multiprocessing workers ``pid`` started (not its resource tracker)."""
+    found = []
+    for child in _children(pid):
+        try:
+            if b"spawn_main" in Path(f"/proc/{child}/cmdline").read_bytes():
+                found.append(child)
+        except OSError:
+            continue
+    return found
+
+
 @pytest.mark.slow
 def test_ctrl_c_of_train_and_bench_is_one_line_and_kill_9_leaves_no_worker(tmp_path) -> None:
     """Ctrl-C printed a traceback and left lalight-train-* folders; kill -9 of a training left
-    its validation workers running."""
+    its validation workers running. Ctrl-C now ends the command at once: its workers' long
+    hours (two hours each here) are not waited for."""
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     env = {**os.environ, "PYTHONPATH": str(ROOT), "TMPDIR": str(scratch)}
@@ -488,31 +501,38 @@ def test_ctrl_c_of_train_and_bench_is_one_line_and_kill_9_leaves_no_worker(tmp_p
             start_new_session=True,  # a group of its own, as a terminal's Ctrl-C reaches it
         )
 
-    def until_a_child(proc: subprocess.Popen) -> None:
+    def until_workers(proc: subprocess.Popen) -> list[int]:
         deadline = time.monotonic() + 120
-        while not _children(proc.pid) and time.monotonic() < deadline:
+        while not _workers(proc.pid) and time.monotonic() < deadline:
             time.sleep(0.05)
-        assert _children(proc.pid), "no worker started"
+        time.sleep(0.5)  # under way
+        assert _workers(proc.pid), "no worker started"
+        return _workers(proc.pid)
 
-    train = ["train", "--advisor", "intellilight", "--steps", "400", "--eval-every", "200"]
+    # one environment in the process: the workers are the validation hours'
+    train = ["train", "--advisor", "intellilight", "--steps", "400", "--eval-every", "200",
+             "--jobs", "1", "--horizon", "7200"]  # fmt: skip
     for command in (
         [*train, "--out", str(tmp_path / "weights")],
         ["bench", "--networks", "shanghai", "--controllers", "max_pressure,sotl",
-         "--seeds", "1,2", "--jobs", "2", "--no-progress", "--out", str(tmp_path / "sweep")],
+         "--seeds", "1", "--horizon", "7200", "--jobs", "2", "--no-progress",
+         "--out", str(tmp_path / "sweep")],
     ):  # fmt: skip
         proc = start(*command)
-        until_a_child(proc)  # the validation hours, the sweep's workers
+        workers = until_workers(proc)
         os.killpg(proc.pid, signal.SIGINT)
+        interrupted = time.monotonic()
         said = proc.communicate(timeout=120)[1]
+        assert time.monotonic() - interrupted < 8, said  # not the hours' end
         assert proc.returncode == 130, said
         assert "Traceback" not in said and said.strip().splitlines()[-1].startswith(
             "lalight: interrupted; the same command"
         ), said
         assert not list(scratch.glob("lalight-train-*"))
+        assert not [w for w in workers if _alive(w)]
 
     proc = start(*train, "--out", str(tmp_path / "killed"))
-    until_a_child(proc)
-    workers = _children(proc.pid)
+    workers = until_workers(proc)
     proc.kill()
     proc.wait(timeout=30)
     deadline = time.monotonic() + 30
@@ -543,3 +563,56 @@ def test_reloads_keep_a_bounded_number_of_simulation_threads(monkeypatch, caplog
         assert len(said) == 1 and said[0].startswith("more than 3 runs loaded")
     finally:
         session.close()
+
+
+def test_failed_loads_never_hand_the_current_runs_thread_to_the_next(monkeypatch) -> None:
+    """A load that fails keeps the current run's thread as the current one; once the
+    threads were reused, the next load could be handed that very thread and wait on itself
+    for good, holding the session's lock."""
+    import threading
+
+    from server import session as session_module
+    from server.session import Session
+    from sumo_runtime.run_spec import RunSpec
+    from sumo_runtime.simulation import SimulationError
+
+    monkeypatch.setattr(session_module, "MAX_THREADS", 2)
+    session = Session(RunSpec(network="four_way", horizon=60))
+    session.load()
+    real = session_module.LiveRun
+
+    def refused(*args):
+        raise SimulationError("SUMO refused to start")
+
+    monkeypatch.setattr(session_module, "LiveRun", refused)
+    for _ in range(3):
+        with pytest.raises(session_module.UserError, match="SUMO refused to start"):
+            session.load(seed=2)
+    monkeypatch.setattr(session_module, "LiveRun", real)
+    loaded = threading.Thread(target=session.load, kwargs={"seed": 3}, daemon=True)
+    loaded.start()
+    loaded.join(timeout=60)
+    try:
+        assert not loaded.is_alive() and session.current().spec.seed == 3
+    finally:
+        session.close()
+
+
+def test_client_labels_never_collide_and_keep_the_sessions_in_use() -> None:
+    from server import client_labels
+    from server.client_labels import ClientLabels
+
+    labels = ClientLabels()
+    assert labels.label("s1", "mcp#2") == "mcp#2"  # a client that named itself so
+    assert labels.label("s2", "mcp") == "mcp"
+    assert labels.label("s3", "mcp") == "mcp#3"  # not a second "mcp#2"
+    assert labels.label(None, "claude") == "claude" and labels.label("s4", "") == "unnamed"
+    kept = client_labels.SESSIONS_KEPT
+    try:
+        client_labels.SESSIONS_KEPT = 3
+        labels.label("s1", "mcp#2")  # in use: it stays while older ones are forgotten
+        labels.label("s5", "x")
+        assert labels.label("s1", "ignored") == "mcp#2"
+        assert labels.label("s2", "mcp") == "mcp"  # forgotten, labelled afresh (free again)
+    finally:
+        client_labels.SESSIONS_KEPT = kept

@@ -158,3 +158,4 @@ def test_training_a_copy_under_a_bundled_name_leaves_the_shipped_weights_alone(
         run = _cli("run", "--network", network, "--controller", "presslight", "--horizon", "60",
                    "--out", str(tmp_path / Path(network).stem / "run"))  # fmt: skip
         assert run.returncode == 0, run.stderr
+        assert ("using your own weights" in run.stderr) == (weights == mine), run.stderr

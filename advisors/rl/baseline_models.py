@@ -45,7 +45,7 @@ from sumo_runtime.sources import file_sha256
 from . import trained_phase_set
 from .inference import BatchedPolicy, one_thread, weights_file
 from .junction_matrix import MAX_MOVEMENTS, rows_of
-from .weights_folders import network_weights, record_of, user_weights, weights_folders
+from .weights_folders import network_weights, record_of, said, user_weights, weights_folders
 
 MAX_PHASES = 8
 PHASE_SLOT = 10.0  # seconds a chosen phase is held before the policy chooses again
@@ -239,7 +239,7 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
     wanted = network.phase_set
     for path in same_file:
         if trained_phase_set(record_of(path)) == wanted:
-            return path
+            return said(path)
     trained = trained_phase_set(record_of(same_file[0]))
     raise ValueError(
         f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "

@@ -10,11 +10,14 @@ without it)."""
 from __future__ import annotations
 
 import json
+import logging
 import os
+from functools import cache
 from pathlib import Path
 
 SHIPPED = Path(__file__).resolve().parent / "weights"
 USER_ENV = "LALIGHT_WEIGHTS"
+log = logging.getLogger("lalight.advisors")
 
 
 def user_weights() -> Path:
@@ -48,4 +51,17 @@ def record_of(weights: Path) -> dict:
 def unitsa_weights() -> Path:
     """UniTSA's one model: the user's when there is one, else the package's."""
     user = user_weights() / "unitsa.pt"
-    return user if user.is_file() else SHIPPED / "unitsa.pt"
+    return said(user) if user.is_file() else SHIPPED / "unitsa.pt"
+
+
+def said(weights: Path) -> Path:
+    """``weights``, told once on the log when they are the user's and not the package's: a
+    run's figures then come from a model the package does not ship."""
+    if not weights.is_relative_to(SHIPPED):
+        _tell(str(weights))
+    return weights
+
+
+@cache
+def _tell(weights: str) -> None:
+    log.warning("using your own weights %s, not the package's", weights)
