@@ -18,6 +18,8 @@ from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 from mcp.types import Implementation
 
+from benchmarks.soak import initialize
+
 from .conftest import ROOT
 from .server_helpers import start_http_server
 
@@ -200,21 +202,6 @@ JSON_RPC_HEADERS = {
     "Accept": "application/json, text/event-stream",
     "Content-Type": "application/json",
 }
-
-
-def initialize(url: str, name: str) -> httpx2.Response:
-    """A new MCP session's initialize request, by hand."""
-    body = {
-        "jsonrpc": "2.0",
-        "id": 1,
-        "method": "initialize",
-        "params": {
-            "protocolVersion": "2025-06-18",
-            "capabilities": {},
-            "clientInfo": {"name": name, "version": "0"},
-        },
-    }
-    return httpx2.post(url, json=body, headers=JSON_RPC_HEADERS, timeout=10)
 
 
 @pytest.mark.slow
