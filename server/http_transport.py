@@ -26,6 +26,7 @@ TOKEN_ENV = "LALIGHT_TOKEN"
 
 
 VIEW = "/view"  # the live web view's page and data
+log = logging.getLogger("lalight.server")
 
 
 def is_view(scope: Scope) -> bool:
@@ -366,6 +367,9 @@ def serve_http(
     """Serve until stopped; raises what made the server fail to start."""
     app = _KeepStartupError(http_app(server, host, port, token, extra_hosts, limits))
     sock = listening_socket(host, port)
+    base = f"http://{f'[{host}]' if ':' in host else host}:{port}"
+    view = f"{base}{VIEW}" + ("?token=TOKEN" if token else "")
+    log.info("MCP at %s/mcp; live view at %s", base, view)
     config = uvicorn.Config(app, host=host, port=port, log_level="warning", lifespan="on")
     # configured by Config: the error is raised below instead
     logging.getLogger("uvicorn.error").addFilter(_not_startup_failed)

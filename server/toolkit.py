@@ -13,7 +13,7 @@ from mcp.server.mcpserver import Context
 from mcp.server.mcpserver.exceptions import ToolError
 from mcp.server.streamable_http import MCP_SESSION_ID_HEADER
 from mcp.types import CallToolResult, ImageContent, TextContent, ToolAnnotations
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, BeforeValidator, Field
 
 from sumo_runtime.simulation import SimulationError
 
@@ -45,6 +45,15 @@ PhaseId = Annotated[
 ]
 # every tool takes it; the server's instructions say what it does, once
 Detail = Annotated[bool, Field(strict=True)]
+
+
+def _whole(value: object) -> object:
+    """A whole number a model wrote as a float (600.0) is that number; 600.5, "600" and
+    true are still refused by the strict check after this."""
+    return int(value) if isinstance(value, float) and value.is_integer() else value
+
+
+WHOLE = BeforeValidator(_whole)  # for an int argument: integer-valued floats accepted
 Explanation = Annotated[str, Field(max_length=4000)]
 
 # the destructive and idempotent hints mean nothing for a read-only tool (MCP spec): not sent

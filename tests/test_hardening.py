@@ -603,3 +603,11 @@ def test_client_labels_never_collide_and_keep_the_sessions_in_use() -> None:
         assert labels.label("s2", "mcp") == "mcp"  # forgotten, labelled afresh (free again)
     finally:
         client_labels.SESSIONS_KEPT = kept
+
+
+def test_an_http_server_says_where_its_mcp_endpoint_and_view_are() -> None:
+    proc, url = start_http_server("--network", "four_way", "--horizon", "60")
+    proc.send_signal(signal.SIGINT)
+    said = proc.communicate(timeout=30)[1].decode()
+    base = url.removesuffix("/mcp")
+    assert f"MCP at {url}; live view at {base}/view" in said, said

@@ -339,3 +339,17 @@ def test_a_snapshot_comes_once_and_small_and_marks_shared_lanes(connect) -> None
     assert detailed.structured_content["queues"]["E1-r"]["shared_with"] == ["E1-s"]
     # the right turn shares the through lane: the reading says the vehicles are the same
     assert "E1-r:" in queues and "lane shared with E1-s" in queues
+
+
+@pytest.mark.parametrize("connect", TRANSPORTS, indirect=True)
+def test_a_whole_number_written_as_a_float_is_that_number(connect) -> None:
+    """``step`` refused seconds=600.0, which models write; 60.5 is still no whole number."""
+
+    async def script(c: Client):
+        stepped = await data(c, "step", seconds=60.0)
+        held = await data(c, "set_phase", junction_id="J", phase_id="P2", hold_s=30.0)
+        return stepped, held, await text(c, "step", seconds=60.5)
+
+    stepped, held, (half, error) = run(connect, script)
+    assert stepped["time"] == 60 and "until t=90" in held["holds"]
+    assert error and "seconds=60.5 is not valid" in half
