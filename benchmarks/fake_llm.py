@@ -38,12 +38,27 @@ def reply_tools(*calls: tuple[str, dict[str, Any]]) -> dict[str, Any]:
 
 
 class FakeLLM:
-    def __init__(self, respond: Responder):
+    """``models``: what its model list (GET /models) names; none, as some local servers."""
+
+    def __init__(self, respond: Responder, models: tuple[str, ...] = ()):
         self.respond = respond
+        self.models = models
         self.requests: list[dict[str, Any]] = []
         fake = self
 
         class Handler(BaseHTTPRequestHandler):
+            def do_GET(self) -> None:  # noqa: N802 (the stdlib's name)
+                if not self.path.rstrip("/").endswith("/models"):
+                    self.send_error(404)
+                    return
+                listed = [{"id": m, "object": "model", "owned_by": "fake"} for m in fake.models]
+                data = json.dumps({"object": "list", "data": listed}).encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(data)))
+                self.end_headers()
+                self.wfile.write(data)
+
             def do_POST(self) -> None:  # noqa: N802 (the stdlib's name)
                 body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
                 fake.requests.append(body)

@@ -22,6 +22,7 @@ from typing import Any, Protocol, TypeVar
 
 DEFAULT_TIMEOUT = 30.0
 DEFAULT_RETRIES = 2
+CHECK_S = 10.0  # s the check before a run gives the endpoint
 RECENT_REQUESTS = 8  # earlier requests a new one's cacheable prefix is looked for in
 
 
@@ -110,6 +111,9 @@ class LLMBackend(Protocol):
         self, system: str, messages: list[Message], tools: list[ToolSpec] | None
     ) -> LLMReply: ...
 
+    async def check(self) -> None:
+        """ValueError, naming what to set, when a run could not reach the model at all."""
+
 
 def _parse_arguments(raw: str | None) -> tuple[dict[str, Any], str]:
     try:
@@ -155,6 +159,32 @@ class OpenAIBackend:
             max_retries=retries,
         )
         self.meter = RequestMeter()
+
+    async def check(self) -> None:
+        """ValueError when the endpoint cannot be reached, refuses the key, or lists models
+        without this one (an endpoint that lists none, or has no list, is taken at its word)."""
+        import openai
+
+        where = str(self.client.base_url)
+        try:
+            listed = await self.client.with_options(max_retries=0, timeout=CHECK_S).models.list()
+        except openai.APIConnectionError as exc:
+            raise ValueError(
+                f"cannot reach the LLM endpoint {where} ({exc}); start it, or give its address "
+                "with --base-url or $OPENAI_BASE_URL (--llm rule needs none)"
+            ) from None
+        except openai.AuthenticationError:
+            raise ValueError(
+                f"the LLM endpoint {where} refused the API key: set $OPENAI_API_KEY"
+            ) from None
+        except openai.APIStatusError:
+            return  # no model list there: the first request will tell
+        ids = [m.id for m in listed.data]
+        if ids and self.model not in ids:
+            raise ValueError(
+                f"the LLM endpoint {where} has no model {self.model!r}; it has: "
+                f"{', '.join(ids[:10])}"
+            )
 
     @staticmethod
     def convert(system: str, messages: list[Message]) -> list[dict[str, Any]]:
@@ -273,6 +303,26 @@ class AnthropicBackend:
             max_retries=retries,
         )
         self.meter = RequestMeter()
+
+    async def check(self) -> None:
+        """ValueError when there is no key, the API cannot be reached, refuses the key or
+        has no such model."""
+        import anthropic
+
+        where = str(self.client.base_url)
+        if not (self.client.api_key or self.client.auth_token):
+            raise ValueError("no Anthropic API key: set $ANTHROPIC_API_KEY (--llm rule needs none)")
+        try:
+            client = self.client.with_options(max_retries=0, timeout=CHECK_S)
+            await client.models.retrieve(self.model)
+        except anthropic.APIConnectionError as exc:
+            raise ValueError(f"cannot reach the Anthropic API at {where} ({exc})") from None
+        except anthropic.AuthenticationError:
+            raise ValueError(f"{where} refused the API key: set $ANTHROPIC_API_KEY") from None
+        except anthropic.NotFoundError:
+            raise ValueError(f"{where} has no model {self.model!r}") from None
+        except anthropic.APIStatusError:
+            return  # no model lookup there: the first request will tell
 
     @staticmethod
     def convert(messages: list[Message]) -> list[dict[str, Any]]:

@@ -311,6 +311,8 @@ def run_agent(
     tripinfo.xml and events.json when the server ran here) into ``out``. ``started_at``: the
     server's clock when the agent joined its run (``--url``; 0 for a run of its own)."""
     backend = make_backend(options.llm, base_url=options.base_url, timeout=options.deadline)
+    if backend is not None:  # before --out is touched: no key or no endpoint is one error
+        anyio.run(backend.check)
     config = AgentConfig(
         mode=options.mode,
         deadline=options.deadline,

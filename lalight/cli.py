@@ -247,6 +247,16 @@ def _cmd_agent(args: argparse.Namespace) -> int:
     summary = run_agent(spec, options, out, started_at)
     print(summary.text())
     print(f"  wrote {out}/summary.json, trace.jsonl ({summary.wall_seconds:.2f} s wall)")
+    agent = summary.agent
+    if agent is not None and options.llm != "rule" and agent.decisions:
+        made = agent.decisions - agent.fallbacks
+        if made / agent.decisions < LLM_SHARE_BAR:  # the run is mostly not the LLM's
+            print(
+                f"lalight: warning: {agent.llm} made {made} of {agent.decisions} decisions; "
+                f"the rest fell back (why: {out}/trace.jsonl), so this is not an LLM's run",
+                file=sys.stderr,
+            )
+            return LOW_LLM_SHARE_EXIT
     return 0
 
 
@@ -352,6 +362,8 @@ COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "report": _cmd_report,
     "train": _cmd_train,
 }
+LLM_SHARE_BAR = 0.5  # below this share of its decisions, an LLM run ends in a warning
+LOW_LLM_SHARE_EXIT = 3
 INTERRUPTED = {
     "train": "; the same command with --resume continues from the last validation",
     "bench": "; the same command again keeps the runs that finished and runs the rest",

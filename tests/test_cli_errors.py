@@ -493,3 +493,37 @@ def test_agent_at_a_url_names_the_servers_run_and_when_it_joined(tmp_path: Path)
     finally:
         server.terminate()
         server.wait(timeout=30)
+
+
+def test_an_llm_that_cannot_serve_the_run_is_one_error_before_out_is_touched(tmp_path) -> None:
+    """No endpoint, or one without the model, ended in a run of fallbacks that exited 0,
+    after --out was cleared; now each is one error line and the folder stays as it was."""
+    from benchmarks.fake_llm import FakeLLM, reply_text
+
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "summary.json").write_text("{}")  # an earlier run's
+    agent = ["agent", "--network", "four_way", "--horizon", "60", "--out", str(out)]
+    unreachable = _cli(*agent, "--llm", "openai:gpt-4o-mini", "--base-url", "http://127.0.0.1:9/v1")
+    _one_error(unreachable, "cannot reach the LLM endpoint http://127.0.0.1:9/v1/")
+    with FakeLLM(lambda body: (reply_text("P1"), 0.0), models=("small",)) as fake:
+        unknown = _cli(*agent, "--llm", "openai:large", "--base-url", fake.base_url)
+        asked = list(fake.requests)
+    _one_error(unknown, "has no model 'large'; it has: small")
+    assert asked == []  # no completion was asked for
+    assert [p.name for p in out.iterdir()] == ["summary.json"]
+
+
+def test_a_run_mostly_of_fallbacks_says_so_and_exits_3(tmp_path) -> None:
+    """An endpoint that answers every request with an error: the run falls back throughout
+    and used to exit 0 under the model's name."""
+    from benchmarks.fake_llm import FakeLLM
+
+    with FakeLLM(lambda body: (None, 0.0)) as fake:
+        proc = _cli("agent", "--network", "four_way", "--horizon", "20", "--llm", "openai:m",
+                    "--base-url", fake.base_url, "--out", str(tmp_path / "out"))  # fmt: skip
+    assert proc.returncode == 3, proc.stderr
+    said = proc.stderr.strip().splitlines()[-1]
+    assert said.startswith("lalight: warning: openai:m made 0 of ") and "fell back" in said
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["llm_decision_share"] == 0.0 and summary["fallbacks"] == summary["decisions"]
