@@ -39,6 +39,8 @@ from sumo_runtime.run_spec import RunSpec, finite
 from sumo_runtime.run_summary import AgentFigures, RunSummary
 from sumo_runtime.sources import resolve_network
 
+from .controllers import check_weights
+
 LLM_ENV = "LALIGHT_LLM"  # e.g. openai:gpt-4o-mini; unset means the rule-based reasoner
 SERVER_LOG = "server.log"
 START_SECONDS = 60.0  # for our HTTP server to listen (--view)
@@ -323,6 +325,8 @@ def run_agent(
         pace=options.pace,
     )
     inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
+    if not options.url:  # our own server's autopilot: its weights, before --out is touched
+        check_weights([spec.network], [options.autopilot], spec.phases)
     clear_outputs(out, inputs)
     out.mkdir(parents=True, exist_ok=True)
     trace = TraceWriter(trace_path(out))

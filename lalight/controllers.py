@@ -31,7 +31,8 @@ def check_weights(
     from sumo_runtime.network_model import NetworkError
     from sumo_runtime.sources import resolve_network
 
-    rl = [c for c in controllers if c in RL_ADVISORS]
+    # an advisor with emergency service ("presslight+emergency") needs the advisor's weights
+    rl = list(dict.fromkeys(b for c in controllers if (b := c.split("+")[0]) in RL_ADVISORS))
     for n in networks if rl else ():
         try:
             network = resolve_network(n).model(phases)

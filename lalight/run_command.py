@@ -17,7 +17,7 @@ from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import RunSummary
 from sumo_runtime.sources import resolve_network
 
-from .controllers import check_controller
+from .controllers import check_controller, check_weights
 
 
 @dataclass(frozen=True)
@@ -41,6 +41,7 @@ def run_controller(
     check_controller(controller)
     if controller in MODES:
         return _run_agent(spec, controller, out, watching)
+    check_weights([spec.network], [controller], spec.phases)  # before --out is touched
     clear_outputs(out, resolve_network(spec.network, list(spec.routes)).files())
     prepared = prepare_run(spec, out)
     signals = make_controller(controller, prepared.network, spec.interval)

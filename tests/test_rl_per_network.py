@@ -69,8 +69,16 @@ def test_training_writes_a_baseline_beside_its_network_name_in_the_users_folder(
 @needs_cologne1
 def test_no_weights_for_the_network_is_one_cli_error(tmp_path: Path) -> None:
     city = str(cologne1_named(tmp_path, "no_weights_city"))
-    proc = _cli("run", "--network", city, "--controller", "attendlight", "--horizon", "60")
-    _one_error(proc, "attendlight has no weights for network 'no_weights_city'")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "summary.json").write_text("{}")  # an earlier run's: the errors leave it alone
+    for command in (
+        ["run", "--controller", "attendlight"],
+        ["agent", "--autopilot", "attendlight+emergency"],
+    ):
+        proc = _cli(*command, "--network", city, "--horizon", "60", "--out", str(out))
+        _one_error(proc, "attendlight has no weights for network 'no_weights_city'")
+        assert [p.name for p in out.iterdir()] == ["summary.json"]
     proc = _cli("serve", "--network", city, "--autopilot", "presslight")
     _one_error(proc, "presslight has no weights for network 'no_weights_city'")
     proc = _cli("bench", "--networks", f"four_way,{city}", "--controllers", "presslight")
