@@ -406,22 +406,29 @@ def run_sweep(
 @contextlib.contextmanager
 def sweep_lock(out: Path) -> Iterator[None]:
     """One writer per sweep folder. The lock is the kernel's (flock), so a sweep that was
-    killed leaves a stale lock file that the next sweep simply takes over."""
+    killed leaves a stale lock file that the next sweep simply takes over; a sweep that ends
+    removes it."""
     path = out / LOCK_FILE
-    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
+    while True:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             owner = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another process"
+            os.close(fd)
             raise ValueError(
                 f"the sweep folder {out} is in use by process {owner}; wait for it to finish "
                 "or choose another --out"
             ) from None
+        if path.exists() and os.fstat(fd).st_ino == path.stat().st_ino:
+            break
+        os.close(fd)  # locked a file its sweep removed as it ended: the folder's own is new
+    try:
         os.ftruncate(fd, 0)
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
         yield
     finally:
+        path.unlink(missing_ok=True)  # while still held: the next sweep makes its own
         os.close(fd)  # releases the lock
 
 

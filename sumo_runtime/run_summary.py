@@ -173,11 +173,13 @@ class RunSummary:
     def text(self) -> str:
         """The few lines ``lalight run`` and ``lalight agent`` print."""
         m = self.metrics
+        # no emergency vehicle: no emergency figures (0.0 would read as a perfect one)
+        emergency = f"   AETT {m.aett:.1f} s   AEWT {m.aewt:.1f} s" if m.emergency_vehicles else ""
         lines = [
             f"{self.network} / {self.scenario} / {self.controller} / seed {self.seed}: "
-            f"{m.vehicles} vehicles ({m.emergency_vehicles} emergency), "
+            f"{_count(m.vehicles, 'vehicle')} ({m.emergency_vehicles} emergency), "
             f"{m.unfinished} unfinished at t={self.horizon:g} s",
-            f"  ATT {m.att:.1f} s   AWT {m.awt:.1f} s   AETT {m.aett:.1f} s   AEWT {m.aewt:.1f} s",
+            f"  ATT {m.att:.1f} s   AWT {m.awt:.1f} s{emergency}",
         ]
         if m.delay is not None:
             lines.append(
@@ -186,7 +188,7 @@ class RunSummary:
             )
         if m.stuck_vehicles:
             lines.append(
-                f"  {m.stuck_vehicles} vehicles stuck (stood still >= 300 s at once; "
+                f"  {_count(m.stuck_vehicles, 'vehicle')} stuck (stood still >= 300 s at once; "
                 f"{m.stuck_emergency} emergency), longest stop {m.longest_stop:.0f} s"
             )
             if m.stuck_at:
@@ -224,6 +226,10 @@ class RunSummary:
         if self.synthetic_network:
             lines.append("  (shanghai is a synthetic reconstruction of the paper's network)")
         return "\n".join(lines)
+
+
+def _count(n: int, thing: str) -> str:
+    return f"{n} {thing}" if n == 1 else f"{n} {thing}s"
 
 
 def _number(data: dict, name: str) -> float:

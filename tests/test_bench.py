@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from benchmarks.harness import read_csv, run_sweep
+from benchmarks.harness import LOCK_FILE, read_csv, run_sweep
 from benchmarks.sim_speed import METHODS, Sample, schedule, summarise
 from benchmarks.tables import DASH, mean_std, overview_table, render_tables, scenario_table
 from lalight import bench_command
@@ -269,6 +269,7 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
     assert not (out / "normal_aett.png").exists()
     sweep = json.loads((out / "sweep.json").read_text())
     assert sweep["arguments"]["jobs"] == 2 and sweep["ran"] == 4 and sweep["wall_seconds"] > 0
+    assert not (out / LOCK_FILE).exists()  # a finished sweep leaves no lock behind
 
     before = mtimes(out)
     assert len(before) == 4
