@@ -16,7 +16,7 @@ from client_examples.llm_backends import LLM_HELP
 from client_examples.modes import MODES
 from server.cli_serve import add_arguments as add_serve_arguments
 from server.cli_serve import add_gui_argument, innermost, serve, telling_members
-from server.host_config import HOSTS, host_config
+from server.host_config import HOSTS, absolute_paths, host_config
 from server.live_run import UserError
 from server.settings import AUTOPILOT
 from sumo_runtime.network_model import NetworkError
@@ -332,8 +332,27 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Refusing(argparse.ArgumentParser):
+    """A parser whose mistakes are raised, not printed with an exit."""
+
+    def error(self, message: str):
+        raise ValueError(message)
+
+
 def _cmd_mcp_config(args: argparse.Namespace) -> int:
-    print(host_config(args.host, args.serve_args or ["--network", "four_way"]))
+    from server.session import check_network
+    from sumo_runtime.scenarios import bundled_names
+
+    serve_args = absolute_paths(args.serve_args or ["--network", "four_way"], bundled_names())
+    # parsed and checked as serve would, so that the host gets a server that starts
+    serve_parser = _Refusing(prog="lalight serve", add_help=False)
+    add_serve_arguments(serve_parser)
+    try:
+        parsed = serve_parser.parse_args(serve_args)
+    except ValueError as exc:
+        raise ValueError(f"the serve arguments: {exc}") from None
+    check_network(from_args(parsed), (parsed.autopilot, parsed.advisor))
+    print(host_config(args.host, serve_args))
     return 0
 
 

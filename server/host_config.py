@@ -9,6 +9,8 @@ import sys
 from pathlib import Path
 
 HOSTS = ("claude-desktop", "cursor", "vscode", "claude-code")
+# serve's options that name files: a host starts the server from a folder of its own choosing
+PATH_OPTIONS = ("--network", "--routes", "--out", "--token-file")
 
 
 def lalight_command() -> str:
@@ -20,6 +22,32 @@ def lalight_command() -> str:
     if found is None:
         raise ValueError("the lalight command is not installed: run pip install -e . first")
     return found
+
+
+def absolute_paths(serve_args: list[str], bundled: set[str]) -> list[str]:
+    """``serve_args`` with every file an option names made absolute (``--routes``: each of
+    its comma-separated files; ``--network``: unless it is a bundled network's name)."""
+    out, k = [], 0
+    while k < len(serve_args):
+        arg = serve_args[k]
+        name, eq, value = arg.partition("=")
+        if eq and name in PATH_OPTIONS:
+            out.append(f"{name}={_absolute(name, value, bundled)}")
+        elif arg in PATH_OPTIONS and k + 1 < len(serve_args):
+            out += [arg, _absolute(arg, serve_args[k + 1], bundled)]
+            k += 1
+        else:
+            out.append(arg)
+        k += 1
+    return out
+
+
+def _absolute(option: str, value: str, bundled: set[str]) -> str:
+    if option == "--network" and value in bundled:
+        return value
+    if option == "--routes":
+        return ",".join(str(Path(v).expanduser().resolve()) for v in value.split(",") if v)
+    return str(Path(value).expanduser().resolve())
 
 
 def host_config(host: str, serve_args: list[str]) -> str:

@@ -100,7 +100,7 @@ def test_reading_live_metrics_often_leaves_the_final_figures_alone(
 
 
 def test_the_summary_lines_say_one_vehicle_and_no_emergency_figures_without_any() -> None:
-    """"1 vehicles" and "AETT 0.0 s" where no emergency vehicle ran (read as a perfect one)."""
+    """ "1 vehicles" and "AETT 0.0 s" where no emergency vehicle ran (read as a perfect one)."""
     alone = Metrics(40.0, 3.0, 0.0, 0.0, 1, 0, 1, 0, 1, 0, 320.0, 0.5, (("J", 1),))
     text = RunSummary("four_way", "normal", "static", 1, 600.0, alone, 1, 0, 0.0, False).text()
     assert "1 vehicle (0 emergency)" in text and "1 vehicle stuck" in text
