@@ -51,6 +51,24 @@ def picture_count(text: str) -> int:
     return count
 
 
+def show_defaults(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Every option's default in its --help line, where the help does not say it already
+    (argparse's own formatter skips options without a help text)."""
+    for action in parser._actions:  # argparse keeps no public list
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                show_defaults(sub)
+            continue
+        default = action.default
+        if default in (None, False, "", argparse.SUPPRESS) or not action.option_strings:
+            continue
+        if "default" not in (action.help or ""):
+            action.help = (
+                f"{action.help} (default: %(default)s)" if action.help else ("default: %(default)s")
+            )
+    return parser
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(prog="lalight", description="LA-Light over SUMO")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
@@ -203,7 +221,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="SERVE_ARG",
         help="arguments for lalight serve, after --, e.g. -- --network shanghai",
     )
-    return parser
+    return show_defaults(parser)
 
 
 def _cmd_agent(args: argparse.Namespace) -> int:

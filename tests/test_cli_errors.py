@@ -3,6 +3,7 @@ and exit 2; an internal error in one line naming a log with its traceback, and e
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import re
@@ -527,3 +528,20 @@ def test_a_run_mostly_of_fallbacks_says_so_and_exits_3(tmp_path) -> None:
     assert said.startswith("lalight: warning: openai:m made 0 of ") and "fell back" in said
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["llm_decision_share"] == 0.0 and summary["fallbacks"] == summary["decisions"]
+
+
+def test_every_commands_help_shows_its_options_defaults() -> None:
+    """--help showed no defaults: --seed, --horizon, --controller and --out looked required."""
+    from lalight.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    run_help = " ".join(sub.choices["run"].format_help().split())
+    for shown in ("--seed SEED default: 1", "(default: 3600.0)", "(default: runs/latest)",
+                  "(default: static)"):  # fmt: skip
+        assert shown in run_help, run_help
+    for name, command in sub.choices.items():
+        for action in command._actions:
+            default = action.default
+            if action.option_strings and default not in (None, False, "", argparse.SUPPRESS):
+                assert "default" in (action.help or ""), (name, action.option_strings)
