@@ -12,6 +12,7 @@ from sumo_runtime.static_program import StaticProgram
 
 from . import ADVISORS, Advisor, controller_advisor_names, make_advisor
 from .base import decide_each
+from .plugin import is_plugin
 from .registry import reads_emergencies
 
 
@@ -50,7 +51,7 @@ def signal_controller_names() -> list[str]:
 def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
     if name == "static":
         return StaticProgram(network)
-    if name in controller_advisor_names():
+    if name in controller_advisor_names() or is_plugin(name):
         return AdvisorController(name, network, interval)
     valid = ", ".join(["static", *controller_advisor_names()])
     raise ValueError(f"unknown controller {name!r}; valid: {valid}")

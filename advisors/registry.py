@@ -12,6 +12,7 @@ from advisors.emergency_service import EmergencyAware
 from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
 from advisors.max_wave import MaxWave
+from advisors.plugin import is_plugin, plugin_factory
 from advisors.rl import trained_phase_set
 from advisors.rl.weights_folders import network_weights, unitsa_weights
 from advisors.sotl import SOTL
@@ -120,6 +121,8 @@ def make_advisor(name: str, network: NetworkModel | None = None, **params: objec
     if reads_emergencies(name):
         return EmergencyAware(make_advisor(plain_advisor(name, network), network, **params))
     name = plain_advisor(name, network)
+    if is_plugin(name):
+        return plugin_factory(name)()
     try:
         factory = ADVISORS[name]
     except KeyError:

@@ -99,7 +99,8 @@ class BenchRun:
             / "runs"
             / self.label
             / self.spec.scenario
-            / self.controller
+            # one's own controller, module:Name: SUMO reads a ":" in a file path as a port
+            / self.controller.replace(":", "--")
             / f"seed{self.spec.seed}"
         )
 

@@ -6,6 +6,8 @@ from collections.abc import Sequence
 
 from advisors import controller_advisor_names
 from advisors.controller import signal_controller_names
+from advisors.plugin import is_plugin, plugin_factory
+from advisors.registry import EMERGENCY
 from client_examples.modes import MODES
 
 
@@ -14,7 +16,11 @@ def controller_names() -> list[str]:
 
 
 def check_controller(name: str) -> None:
-    """Besides ``controller_names``: ``auto`` and any advisor with ``+emergency``."""
+    """Besides ``controller_names``: ``auto``, any advisor with ``+emergency``, and one's own
+    (``module:Name``, ``advisors.plugin``), imported and tried here."""
+    if is_plugin(name):
+        plugin_factory(name.removesuffix(EMERGENCY))
+        return
     if name not in controller_names() and name not in controller_advisor_names():
         valid = ", ".join(dict.fromkeys([*controller_names(), *controller_advisor_names()]))
         raise ValueError(f"unknown controller {name!r}; valid: {valid}")

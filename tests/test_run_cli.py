@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import csv
 import json
 import subprocess
 import sys
@@ -134,3 +135,29 @@ def test_bad_files_give_one_clear_line(tmp_path: Path) -> None:
         proc = _cli("run", "--network", *network, "--out", str(tmp_path / "out"))
         assert proc.returncode == 2 and "Traceback" not in proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1 and expected in proc.stderr
+
+
+def test_a_controller_of_ones_own_runs_under_run_and_bench(tmp_path: Path) -> None:
+    """The controller list was fixed; now module:Name names one's own advisor class."""
+    from .test_cli_errors import _cli, _one_error
+
+    mine = "tests.own_controller:LongestQueue"
+    run = _cli("run", "--network", "four_way", "--controller", mine, "--horizon", "300",
+               "--out", str(tmp_path / "run"))  # fmt: skip
+    assert run.returncode == 0, run.stderr
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["controller"] == mine and summary["vehicles"] > 0
+    sweep = _cli("bench", "--networks", "four_way", "--scenarios", "normal", "--controllers",
+                 f"{mine},static", "--seeds", "1", "--horizon", "300", "--jobs", "2",
+                 "--no-progress", "--out", str(tmp_path / "sweep"))  # fmt: skip
+    assert sweep.returncode == 0, sweep.stderr
+    rows = list(csv.DictReader((tmp_path / "sweep" / "results.csv").open()))
+    assert sorted(r["controller"] for r in rows) == sorted([mine, "static"])
+    ours = next(r for r in rows if r["controller"] == mine)
+    assert float(ours["att"]) == summary["att"]  # the same run as lalight run's
+    for bad, said in (
+        ("nosuch_pkg.mod:X", "cannot import 'nosuch_pkg.mod'"),
+        ("tests.own_controller:Missing", "has no class or function 'Missing'"),
+        ("tests.own_controller:not_an_advisor", "lacks decide(), reset()"),
+    ):
+        _one_error(_cli("run", "--network", "four_way", "--controller", bad), said)
