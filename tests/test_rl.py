@@ -389,3 +389,23 @@ def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
     with pytest.raises(ResumeError, match="buffer.npz cannot be read"):
         resumed(objects)
     assert not marker.exists()
+
+
+def test_the_junction_environment_is_registered_and_passes_gymnasiums_checks() -> None:
+    import gymnasium
+    from gymnasium.utils.env_checker import check_env
+
+    from rl_training import JUNCTION_ENV
+
+    env = gymnasium.make(JUNCTION_ENV, spec=RunSpec(network="three_way", horizon=60))
+    try:
+        check_env(env.unwrapped, skip_render_check=True)
+        obs, info = env.reset(seed=3)
+        assert env.observation_space.contains(obs) and info["network"] == "three_way"
+        steps, done = 0, False
+        while not done:
+            obs, reward, done, truncated, info = env.step(env.action_space.sample())
+            steps += 1
+        assert steps == 12 and info["episode_att"] > 0  # 60 s in decisions of 5 s
+    finally:
+        env.close()
