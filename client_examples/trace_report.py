@@ -13,6 +13,7 @@ from .decision_pictures import INDEX as PICTURE_INDEX
 from .decision_trace import LATER_FIELDS, DecisionRecord
 
 FIELDS = tuple(f.name for f in fields(DecisionRecord) if f.name not in LATER_FIELDS)
+JUNCTIONS_PLOTTED = 6  # junctions a plot shows at most
 
 
 def read_records(trace: Path) -> list[dict[str, Any]]:
@@ -95,6 +96,16 @@ def summarise(records: list[dict[str, Any]], horizon: float | None = None) -> di
     }
 
 
+def plotted_junctions(by_junction: dict[str, list[dict[str, Any]]]) -> tuple[list[str], str]:
+    """A readable number of junctions, the busiest (most queued vehicles over their
+    decisions) in name order, and what a plot's title adds to say so ("" for all)."""
+    busiest = sorted(by_junction, key=lambda j: -sum(r["queue_total"] for r in by_junction[j]))
+    shown = sorted(busiest[:JUNCTIONS_PLOTTED])
+    if len(shown) == len(by_junction):
+        return shown, ""
+    return shown, f" ({len(shown)} busiest of {len(by_junction)} junctions)"
+
+
 def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -106,7 +117,7 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
             by_junction[r["junction_id"]].append(r)
     if not by_junction:
         return []
-    shown = sorted(by_junction)[:6]  # a readable number of junctions
+    shown, which = plotted_junctions(by_junction)
     paths = []
 
     def save(fig: Figure, name: str) -> None:
@@ -133,7 +144,7 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
         ax.set_yticks(range(1, top + 1), [f"P{i}" for i in range(1, top + 1)])
         ax.set_ylabel(jid)
     fig.axes[-1].set_xlabel("simulation time (s)")
-    fig.suptitle("Phase chosen at each decision (red: fallback decisions)")
+    fig.suptitle(f"Phase chosen at each decision (red: fallback decisions){which}")
     fig.tight_layout()
     save(fig, "phase_timeline.png")
 
@@ -144,7 +155,7 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
         ax.plot([r["time"] for r in rs], [r["queue_total"] for r in rs], label=jid)
     ax.set_xlabel("simulation time (s)")
     ax.set_ylabel("halting vehicles")
-    ax.set_title("Queues at decision times")
+    ax.set_title(f"Queues at decision times{which}")
     ax.legend(loc="upper right", fontsize="small")
     save(fig, "queues.png")
 
@@ -155,15 +166,24 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
         ax.scatter(times, [k] * len(times), s=10)
     ax.set_yticks(range(len(shown)), shown)
     ax.set_xlabel("simulation time (s)")
-    ax.set_title("Decisions with an emergency vehicle approaching")
+    ax.set_title(f"Decisions with an emergency vehicle approaching{which}")
     save(fig, "emergency_passages.png")
     return paths
+
+
+def _plain(value: Any) -> str:
+    """A summary value as a reader wants it: "a 3, b 4" for a mapping, "x, y" for a list."""
+    if isinstance(value, dict):
+        return ", ".join(f"{k} {_plain(v)}" for k, v in value.items()) or "none"
+    if isinstance(value, list | tuple):
+        return ", ".join(_plain(v) for v in value) or "none"
+    return str(value)
 
 
 def report(trace: Path, out_dir: Path | None = None, pictures: int = 0) -> str:
     records = read_records(trace)
     summary = summarise(records, run_horizon(trace.parent))
-    lines = [f"{k}: {v}" for k, v in summary.items()]
+    lines = [f"{k}: {_plain(v)}" for k, v in summary.items()]
     paths = plot(records, out_dir or trace.parent) if records else []
     if paths:
         lines.append("plots: " + ", ".join(str(p) for p in paths))

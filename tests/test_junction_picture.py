@@ -159,3 +159,17 @@ def test_the_agent_keeps_pictures_that_the_report_lists(tmp_path: Path, capsys) 
     assert main([*argv[:-2], "--horizon", "30", "--out", str(bare)]) == 0
     assert main(["report", str(bare / "trace.jsonl"), "--pictures", "2"]) == 2
     assert "run lalight agent with --pictures N" in capsys.readouterr().err
+
+
+def test_report_plots_name_the_busiest_junctions_and_print_no_python_values() -> None:
+    """On ingolstadt21 the plots showed the first 6 of 21 junctions by name, silently, and the
+    report printed Python dicts."""
+    from client_examples.trace_report import _plain, plotted_junctions
+
+    by_junction = {f"L{k}": [{"queue_total": k}] for k in range(1, 22)}
+    shown, which = plotted_junctions(by_junction)
+    assert shown == ["L16", "L17", "L18", "L19", "L20", "L21"]
+    assert which == " (6 busiest of 21 junctions)"
+    assert plotted_junctions({"J": [{"queue_total": 0}]}) == (["J"], "")
+    assert _plain({"get_occupancy": 3, "step": 2}) == "get_occupancy 3, step 2"
+    assert _plain([]) == "none" and _plain(4.5) == "4.5"
