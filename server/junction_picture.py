@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import math
+import textwrap
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -18,6 +19,7 @@ APPROACH_M = 80.0  # metres of each incoming lane drawn back from its stop line
 EXIT_M = 30.0  # metres of each outgoing lane drawn
 MIN_WINDOW_M = 120.0  # the picture spans at least this much
 SIZE_PX = 360
+CAPTION_CHARS = 68  # of the 8-point caption that fit across SIZE_PX
 COLOURS = {"G": "#1a9e2f", "g": "#8fd19e", "y": "#f2c200", "r": "#d62728", "": "#9e9e9e"}
 RANK = "rygG"  # a lane used by several movements shows its most permissive signal
 
@@ -115,10 +117,15 @@ def draw_junction(
     _square_window(ax, lanes)
     ax.axis("off")
     # as written: SUMO ids may hold "$", which matplotlib would read as mathtext and fail on
-    ax.set_title(title, fontsize=8, parse_math=False)
+    ax.set_title(caption_lines(title), fontsize=8, parse_math=False)
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=90)
     return buffer.getvalue()
+
+
+def caption_lines(title: str) -> str:
+    """The caption in lines that fit the picture's width (one long line was clipped)."""
+    return "\n".join(textwrap.wrap(title, CAPTION_CHARS)) or title
 
 
 def _square_window(ax, lanes: Sequence[LaneDrawing]) -> None:

@@ -173,3 +173,12 @@ def test_report_plots_name_the_busiest_junctions_and_print_no_python_values() ->
     assert plotted_junctions({"J": [{"queue_total": 0}]}) == (["J"], "")
     assert _plain({"get_occupancy": 3, "step": 2}) == "get_occupancy 3, step 2"
     assert _plain([]) == "none" and _plain(4.5) == "4.5"
+
+
+def test_a_long_caption_is_wrapped_to_the_pictures_width() -> None:
+    from server.junction_picture import CAPTION_CHARS, caption_lines
+
+    caption = "J22 t=600: P3 green 12 s; " + "emv1 approaching from E1 at 80 m, " * 4
+    lines = caption_lines(caption).splitlines()
+    assert len(lines) > 1 and all(len(line) <= CAPTION_CHARS for line in lines)
+    assert " ".join(lines) == " ".join(caption.split())
