@@ -8,10 +8,14 @@ right turns) are kept as permissive movements and do not define phases.
 
 from __future__ import annotations
 
+import functools
+import logging
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+
+log = logging.getLogger("lalight.network")
 
 DIRECTION_NAMES = {"s": "s", "l": "l", "L": "l", "r": "r", "R": "r", "t": "t"}
 GREEN = "Gg"
@@ -19,6 +23,10 @@ GREEN = "Gg"
 
 class NetworkError(ValueError):
     """The network file cannot be used (unreadable, malformed, no traffic lights)."""
+
+
+class NoGreenPhase(NetworkError):
+    """A light's program has no green phase to choose: it is left to its program."""
 
 
 @dataclass(frozen=True)
@@ -138,6 +146,9 @@ class NetworkModel:
     # the timing and phase set it is run under when not the defaults ("resco", "pairs",
     # "resco+pairs"): what ``auto`` finds its calibration by
     regime: str = ""
+    # lights whose program has no green phase to choose (all green, or all red): SUMO runs
+    # their own program, and no controller, tool or interlock drives them
+    left_to_program: tuple[str, ...] = ()
 
     @property
     def phase_set(self) -> str:
@@ -297,6 +308,7 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
             links_by_tl.setdefault(tl, {}).setdefault(index, []).append(link)
 
     junctions: dict[str, Junction] = {}
+    left: list[str] = []  # lights left to their own program
     programs: dict[str, ET.Element] = {}
     for tl in root.iter("tlLogic"):
         programs.setdefault(tl.get("id", ""), tl)  # the first program of each light is used
@@ -307,7 +319,12 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
         program = tuple(
             (p.get("state", ""), float(p.get("duration", "0"))) for p in logic.iter("phase")
         )
-        junctions[tl_id] = derive_junction(tl_id, program, links, lanes)
+        try:
+            junctions[tl_id] = derive_junction(tl_id, program, links, lanes)
+        except NoGreenPhase:  # nothing to choose there (netgenerate's corners): SUMO runs it
+            left.append(tl_id)
+    if left:
+        _say_left(str(path), tuple(left))
     if not junctions:
         raise NetworkError(
             f"{path} has no signalised junction (no <tlLogic> controlling car lanes); "
@@ -325,6 +342,19 @@ def load_network(path: str | Path, name: str | None = None) -> NetworkModel:
         name or path.name.removesuffix(".xml").removesuffix(".net"),
         {tl: links_by_tl[tl] for tl in junctions},
         edge_successors={e: frozenset(to) for e, to in successors.items()},
+        left_to_program=tuple(left),
+    )
+
+
+@functools.cache
+def _say_left(path: str, lights: tuple[str, ...]) -> None:
+    """Once per network file and process: which lights no controller drives."""
+    log.warning(
+        "%s: %d light(s) left to their own program, whose programs have no green phase to "
+        "choose: %s",
+        path,
+        len(lights),
+        ", ".join(lights),
     )
 
 
@@ -396,5 +426,5 @@ def derive_junction(
             )
         )
     if not phases:
-        raise NetworkError(f"traffic light {tl_id}: its program has no green phase")
+        raise NoGreenPhase(f"traffic light {tl_id}: its program has no green phase")
     return Junction(tl_id, tuple(movements), tuple(phases), permissive)

@@ -131,3 +131,25 @@ def test_links_from_lights_are_the_direct_links_no_longer_than_asked() -> None:
     for name in ("four_way", "three_way", "shanghai"):
         net = load_network(BUNDLED[name].net_file)
         assert all(not links for links in net.links_from_lights(150.0).values())
+
+
+def test_lights_without_a_green_phase_are_left_to_their_program_not_fatal(tmp_path, caplog):
+    """netgenerate's corner lights (one all-green phase) made the whole network refused; they
+    are left to their own program now, and named once."""
+    import subprocess
+
+    import sumo
+
+    from sumo_runtime.network_model import load_network
+
+    net = tmp_path / "g3.net.xml"
+    netgenerate = str(Path(sumo.SUMO_HOME) / "bin" / "netgenerate")
+    subprocess.run([netgenerate, "--grid", "--grid.number", "3", "--default-junction-type",
+                    "traffic_light", "-o", str(net)], check=True, capture_output=True)  # fmt: skip
+    model = load_network(net)
+    corners = ("A0", "A2", "C0", "C2")
+    assert model.left_to_program == corners
+    assert not set(corners) & set(model.junctions) and len(model.junctions) == 5
+    said = [r.getMessage() for r in caplog.records if "left to their own program" in r.message]
+    assert said == [f"{net}: 4 light(s) left to their own program, whose programs have no "
+                    "green phase to choose: A0, A2, C0, C2"]  # fmt: skip
