@@ -93,7 +93,10 @@ class EventSchedule:
             "scenario": self.scenario,
             "seed": self.seed,
             "horizon": self.horizon,
-            "emergency_vehicles": [asdict(t) for t in self.emergency_vehicles],
+            # those of the run: the bundled demand is an hour's whatever the horizon
+            "emergency_vehicles": [
+                asdict(t) for t in self.emergency_vehicles if t.depart < self.horizon
+            ],
             "incidents": [asdict(i) for i in self.incidents],
             "sensor_outages": [asdict(o) for o in self.outages],
         }

@@ -161,3 +161,16 @@ def test_a_controller_of_ones_own_runs_under_run_and_bench(tmp_path: Path) -> No
         ("tests.own_controller:not_an_advisor", "lacks decide(), reset()"),
     ):
         _one_error(_cli("run", "--network", "four_way", "--controller", bad), said)
+
+
+def test_events_json_of_a_short_run_lists_only_its_emergency_vehicles(tmp_path: Path) -> None:
+    """A 600 s run's events.json listed the hour's 29 emergency vehicles."""
+    from .test_cli_errors import _cli
+
+    run = _cli("run", "--network", "four_way", "--scenario", "emv", "--horizon", "600",
+               "--out", str(tmp_path))  # fmt: skip
+    assert run.returncode == 0, run.stderr
+    listed = json.loads((tmp_path / "events.json").read_text())["emergency_vehicles"]
+    assert listed and all(v["depart"] < 600 for v in listed)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert len(listed) >= summary["emergency_vehicles"]  # every one that drove is listed
