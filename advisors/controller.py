@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
-from sumo_runtime.static_program import StaticProgram
+from sumo_runtime.static_program import FileProgram, StaticProgram
 
 from . import ADVISORS, Advisor, controller_advisor_names, make_advisor
 from .base import decide_each
@@ -44,14 +44,17 @@ class AdvisorController:
 
 
 def signal_controller_names() -> list[str]:
-    """``static`` (the network's own program), then the advisors."""
-    return ["static", *ADVISORS]
+    """``static`` (the network's own program through the interlock), ``file_program`` (the
+    same as SUMO runs it, untouched), then the advisors."""
+    return ["static", "file_program", *ADVISORS]
 
 
 def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
     if name == "static":
         return StaticProgram(network)
+    if name == "file_program":
+        return FileProgram()
     if name in controller_advisor_names() or is_plugin(name):
         return AdvisorController(name, network, interval)
-    valid = ", ".join(["static", *controller_advisor_names()])
+    valid = ", ".join(["static", "file_program", *controller_advisor_names()])
     raise ValueError(f"unknown controller {name!r}; valid: {valid}")

@@ -42,6 +42,11 @@ def run_controller(
     if controller in MODES:
         return _run_agent(spec, controller, out, watching)
     check_weights([spec.network], [controller], spec.phases)  # before --out is touched
+    if controller == "file_program" and watching.view:
+        raise ValueError(
+            "file_program leaves the lights to SUMO, and the live view reads them through the "
+            "interlock: use --gui to watch it, or static for the view"
+        )
     clear_outputs(out, resolve_network(spec.network, list(spec.routes)).files())
     prepared = prepare_run(spec, out)
     signals = make_controller(controller, prepared.network, spec.interval)

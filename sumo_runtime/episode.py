@@ -42,6 +42,7 @@ def run_episode(sim: Simulation, controller: Controller, pace: float | None = No
     """Call the controller every ``interval`` seconds until the horizon, then close."""
     step = check_interval(controller.interval)
     pacer = Pace(pace)
+    sim.signals_driven = getattr(controller, "drives_signals", True)
     with sim:
         while not sim.done:
             controller.act(sim)

@@ -191,6 +191,9 @@ class Simulation:
         self.route_files = [Path(p) for p in route_files]
         self.additional_files = [Path(p) for p in additional_files]
         self.tripinfo = self.out_dir / "tripinfo.xml"
+        # False: SUMO runs every light's own program from the file, untouched by the
+        # interlocks (``static_program.FileProgram``); set before the start
+        self.signals_driven = True
         self.interlocks = {
             jid: SignalInterlock(
                 [p.state for p in j.phases],
@@ -316,7 +319,7 @@ class Simulation:
                 raise SimulationError(f"SUMO could not load the scenario: {why}") from None
             _open.append(self)
             self._started = True
-            for jid, il in self.interlocks.items():
+            for jid, il in self.interlocks.items() if self.signals_driven else ():
                 self.sumo.trafficlight.setRedYellowGreenState(jid, il.state)
             self._snapshot_flows()
 
@@ -373,7 +376,7 @@ class Simulation:
 
     def _one_second(self, report: StepReport) -> None:
         self._apply_incidents(report)
-        for jid, il in self.interlocks.items():
+        for jid, il in self.interlocks.items() if self.signals_driven else ():
             new_state = il.advance(self.time)
             if new_state is not None:
                 self.sumo.trafficlight.setRedYellowGreenState(jid, new_state)

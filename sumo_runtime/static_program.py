@@ -1,4 +1,5 @@
-"""Replays each junction's own signal program from the network file, through the interlock."""
+"""Each junction's own signal program from the network file: replayed through the interlock
+(``static``), or run by SUMO exactly as the file has it (``file_program``)."""
 
 from __future__ import annotations
 
@@ -29,3 +30,20 @@ class StaticProgram:
                 duration = self.durations[jid][il.phase]
                 self.rationale[jid] = f"P{il.phase + 1} ran its programmed {duration:g} s"
                 sim.request_phase(jid, (il.phase + 1) % il.num_phases)
+
+
+class FileProgram:
+    """The network file's programs exactly as SUMO runs them: their own yellows, all-reds,
+    durations and offsets (and actuation, for actuated programs). No interlock and no request
+    touches a light: what SUMO alone does with the file, for comparing against published
+    figures of the file's own program."""
+
+    name = "file_program"
+    interval = 60.0  # it decides nothing: the loop only needs to reach the horizon
+    drives_signals = False
+
+    def __init__(self) -> None:
+        self.rationale: dict[str, str] = {}
+
+    def act(self, sim: Simulation) -> None:
+        """Nothing: SUMO runs the programs."""

@@ -174,3 +174,47 @@ def test_events_json_of_a_short_run_lists_only_its_emergency_vehicles(tmp_path: 
     assert listed and all(v["depart"] < 600 for v in listed)
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert len(listed) >= summary["emergency_vehicles"]  # every one that drove is listed
+
+
+@pytest.mark.parametrize(
+    "network",
+    ["four_way", pytest.param(str(COLOGNE1 / "cologne1.sumocfg"), marks=needs_cologne1)],
+)
+def test_file_program_is_each_lights_program_as_sumo_runs_it(network: str, tmp_path: Path):
+    """``static`` replays the programs through the interlock (its 3 s yellows, not cologne1's
+    5 s); ``file_program`` leaves every light to SUMO: each state SUMO shows is one of the
+    file's, held for exactly the file's duration."""
+    import xml.etree.ElementTree as ET
+
+    from advisors.controller import make_controller
+    from sumo_runtime.episode import run_episode
+    from sumo_runtime.run_setup import prepare_run
+    from sumo_runtime.run_spec import RunSpec
+
+    prepared = prepare_run(RunSpec(network=network, horizon=600), tmp_path)
+    programs = {
+        tl.get("id"): [(p.get("state"), float(p.get("duration"))) for p in tl.iter("phase")]
+        for tl in ET.parse(prepared.network.path).getroot().iter("tlLogic")
+    }
+    shown: dict[str, list[str]] = {jid: [] for jid in prepared.network.junctions}
+
+    def watch(sim) -> None:
+        for jid in shown:
+            shown[jid].append(sim.sumo.trafficlight.getRedYellowGreenState(jid))
+
+    sim = prepared.simulation()
+    sim.on_second.append(watch)
+    metrics = run_episode(sim, make_controller("file_program", prepared.network))
+    assert metrics.vehicles > 0
+    for jid, states in shown.items():
+        runs, previous = [], None
+        for state in states:
+            if state == previous:
+                runs[-1][1] += 1
+            else:
+                runs.append([state, 1])
+                previous = state
+        durations = dict(programs[jid])
+        assert all(state in durations for state, _ in runs), jid
+        whole = runs[1:-1]  # the first and the last may be cut by the run's start and end
+        assert whole and all(n == durations[state] for state, n in whole), (jid, whole[:6])
