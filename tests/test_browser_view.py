@@ -117,6 +117,7 @@ def test_the_page_follows_the_simulation_in_a_real_browser(served, page) -> None
     page.wait_for_function(f"document.querySelectorAll('{rows}').length === {len(names)}")
     assert [r.get_attribute("data-junction") for r in page.query_selector_all(rows)] == names
     assert shown_time(page) == "t = 0 s"
+    assert page.inner_text("#hint") == "waiting for a client to step the run"
     assert phase_shown(page, chosen) == "P1"
 
     async def two_steps(c: Client) -> tuple[str, str]:
@@ -138,6 +139,7 @@ def test_the_page_follows_the_simulation_in_a_real_browser(served, page) -> None
         "document.querySelector('#clock').textContent === 't = 60 s'", timeout=WAIT_MS
     )
     assert phase == "P2" and phase_shown(page, chosen) == phase
+    assert page.inner_text("#hint") == ""
     newest_row = page.query_selector("#decisions tr")
     assert newest_row is not None and explanation in newest_row.inner_text()
     assert page.inner_text("#jtitle").startswith(f"{chosen} (")
