@@ -34,7 +34,7 @@ from server.http_transport import TOKEN_ENV, load_token
 from server.settings import AUTOPILOT
 from sumo_runtime.events import parse_scenario
 from sumo_runtime.metrics import Metrics
-from sumo_runtime.run_setup import SERVER_FOLDER, clear_outputs
+from sumo_runtime.run_setup import SERVER_FOLDER, check_inputs, check_run, clear_outputs
 from sumo_runtime.run_spec import RunSpec, finite
 from sumo_runtime.run_summary import AgentFigures, RunSummary
 from sumo_runtime.sources import resolve_network
@@ -325,7 +325,9 @@ def run_agent(
         pace=options.pace,
     )
     inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
-    if not options.url:  # our own server's autopilot: its weights, before --out is touched
+    if not options.url:  # our own server's run and autopilot, before --out is touched
+        check_inputs(out, inputs)
+        check_run(spec)
         check_weights([spec.network], [options.autopilot], spec.phases)
     clear_outputs(out, inputs)
     out.mkdir(parents=True, exist_ok=True)

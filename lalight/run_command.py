@@ -12,7 +12,7 @@ from pathlib import Path
 from advisors.controller import make_controller
 from client_examples.modes import MODES
 from sumo_runtime.episode import run_episode
-from sumo_runtime.run_setup import clear_outputs, prepare_run
+from sumo_runtime.run_setup import check_inputs, check_run, clear_outputs, prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import RunSummary
 from sumo_runtime.sources import resolve_network
@@ -47,8 +47,11 @@ def run_controller(
             "file_program leaves the lights to SUMO, and the live view reads them through the "
             "interlock: use --gui to watch it, or static for the view"
         )
-    clear_outputs(out, resolve_network(spec.network, list(spec.routes)).files())
-    prepared = prepare_run(spec, out)
+    inputs = resolve_network(spec.network, list(spec.routes)).files()
+    check_inputs(out, inputs)
+    network = check_run(spec)  # a mistake in the network or its demand: the folder untouched
+    clear_outputs(out, inputs)
+    prepared = prepare_run(spec, out, network=network)
     signals = make_controller(controller, prepared.network, spec.interval)
     if watching.view:
         from server.watched_run import run_watched, watched  # loads the web server

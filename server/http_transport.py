@@ -9,7 +9,7 @@ import logging
 import math
 import os
 import socket
-from collections.abc import MutableMapping
+from collections.abc import Callable, MutableMapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -315,8 +315,9 @@ class _KeepStartupError:
     failing to load its scenario) for ``serve_http`` to raise, where uvicorn would log its
     traceback and exit."""
 
-    def __init__(self, app: ASGIApp):
+    def __init__(self, app: ASGIApp, ready: Callable[[], None] = lambda: None):
         self.app = app
+        self.ready = ready  # called once the scenario is loaded and requests are served
         self.error: Exception | None = None
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
@@ -328,6 +329,8 @@ class _KeepStartupError:
             if message["type"] == "lifespan.startup.failed":
                 message = {"type": message["type"], "message": ""}  # the traceback
             await send(message)
+            if message["type"] == "lifespan.startup.complete":
+                self.ready()
 
         try:
             await self.app(scope, receive, send_quietly)
@@ -365,11 +368,13 @@ def serve_http(
     limits: HttpLimits = HttpLimits(),
 ) -> None:
     """Serve until stopped; raises what made the server fail to start."""
-    app = _KeepStartupError(http_app(server, host, port, token, extra_hosts, limits))
-    sock = listening_socket(host, port)
     base = f"http://{f'[{host}]' if ':' in host else host}:{port}"
     view = f"{base}{VIEW}" + ("?token=TOKEN" if token else "")
-    log.info("MCP at %s/mcp; live view at %s", base, view)
+    app = _KeepStartupError(
+        http_app(server, host, port, token, extra_hosts, limits),
+        lambda: log.info("MCP at %s/mcp; live view at %s", base, view),
+    )
+    sock = listening_socket(host, port)
     config = uvicorn.Config(app, host=host, port=port, log_level="warning", lifespan="on")
     # configured by Config: the error is raised below instead
     logging.getLogger("uvicorn.error").addFilter(_not_startup_failed)

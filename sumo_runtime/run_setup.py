@@ -76,11 +76,9 @@ def output_folder(text: str, flag: str = "--out") -> Path:
     return path
 
 
-def clear_outputs(folder: Path, inputs: Iterable[Path] = ()) -> None:
-    """Remove what an earlier run wrote into ``folder`` (and its ``sim`` folder), so a rerun,
-    even one that fails, never leaves an old summary beside new events. ValueError when one of
-    ``inputs`` is such a file: the run would delete or overwrite what it reads. Not for a
-    folder a simulation is running in (SUMO still writes its files)."""
+def check_inputs(folder: Path, inputs: Iterable[Path] = ()) -> dict[Path, Path]:
+    """What a run writes into ``folder`` (resolved path -> path); ValueError when one of
+    ``inputs`` is such a file: the run would delete or overwrite what it reads."""
     folder = Path(folder)
     ours = {
         (base / name).resolve(): base / name
@@ -93,10 +91,31 @@ def clear_outputs(folder: Path, inputs: Iterable[Path] = ()) -> None:
                 f"{f} is an output of a run into {folder}, which a new run there replaces: "
                 "copy it elsewhere or choose another --out"
             )
+    return ours
+
+
+def clear_outputs(folder: Path, inputs: Iterable[Path] = ()) -> None:
+    """Remove what an earlier run wrote into ``folder`` (and its ``sim`` folder), so a rerun,
+    even one that fails, never leaves an old summary beside new events. ValueError when one of
+    ``inputs`` is such a file: the run would delete or overwrite what it reads. Not for a
+    folder a simulation is running in (SUMO still writes its files)."""
+    ours = check_inputs(folder, inputs)
     for path in ours.values():
         path.unlink(missing_ok=True)
     with contextlib.suppress(OSError):  # kept when it holds files of its own
-        (folder / SERVER_FOLDER).rmdir()
+        (Path(folder) / SERVER_FOLDER).rmdir()
+
+
+def check_run(spec: RunSpec) -> NetworkModel:
+    """The spec's network, once it and its own demand are known to be usable: what
+    ``prepare_run`` would refuse (a network, a route file, a scenario) refused here, before
+    an output folder is touched. Writes nothing."""
+    parse_scenario(spec.scenario)
+    source = resolve_network(spec.network, list(spec.routes))
+    model = source.model(spec.phases, spec.timing)
+    if source.bundled is None:
+        check_routes(list(source.route_files), model, source.additional_files)
+    return model
 
 
 def prepare_run(

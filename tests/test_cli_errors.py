@@ -390,20 +390,31 @@ def test_serve_that_cannot_load_says_so_in_one_line(files: dict[str, str], tmp_p
 @pytest.mark.slow
 def test_agent_tells_why_its_server_did_not_start(files: dict[str, str], tmp_path: Path) -> None:
     out = tmp_path / "agent"
+    out.mkdir()
+    (out / "summary.json").write_text("{}")  # an earlier run's
+    # a mistake in the demand is found before the folder is touched
     proc = _cli("agent", "--network", files["net"], "--routes", files["ghost"], "--out", str(out))
     _one_error(proc, "vehicle 'v1' uses edge 'ghost1'")
+    assert [p.name for p in out.iterdir()] == ["summary.json"]
+    # one only SUMO finds, as it loads the run: the server's own error line
+    proc = _cli("agent", "--network", str(_sumo_refuses(tmp_path)), "--out", str(out))
+    _one_error(proc, "The lane ghost_0 to use within the busStop")
     assert "lalight serve: error:" in (out / "server.log").read_text()
     assert not (out / "summary.json").exists()
 
 
 @pytest.mark.slow
-def test_failed_rerun_leaves_no_earlier_result(tmp_path: Path) -> None:
+def test_failed_rerun_leaves_no_earlier_result(files: dict[str, str], tmp_path: Path) -> None:
     out = tmp_path / "run"
     assert (
         _cli("run", "--network", "four_way", "--horizon", "30", "--out", str(out)).returncode == 0
     )
     assert (out / "summary.json").exists()
     (out / "events.json").write_text("old")
+    ghost = _cli("run", "--network", files["net"], "--routes", files["ghost"], "--out", str(out))
+    _one_error(ghost, "vehicle 'v1' uses edge 'ghost1'")  # found before the folder is touched
+    assert (out / "summary.json").exists() and (out / "events.json").read_text() == "old"
+    # one only SUMO finds as it loads the run: the earlier result must not pass for its
     proc = _cli("run", "--network", str(_sumo_refuses(tmp_path)), "--out", str(out))
     _one_error(proc, "The lane ghost_0 to use within the busStop")
     assert not (out / "summary.json").exists()
