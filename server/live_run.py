@@ -48,6 +48,7 @@ QUEUES_SHOWN = 3  # longest queues in get_network_situation
 FED_WITHIN = 500.0  # m through unsignalised junctions within which a light feeds the next
 BACK_SLACK_M = 10.0  # m short of a link's detected length a queue still counts as filling it
 OVERRIDES_KEPT = 20  # notices kept for a client that does not step
+VIEW_HISTORY = 300  # samples of the running metrics kept for the live view's charts
 
 
 class LiveRun:
@@ -57,6 +58,9 @@ class LiveRun:
         self.serial = next(LiveRun._loaded)
         # per client: its requests another client replaced, told at its next step
         self.overridden: dict[str, deque[str]] = {}
+        # the running metrics each time the live view read them (time, metrics): a page
+        # opened later, or reloaded, charts them from there (nothing is read for it otherwise)
+        self.view_history: deque[tuple[float, dict]] = deque(maxlen=VIEW_HISTORY)
         self.spec = prepared.spec
         self.settings = settings
         self.prepared = prepared

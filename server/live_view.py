@@ -87,6 +87,9 @@ def state_facts(run: LiveRun) -> StateFacts | dict[str, Any]:
     signals = {
         jid: (il.phase, il.stage.value != "green", il.state) for jid, il in sim.interlocks.items()
     }
+    metrics = sim.live_metrics().as_dict()
+    if not run.view_history or run.view_history[-1][0] < sim.time:
+        run.view_history.append((sim.time, metrics))
     return StateFacts(
         run=run,
         time=sim.time,
@@ -95,7 +98,7 @@ def state_facts(run: LiveRun) -> StateFacts | dict[str, Any]:
         signals=signals,
         unusual=run.get_network_situation().unusual,
         decisions=list(run.log.entries),
-        metrics=sim.live_metrics().as_dict(),
+        metrics=metrics,
         emergency=[list(p) for p in sim.emergency_positions()],
     )
 
@@ -141,3 +144,8 @@ def state_json(facts: StateFacts | dict[str, Any]) -> dict[str, Any]:
         "emergency": facts.emergency,
         "junctions": junctions,
     }
+
+
+def view_history(run: LiveRun) -> dict[str, Any]:
+    """The running metrics as the view has read them so far, oldest first."""
+    return {"run": run_id(run), "samples": [{"time": t, "metrics": m} for t, m in run.view_history]}

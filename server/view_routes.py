@@ -169,6 +169,17 @@ def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[s
         facts, build = live_view.state_facts, live_view.state_json
         return await bounded(lambda: run_json("state", facts, build, lasting=False))
 
+    async def history(_: Request) -> Response:
+        # what the view has read of the running metrics: small, and never made anew
+        async def respond() -> Response:
+            try:
+                past = await holder.call(lambda: live_view.view_history(holder.current()))
+                return JSONResponse(past)
+            except UserError as exc:
+                return JSONResponse({"error": str(exc)}, status_code=503)
+
+        return await bounded(respond)
+
     async def junction(request: Request) -> Response:
         # the junction's detail: render_junction's picture, drawn by the same renderer
         name = request.query_params.get("name", "")
@@ -191,5 +202,6 @@ def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[s
         VIEW: page,
         f"{VIEW}/network": network,
         f"{VIEW}/state": state,
+        f"{VIEW}/history": history,
         f"{VIEW}/junction": junction,
     }

@@ -164,3 +164,41 @@ def test_lalight_run_view_serves_any_controller_and_changes_no_number(tmp_path) 
     same = json.loads((tmp_path / "plain" / "summary.json").read_text())
     assert json.loads((viewed / "summary.json").read_text()) == same and same["vehicles"] > 0
     assert final["time"] == 120 and final["metrics"]["att"] == same["att"]
+
+
+def test_the_view_keeps_the_metrics_it_read_for_a_page_opened_later() -> None:
+    """The page charted only what it had seen since it was opened; the server now keeps what
+    the view read of the running metrics, and a page starts its charts from there."""
+    import anyio
+    import httpx2
+    from starlette.applications import Starlette
+    from starlette.routing import Route
+
+    from server.session import Session
+    from server.view_routes import SharedViews, view_handlers
+    from sumo_runtime.run_spec import RunSpec
+
+    session = Session(RunSpec(network="four_way", horizon=600))
+    session.load()
+    now = [0.0]
+    views = SharedViews(clock=lambda: now[0])
+    app = Starlette(routes=[Route(p, h) for p, h in view_handlers(session, views).items()])
+
+    async def get(path: str) -> dict:
+        transport = httpx2.ASGITransport(app=app)
+        async with httpx2.AsyncClient(transport=transport, base_url="http://view") as http:
+            return (await http.get(path)).json()
+
+    try:
+        for _ in range(3):
+            anyio.run(get, "/view/state")
+            anyio.run(session.call, lambda: session.current().step(60))
+            now[0] += 100.0  # past the view's pause
+        past = anyio.run(get, "/view/history")
+        state = anyio.run(get, "/view/state")
+        assert past["run"] == state["run"]
+        assert [s["time"] for s in past["samples"]] == [0.0, 60.0, 120.0]
+        assert past["samples"][-1]["metrics"]["vehicles"] > 0
+        assert anyio.run(get, "/view/history")["samples"][-1]["time"] == 180.0  # the read above
+    finally:
+        session.close()
