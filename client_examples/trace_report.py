@@ -14,6 +14,8 @@ from .decision_trace import LATER_FIELDS, DecisionRecord
 
 FIELDS = tuple(f.name for f in fields(DecisionRecord) if f.name not in LATER_FIELDS)
 JUNCTIONS_PLOTTED = 6  # junctions a plot shows at most
+PHASE_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                 "#bcbd22", "#17becf", "#d62728")  # fmt: skip
 
 
 def read_records(trace: Path) -> list[dict[str, Any]]:
@@ -109,6 +111,7 @@ def plotted_junctions(by_junction: dict[str, list[dict[str, Any]]]) -> tuple[lis
 def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
 
     out_dir.mkdir(parents=True, exist_ok=True)
     by_junction: dict[str, list[dict[str, Any]]] = defaultdict(list)
@@ -126,25 +129,27 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
         fig.savefig(path, dpi=110)
         paths.append(path)
 
-    fig = Figure(figsize=(10, 1.6 + 1.4 * len(shown)))
-    for k, jid in enumerate(shown, start=1):
-        ax = fig.add_subplot(len(shown), 1, k)
+    # one band per junction, coloured by the phase chosen, from each decision to the next:
+    # an hour of 5 s decisions stays readable, where a step line of them was a solid block
+    fig = Figure(figsize=(10, 1.4 + 0.5 * len(shown)))
+    ax = fig.add_subplot(1, 1, 1)
+    colours = {}
+    for row, jid in enumerate(shown):
         rs = by_junction[jid]
-        ax.step([r["time"] for r in rs], [int(r["phase_id"][1:]) for r in rs], where="post")
-        fb = [r for r in rs if r["fallback"]]
-        ax.scatter(
-            [r["time"] for r in fb],
-            [int(r["phase_id"][1:]) for r in fb],
-            color="red",
-            s=12,
-            label="fallback",
-            zorder=3,
-        )
-        top = max(int(r["phase_id"][1:]) for r in rs)
-        ax.set_yticks(range(1, top + 1), [f"P{i}" for i in range(1, top + 1)])
-        ax.set_ylabel(jid)
-    fig.axes[-1].set_xlabel("simulation time (s)")
-    fig.suptitle(f"Phase chosen at each decision (red: fallback decisions){which}")
+        ends = [r["time"] for r in rs[1:]] + [rs[-1]["time"] + rs[-1].get("interval", 5.0)]
+        for r, end in zip(rs, ends, strict=True):
+            phase = r["phase_id"]
+            colour = colours.setdefault(phase, PHASE_COLOURS[len(colours) % len(PHASE_COLOURS)])
+            ax.broken_barh([(r["time"], end - r["time"])], (row - 0.35, 0.7), color=colour)
+        fb = [r["time"] for r in rs if r["fallback"]]
+        ax.scatter(fb, [row + 0.45] * len(fb), color="red", marker="v", s=10, zorder=3)
+    ax.set_yticks(range(len(shown)), shown)
+    ax.set_xlabel("simulation time (s)")
+    handles = [
+        Patch(color=c, label=p) for p, c in sorted(colours.items(), key=lambda x: int(x[0][1:]))
+    ]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
+    ax.set_title(f"Phase chosen at each decision (red marks: fallback decisions){which}")
     fig.tight_layout()
     save(fig, "phase_timeline.png")
 
