@@ -409,3 +409,26 @@ def test_the_junction_environment_is_registered_and_passes_gymnasiums_checks() -
         assert steps == 12 and info["episode_att"] > 0  # 60 s in decisions of 5 s
     finally:
         env.close()
+
+
+def test_the_network_environment_drives_every_light_and_passes_gymnasiums_checks() -> None:
+    import gymnasium
+    from gymnasium.utils.env_checker import check_env
+
+    from rl_training import NETWORK_ENV
+
+    env = gymnasium.make(NETWORK_ENV, spec=RunSpec(network="shanghai", horizon=60))
+    try:
+        check_env(env.unwrapped, skip_render_check=True)
+        obs, info = env.reset(seed=3)
+        assert obs.shape[0] == len(info["junctions"]) == 18
+        assert list(env.action_space.nvec) == [
+            len(env.unwrapped.sim.network.junctions[j].phases) for j in info["junctions"]
+        ]
+        steps, done, rewards = 0, False, []
+        while not done:
+            obs, reward, done, truncated, info = env.step(env.action_space.sample())
+            steps, rewards = steps + 1, [*rewards, reward]
+        assert steps == 12 and info["episode_att"] > 0 and all(r <= 0 for r in rewards)
+    finally:
+        env.close()
