@@ -44,9 +44,9 @@ class AdvisorController:
 
 
 def signal_controller_names() -> list[str]:
-    """``static`` (the network's own program through the interlock), ``file_program`` (the
-    same as SUMO runs it, untouched), then the advisors."""
-    return ["static", "file_program", *ADVISORS]
+    """``static`` (the network's own program through the interlock), the advisors, then
+    ``file_program`` (the network's own program as SUMO runs it, untouched)."""
+    return ["static", *ADVISORS, "file_program"]
 
 
 def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
@@ -56,5 +56,5 @@ def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
         return FileProgram()
     if name in controller_advisor_names() or is_plugin(name):
         return AdvisorController(name, network, interval)
-    valid = ", ".join(["static", "file_program", *controller_advisor_names()])
+    valid = ", ".join(["static", *controller_advisor_names(), "file_program"])
     raise ValueError(f"unknown controller {name!r}; valid: {valid}")

@@ -79,7 +79,7 @@ async def load_scenario(
     # no length bound in the schema (bytes in every listing): an unknown one's echo is cut
     network: str | None = None,
     scenario: Annotated[str, Field(min_length=1, max_length=40)] = "normal",
-    seed: Annotated[int, WHOLE, Field(strict=True, ge=0, le=2**31 - 1)] = 1,
+    seed: Annotated[int, Field(strict=True, ge=0, le=2**31 - 1), WHOLE] = 1,
     horizon: Annotated[float, Field(strict=True, ge=1, le=86400)] | None = None,
     detail: Detail = False,
 ) -> CallToolResult:
@@ -107,7 +107,7 @@ async def set_phase(
     junction_id: JunctionId,
     phase_id: PhaseId,
     explanation: Explanation = "",
-    hold_s: Annotated[int, WHOLE, Field(strict=True, ge=1, le=MAX_HOLD_S)] | None = None,
+    hold_s: Annotated[Annotated[int, Field(strict=True, ge=1, le=MAX_HOLD_S)] | None, WHOLE] = None,
     until_left: str | None = None,
     detail: Detail = False,
 ) -> CallToolResult:
@@ -139,7 +139,7 @@ async def set_phase(
 )
 async def step(
     ctx: Context,
-    seconds: Annotated[int, WHOLE, Field(strict=True, ge=1, le=MAX_STEP)] | None = None,
+    seconds: Annotated[Annotated[int, Field(strict=True, ge=1, le=MAX_STEP)] | None, WHOLE] = None,
     detail: Detail = False,
 ) -> CallToolResult:
     client = client_name(ctx)

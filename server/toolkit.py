@@ -53,7 +53,9 @@ def _whole(value: object) -> object:
     return int(value) if isinstance(value, float) and value.is_integer() else value
 
 
-WHOLE = BeforeValidator(_whole)  # for an int argument: integer-valued floats accepted
+# for an int argument: integer-valued floats accepted; it goes after the Field (or around
+# the Optional), where the JSON schema keeps the Field's minimum and maximum
+WHOLE = BeforeValidator(_whole)
 Explanation = Annotated[str, Field(max_length=4000)]
 
 # the destructive and idempotent hints mean nothing for a read-only tool (MCP spec): not sent

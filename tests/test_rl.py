@@ -205,22 +205,38 @@ def test_every_rl_advisor_has_one_training_recipe() -> None:
     assert tuple(RECIPES) == RL_ADVISORS
 
 
-@pytest.mark.slow
-def test_an_interrupted_training_resumes_from_its_last_validation(
-    tmp_path: Path, monkeypatch, capsys
-) -> None:
+# the training the resume tests stop after its first validation
+INTERRUPTED_SPEC = RunSpec(seed=7, horizon=600, ignore_junction_blocker=None)
+
+
+@pytest.fixture(scope="module")
+def interrupted(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The resume point of an IntelliLight training of 1,300 steps stopped by a Ctrl-C right
+    after its first validation (600 steps); each test works on a copy."""
     from rl_training import train as training
 
-    spec = RunSpec(seed=7, horizon=600, ignore_junction_blocker=None)
+    folder = tmp_path_factory.mktemp("interrupted")
     saved = training.ResumePoint.save
 
     def save_then_stop(self, *args) -> None:
         saved(self, *args)
         raise KeyboardInterrupt  # as a user's Ctrl-C right after the first validation
 
-    monkeypatch.setattr(training.ResumePoint, "save", save_then_stop)
-    with pytest.raises(KeyboardInterrupt):
-        train("intellilight", 1_300, 1, spec, out_dir=tmp_path, eval_every=600)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(training.ResumePoint, "save", save_then_stop)
+        with pytest.raises(KeyboardInterrupt):
+            train("intellilight", 1_300, 1, INTERRUPTED_SPEC, out_dir=folder, eval_every=600)
+    return folder
+
+
+@pytest.mark.slow
+def test_an_interrupted_training_resumes_from_its_last_validation(
+    tmp_path: Path, interrupted: Path, capsys
+) -> None:
+    import shutil
+
+    spec = INTERRUPTED_SPEC
+    shutil.copytree(interrupted, tmp_path, dirs_exist_ok=True)
     assert (tmp_path / "intellilight.resume.zip").is_file()
     assert not (tmp_path / "intellilight.pt").exists()  # nothing shipped from half a training
     point = tmp_path / "intellilight.resume.json"
@@ -228,7 +244,6 @@ def test_an_interrupted_training_resumes_from_its_last_validation(
     assert state["run"][-2:] == ["--ignore-junction-blocker", "never"]
     state["run"] = state["run"][:-2]  # as saved before the option, when leaving it out meant never
     point.write_text(json.dumps(state))
-    monkeypatch.setattr(training.ResumePoint, "save", saved)
     with pytest.raises(ValueError, match="differs in steps"):
         train("intellilight", 2_000, 1, spec, out_dir=tmp_path, eval_every=600, resume=True)
     record = train("intellilight", 1_300, 1, spec, out_dir=tmp_path, eval_every=600, resume=True)
@@ -311,7 +326,7 @@ class _Planted:
 
 @pytest.mark.slow
 def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
-    tmp_path: Path, monkeypatch
+    tmp_path: Path, interrupted: Path
 ) -> None:
     """--resume once unpickled the SB3 zip's ``:serialized:`` entries and the replay buffer,
     so a planted file ran code; now neither is unpickled, and a damaged file is one error
@@ -322,20 +337,10 @@ def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
 
     import cloudpickle
 
-    from rl_training import train as training
     from rl_training.resume_point import ResumeError
 
-    spec = RunSpec(seed=7, horizon=600)
-    saved = training.ResumePoint.save
-
-    def save_then_stop(self, *args) -> None:
-        saved(self, *args)
-        raise KeyboardInterrupt
-
-    monkeypatch.setattr(training.ResumePoint, "save", save_then_stop)
-    with pytest.raises(KeyboardInterrupt):
-        train("intellilight", 1_300, 1, spec, out_dir=tmp_path / "good", eval_every=600)
-    monkeypatch.setattr(training.ResumePoint, "save", saved)
+    spec = INTERRUPTED_SPEC
+    shutil.copytree(interrupted, tmp_path / "good")
     marker = tmp_path / "code-ran"
     planted = base64.b64encode(cloudpickle.dumps(_Planted(marker))).decode()
 
