@@ -194,6 +194,8 @@ class RunSummary:
             if m.stuck_at:
                 where = ", ".join(f"{light} ({n})" for light, n in m.stuck_at)
                 lines.append(f"  lights with the most of them: {where}")
+            else:  # "2 vehicles stuck" and no place: say where they are not
+                lines.append("  none of them on a light's approaches or inside a junction")
             if m.stuck_share >= DEADLOCK_SHARE:
                 lines.append(
                     f"  DEADLOCK: stuck vehicles account for {m.stuck_share:.0%} of all "

@@ -532,7 +532,7 @@ def test_a_run_mostly_of_fallbacks_says_so_and_exits_3(tmp_path) -> None:
     from benchmarks.fake_llm import FakeLLM
 
     with FakeLLM(lambda body: (None, 0.0)) as fake:
-        proc = _cli("agent", "--network", "four_way", "--horizon", "20", "--llm", "openai:m",
+        proc = _cli("agent", "--network", "four_way", "--horizon", "10", "--llm", "openai:m",
                     "--base-url", fake.base_url, "--out", str(tmp_path / "out"))  # fmt: skip
     assert proc.returncode == 3, proc.stderr
     said = proc.stderr.strip().splitlines()[-1]

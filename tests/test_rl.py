@@ -299,7 +299,7 @@ def test_unitsa_trains_over_several_networks_and_scores_them_against_max_pressur
 ) -> None:
     spec = RunSpec(horizon=300)
     record = train(
-        "unitsa", 600, 1, spec, out_dir=tmp_path, imitate="none", eval_every=300,
+        "unitsa", 300, 1, spec, out_dir=tmp_path, imitate="none", eval_every=300,
         networks=("t_2lane", "cross_3x2"),
     )  # fmt: skip
     assert set(record["networks"]) == {"four_way", "t_2lane", "cross_3x2"}

@@ -108,3 +108,11 @@ def test_the_summary_lines_say_one_vehicle_and_no_emergency_figures_without_any(
     with_emv = Metrics(40.0, 3.0, 30.0, 1.0, 20, 2, 20, 0)
     text = RunSummary("four_way", "emv", "static", 1, 600.0, with_emv, 1, 0, 0.0, False).text()
     assert "20 vehicles (2 emergency)" in text and "AETT 30.0 s   AEWT 1.0 s" in text
+
+
+def test_stuck_vehicles_away_from_every_light_are_said_to_be() -> None:
+    """ "2 vehicles stuck" with no place said nothing of where they were."""
+    away = Metrics(40.0, 3.0, 0.0, 0.0, 10, 0, 8, 2, 2, 0, 320.0, 0.1)
+    text = RunSummary("four_way", "normal", "static", 1, 600.0, away, 1, 0, 0.0, False).text()
+    assert "2 vehicles stuck" in text
+    assert "none of them on a light's approaches or inside a junction" in text
