@@ -11,13 +11,9 @@ scaling (the demand of the episode scaled at random) and noise on the matrix.
 
 from __future__ import annotations
 
-import shutil
-import tempfile
 from collections.abc import Sequence
 from dataclasses import replace
-from pathlib import Path
 
-import gymnasium as gym
 import numpy as np
 
 from advisors.max_pressure import MaxPressure
@@ -25,14 +21,12 @@ from advisors.rl.junction_matrix import MAX_MOVEMENTS
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
-from sumo_runtime.simulation import Simulation
 
 from .encodings import Augmentation, Encoding, Episode, UniTSAEncoding
+from .simulated_env import SimulatedEnv
 
 
-class JunctionEnv(gym.Env):
-    metadata = {"render_modes": []}
-
+class JunctionEnv(SimulatedEnv):
     def __init__(
         self,
         spec: RunSpec | Sequence[RunSpec] | None = None,
@@ -43,7 +37,7 @@ class JunctionEnv(gym.Env):
         """``spec``: the network, scenario, horizon and timings of every episode, or several
         of them (same decision interval), one drawn per episode; each episode draws its own
         simulation seed from ``seed``."""
-        self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))  # first: __del__ removes it
+        super().__init__()
         specs = [RunSpec()] if spec is None else [spec] if isinstance(spec, RunSpec) else spec
         if not specs:
             raise ValueError("no network to train on")
@@ -57,7 +51,6 @@ class JunctionEnv(gym.Env):
         self.rng = np.random.default_rng(seed)
         self.observation_space = self.encoding.observation_space
         self.action_space = self.encoding.action_space
-        self.sim: Simulation | None = None
         self.obs: JunctionObservation | None = None  # the observation the last step ended on
         self.junction = ""
         self.neighbours: dict[str, MaxPressure] = {}  # the other junctions, and who drives them
@@ -108,16 +101,6 @@ class JunctionEnv(gym.Env):
         self.sim.step(self.interval)
         self.obs = obs = self.sim.observe(self.junction)
         reward = self.encoding.reward(obs, target is not None)
-        done, info = self.sim.done, {}
-        if done:  # the hour's ATT, for the trainer's progress line
-            info["episode_att"] = self.sim.close().att
-            self.sim = None
+        done = self.sim.done
+        info = self.end_episode() if done else {}
         return self._frame(obs), reward, done, False, info
-
-    def close(self) -> None:
-        if self.sim is not None:
-            self.sim.close()
-            self.sim = None
-
-    def __del__(self) -> None:
-        shutil.rmtree(self.tmp, ignore_errors=True)

@@ -11,10 +11,7 @@ number of halting vehicles per junction after the decision interval.
 
 from __future__ import annotations
 
-import shutil
-import tempfile
 from dataclasses import replace
-from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -24,8 +21,9 @@ from advisors.rl.junction_matrix import MAX_MOVEMENTS
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
-from sumo_runtime.simulation import Simulation
 from sumo_runtime.sources import resolve_network
+
+from .simulated_env import SimulatedEnv
 
 FEATURES = 2 * MAX_MOVEMENTS + MAX_PHASES  # per junction
 MAX_HALTING = 1000.0  # vehicles: more than any movement's detected lanes hold
@@ -41,11 +39,9 @@ def junction_features(obs: JunctionObservation) -> np.ndarray:
     return row
 
 
-class NetworkEnv(gym.Env):
-    metadata = {"render_modes": []}
-
+class NetworkEnv(SimulatedEnv):
     def __init__(self, spec: RunSpec | None = None, seed: int = 0):
-        self.tmp = Path(tempfile.mkdtemp(prefix="lalight-rl-"))  # first: __del__ removes it
+        super().__init__()
         self.run_spec = spec or RunSpec()
         network = resolve_network(self.run_spec.network, list(self.run_spec.routes)).model(
             self.run_spec.phases, self.run_spec.timing
@@ -57,7 +53,6 @@ class NetworkEnv(gym.Env):
         self.observation_space = gym.spaces.Box(-1.0, MAX_HALTING, shape, dtype=np.float32)
         self.interval = self.run_spec.steps_per_decision
         self.rng = np.random.default_rng(seed)
-        self.sim: Simulation | None = None
 
     def _observe(self) -> tuple[np.ndarray, float]:
         """The observation, and the mean halting vehicles per junction (sensors' view)."""
@@ -85,16 +80,6 @@ class NetworkEnv(gym.Env):
             self.sim.request_phase(jid, int(phase))
         self.sim.step(self.interval)
         rows, halting = self._observe()
-        done, info = self.sim.done, {}
-        if done:
-            info["episode_att"] = self.sim.close().att
-            self.sim = None
+        done = self.sim.done
+        info = self.end_episode() if done else {}
         return rows, -halting, done, False, info
-
-    def close(self) -> None:
-        if self.sim is not None:
-            self.sim.close()
-            self.sim = None
-
-    def __del__(self) -> None:
-        shutil.rmtree(self.tmp, ignore_errors=True)

@@ -33,7 +33,7 @@ from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
 from advisors.rl.weights_folders import user_weights
 from sumo_runtime.child_process import ctrl_c_held_from_children
-from sumo_runtime.run_setup import prepare_run
+from sumo_runtime.run_setup import check_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
@@ -423,9 +423,8 @@ def train(
     if len(specs) > 1 and imitate and imitate not in TEACHERS:
         valid = ", ".join(TEACHERS)
         raise ValueError(f"on several networks the warm start's teacher must be one of: {valid}")
-    with tempfile.TemporaryDirectory(prefix="lalight-check-") as scratch:
-        for s in specs:  # a mistake in a network or its demand: one error here, not a worker's
-            prepare_run(s, Path(scratch))
+    for s in specs:  # a mistake in a network or its demand: one error here, not a worker's
+        check_run(s)
     out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
     out_dir.mkdir(parents=True, exist_ok=True)
     point = ResumePoint(out_dir, advisor)
