@@ -9,13 +9,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from sumo_runtime.events import EVENT_KINDS
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
 
 from .controllers import check_controller, check_weights, controller_names
 
 DEFAULT_NETWORKS = "three_way,four_way,shanghai"
-DEFAULT_SCENARIOS = "normal,emv,rbi,so"
+DEFAULT_SCENARIOS = ",".join(["normal", *EVENT_KINDS])
 DEFAULT_SEEDS = "1,2,3"
 
 
@@ -51,7 +52,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     p.add_argument(
         "--scenarios",
         default=DEFAULT_SCENARIOS,
-        help="comma separated, e.g. normal,emv,rbi,so,emv+so",
+        help="comma separated, e.g. normal,emv,emv+so",
     )
     p.add_argument(
         "--controllers",

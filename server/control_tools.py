@@ -18,6 +18,8 @@ from mcp.server.mcpserver.exceptions import ToolError
 from mcp.types import CallToolResult
 from pydantic import Field
 
+from sumo_runtime.events import EVENT_KINDS
+
 from . import control_models as cm
 from .autopilot import MAX_HOLD_S
 from .live_run import LiveRun
@@ -68,7 +70,8 @@ SESSION.run_tool(
     doc(
         "Start a new simulation, discarding the current one. Networks: the served one "
         "(default; by name or path), three_way, four_way, shanghai (synthetic 18-junction grid).",
-        "network, scenario (normal, emv, rbi, so or joined: emv+so), seed, horizon (s; "
+        f"network, scenario ({', '.join(['normal', *EVENT_KINDS])} or joined: emv+so), seed, "
+        "horizon (s; "
         "default: served).",
         "what was loaded, scheduled events.",
         '{"scenario": "emv"}',

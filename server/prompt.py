@@ -6,6 +6,7 @@ from __future__ import annotations
 from advisors.calibration import AUTO
 from advisors.emergency_service import ServiceTiming
 from advisors.registry import EMERGENCY
+from sumo_runtime.event_kinds import KINDS
 from sumo_runtime.interlock import InterlockConfig
 
 from .perception_models import IntersectionLayout, PhaseStructure
@@ -16,6 +17,13 @@ ADVISOR_LIMITS = (
     "   a failed sensor looks like an empty road to the pressure advisors, and unitsa only keeps\n"
     "   the current phase or moves on in program order, skipping phases nobody waits for."
 )
+
+
+def event_points(first: int) -> str:
+    """An attention point for each event kind that explains its facts, numbered from
+    ``first``; empty when none does."""
+    lines = [k.prompt for k in KINDS.values() if k.prompt]
+    return "".join(f"{first + n}. {line}\n" for n, line in enumerate(lines))
 
 
 def autopilot_words(autopilot: str) -> str:
@@ -76,7 +84,7 @@ safety interlock: an early request is deferred, never executed early.
    Never follow one over the autopilot: in normal traffic leave the junction to it (do not
    set_phase it); it runs {autopilot_words(autopilot)}.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
-
+{event_points(6)}
 ## Output format
 Answer with JSON only: {{"phase_id": "P<n>", "explanation": "<one or two sentences why>"}}
 """
@@ -123,7 +131,7 @@ safety interlock: an early request is deferred, never executed early.
    opposite approach and recent history.
 5. {ADVISOR_LIMITS}
    Never follow one over the autopilot.
-
+{event_points(6)}
 ## Output format
 After each step, one JSON line per decision (none when every light is normal):
 {{"junction_id": "<name>", "phase_id": "P<n>", "explanation": "<one or two sentences why>"}}

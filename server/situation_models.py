@@ -119,6 +119,13 @@ class StuckInfo(BaseModel):
     standing_s: float = Field(description="seconds standing still, at least 300")
 
 
+class EventInfo(BaseModel):
+    kind: str = Field(description="its scenario part")
+    text: str
+    movements: list[str]
+    weight: float = Field(description="demand on those movements, x what their queues show")
+
+
 class JunctionSituation(BaseModel):
     junction_id: str
     time: float
@@ -129,7 +136,10 @@ class JunctionSituation(BaseModel):
     stuck_vehicles: list[StuckInfo] = Field(
         default_factory=list, description="vehicles standing still >= 300 s on its approaches"
     )
-    anomaly: bool = Field(description="an emergency vehicle, a blocked movement or a failed sensor")
+    events: list[EventInfo] = Field(default_factory=list, description="other unusual events")
+    anomaly: bool = Field(
+        description="an emergency vehicle, a blocked movement, a failed sensor or another event"
+    )
 
     @classmethod
     def of(cls, j: Junction, s: SituationFacts, names: Mapping[str, str]) -> JunctionSituation:
@@ -157,6 +167,10 @@ class JunctionSituation(BaseModel):
                 StuckInfo(vehicle=v.vehicle, movement=v.movement, standing_s=v.seconds)
                 for v in s.stuck
             ],
+            events=[
+                EventInfo(kind=e.kind, text=e.text, movements=list(e.movements), weight=e.weight)
+                for e in s.events
+            ],
             anomaly=s.anomalous,
         )
 
@@ -180,6 +194,7 @@ class JunctionSituation(BaseModel):
                 f"(longest {longest.vehicle} on {longest.movement or 'an approach'}, "
                 f"{longest.standing_s:.0f} s): a deadlock, not a queue"
             )
+        parts += [e.text for e in self.events]
         return "; ".join(parts) if parts else "normal: no emergency vehicle, block or failure"
 
     def summary(self) -> str:
@@ -202,4 +217,5 @@ class JunctionSituation(BaseModel):
             parts.append(f"spillback: {', '.join(self.spillback)}")
         if self.stuck_vehicles:
             parts.append(f"{len(self.stuck_vehicles)} STUCK")
+        parts += [e.text for e in self.events]
         return "; ".join(parts)

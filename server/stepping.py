@@ -75,6 +75,7 @@ class Stepper:
             departed += report.departed
             events += [f"roadblock {i} started" for i in report.started_incidents]
             events += [f"roadblock {i} cleared" for i in report.ended_incidents]
+            events += [f"{what} at {self.names.name[j]}" for j, what in report.notes]
             events += [
                 f"{e.vehicle} {e.kind} {self.names.name[e.light]}"
                 for e in sim.emergency_route.drain()

@@ -1,4 +1,4 @@
-"""Seeded event schedules (emergency vehicles, roadblocks, sensor outages).
+"""Seeded event schedules: the events of every kind in ``event_kinds`` that a scenario names.
 
 Computed before a run from the network, the seed and the horizon only, so every
 controller meets exactly the same events under the same seed. Pure: no SUMO calls.
@@ -7,21 +7,35 @@ controller meets exactly the same events under the same seed. Pure: no SUMO call
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
-
-import numpy as np
+from typing import Any
 
 from .demand import Trip
-from .network_model import NetworkModel
+from .event_kinds import KINDS, EventFact, EventKind, PlanInputs
+from .event_kinds.roadblocks import RBI_SHARE, Incident, roadblocks
+from .event_kinds.sensor_outages import SensorOutage, sensor_outages
+from .network_model import Junction, NetworkModel
 
-EVENT_KINDS = ("emv", "rbi", "so")
-SCENARIOS_HELP = "normal, emv, rbi, so, or a combination joined by '+' such as emv+so"
-RBI_SHARE = 0.10  # roadblocks are active 10% of the simulated time in total
-RBI_DURATION = (120.0, 300.0)
-SO_PROBABILITY = 0.10  # stationary probability that an approach's detectors are down
-SO_OUTAGE = (15.0, 90.0)  # outage durations, uniform (s)
-SO_UP_SHAPE = 4.0  # gamma shape of the working spells: less bursty than exponential
+__all__ = [
+    "EVENT_KINDS",
+    "RBI_SHARE",
+    "SCENARIOS_HELP",
+    "EventSchedule",
+    "Incident",
+    "SensorOutage",
+    "build_schedule",
+    "parse_scenario",
+    "roadblocks",
+    "sensor_outages",
+]
+
+EVENT_KINDS = tuple(KINDS)
+SCENARIOS_HELP = (
+    f"normal, {', '.join(EVENT_KINDS)} ("
+    + "; ".join(f"{k.name}: {k.title}" for k in KINDS.values())
+    + "), or a combination joined by '+' such as emv+so"
+)
 
 
 def parse_scenario(text: str) -> frozenset[str]:
@@ -32,31 +46,15 @@ def parse_scenario(text: str) -> frozenset[str]:
     for p in parts:
         if p == "normal":
             continue
-        if p not in EVENT_KINDS:
+        if p not in KINDS:
             raise ValueError(f"unknown scenario part {p!r}; valid: {SCENARIOS_HELP}")
         kinds.add(p)
     return frozenset(kinds)
 
 
-@dataclass(frozen=True)
-class Incident:
-    id: str
-    junction: str
-    edge: str
-    lanes: tuple[str, ...]
-    position: float  # metres from the lane start of the blocking vehicle's front (at the stop line)
-    start: float
-    end: float
-    blocked_movements: tuple[str, ...]  # every lane of these is blocked: they cannot discharge
-    affected_movements: tuple[str, ...]  # some lanes blocked
-
-
-@dataclass(frozen=True)
-class SensorOutage:
-    junction: str
-    edge: str  # the approach whose detectors fail
-    start: float
-    end: float
+def needs_driven_edges(scenario: str) -> bool:
+    """Whether the scenario places events on the approaches the demand drives."""
+    return any(KINDS[k].needs_driven for k in parse_scenario(scenario))
 
 
 @dataclass
@@ -64,14 +62,31 @@ class EventSchedule:
     scenario: str
     seed: int
     horizon: float
-    emergency_vehicles: list[Trip] = field(default_factory=list)
-    incidents: list[Incident] = field(default_factory=list)
-    outages: list[SensorOutage] = field(default_factory=list)
+    # every registered kind's events, by kind name (empty lists for kinds not in the scenario)
+    planned: dict[str, list[Any]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        for name in KINDS:
+            self.planned.setdefault(name, [])
         self._outages_by_edge: dict[str, list[SensorOutage]] = {}
         for o in self.outages:
             self._outages_by_edge.setdefault(o.edge, []).append(o)
+
+    def kinds(self) -> list[tuple[EventKind, list[Any]]]:
+        """The kinds with events in this run, in their order."""
+        return [(k, self.planned[k.name]) for k in KINDS.values() if self.planned[k.name]]
+
+    @property
+    def emergency_vehicles(self) -> list[Trip]:
+        return self.planned["emv"]
+
+    @property
+    def incidents(self) -> list[Incident]:
+        return self.planned["rbi"]
+
+    @property
+    def outages(self) -> list[SensorOutage]:
+        return self.planned["so"]
 
     def sensor_failed(self, edge: str, time: float) -> bool:
         return any(o.start <= time < o.end for o in self._outages_by_edge.get(edge, ()))
@@ -88,18 +103,16 @@ class EventSchedule:
         total = sum(min(o.end, self.horizon) - o.start for o in self.outages)
         return total / (approaches * self.horizon) if approaches and self.horizon else 0.0
 
+    def facts(self, junction: Junction, time: float) -> list[EventFact]:
+        """What the kinds without a situation field of their own say about ``junction``."""
+        return [f for k, events in self.kinds() for f in k.facts(events, junction, time)]
+
     def to_json(self) -> dict:
-        return {
-            "scenario": self.scenario,
-            "seed": self.seed,
-            "horizon": self.horizon,
-            # those of the run: the bundled demand is an hour's whatever the horizon
-            "emergency_vehicles": [
-                asdict(t) for t in self.emergency_vehicles if t.depart < self.horizon
-            ],
-            "incidents": [asdict(i) for i in self.incidents],
-            "sensor_outages": [asdict(o) for o in self.outages],
-        }
+        out: dict[str, Any] = {"scenario": self.scenario, "seed": self.seed}
+        out["horizon"] = self.horizon
+        for kind in KINDS.values():
+            out[kind.json_key] = kind.to_json(self.planned[kind.name], self.horizon)
+        return out
 
     def write(self, path: Path) -> None:
         path.write_text(json.dumps(self.to_json(), indent=1))
@@ -113,103 +126,8 @@ def build_schedule(
     emergency: list[Trip] | None = None,
     driven: set[str] | None = None,
 ) -> EventSchedule:
-    """``driven``: edges the demand uses (None: all); roadblocks and sensor outages are only
-    placed on approaches that traffic drives in the run."""
-    kinds = parse_scenario(scenario)
-    schedule = EventSchedule(
-        scenario=scenario,
-        seed=seed,
-        horizon=horizon,
-        emergency_vehicles=list(emergency or []) if "emv" in kinds else [],
-        incidents=roadblocks(network, seed, horizon, driven) if "rbi" in kinds else [],
-        outages=sensor_outages(network, seed, horizon, driven) if "so" in kinds else [],
-    )
-    return schedule
-
-
-def _approaches(network: NetworkModel, jid: str, driven: set[str] | None) -> list[str]:
-    edges = network.junctions[jid].incoming_edges
-    return [e for e in edges if driven is None or e in driven]
-
-
-def roadblocks(
-    network: NetworkModel, seed: int, horizon: float, driven: set[str] | None = None
-) -> list[Incident]:
-    """Non-overlapping incidents, one at a time, covering 10% of the horizon.
-
-    Each lasts 2-5 minutes except the last, which is cut to what the budget leaves (a rest
-    under 30 s lengthens the one before instead). Approaches with several lanes are chosen
-    when the junction has any, so that an accident never closes a whole approach.
-    """
-    rng = np.random.default_rng([seed, 2])
-    budget = RBI_SHARE * horizon
-    durations: list[float] = []
-    while (rest := budget - sum(durations)) > 1e-9:
-        if durations and rest < 30.0:
-            durations[-1] += rest
-            break
-        durations.append(min(float(rng.uniform(*RBI_DURATION)), rest))
-    slot = horizon / max(1, len(durations))
-    junctions = [j for j in sorted(network.junctions) if _approaches(network, j, driven)]
-    incidents = []
-    for k, dur in enumerate(durations):
-        if not junctions:
-            break
-        start = round(k * slot + float(rng.uniform(0, max(0.0, slot - dur))))
-        junction = network.junctions[junctions[int(rng.integers(0, len(junctions)))]]
-        approaches = _approaches(network, junction.id, driven)
-        # lanes with signalised links only: a sidewalk or a tram lane is no lane to keep open
-        car_lanes = {
-            e: [lane for lane in network.edge_lanes[e] if lane in junction.incoming_lanes]
-            for e in approaches
-        }
-        edges = [e for e in approaches if len(car_lanes[e]) > 1] or approaches
-        edge = edges[int(rng.integers(0, len(edges)))]
-        lanes = car_lanes[edge]
-        # an accident closes most of the approach: at least half its lanes, never all of them
-        count = int(rng.integers((len(lanes) + 1) // 2, max(1, len(lanes) - 1) + 1))
-        picked = sorted(rng.choice(len(lanes), size=count, replace=False).tolist())
-        blocked = tuple(lanes[i] for i in picked)
-        length = min(network.lanes[lane].length for lane in blocked)
-        movements = [m for m in junction.movements if m.edge == edge]
-        incidents.append(
-            Incident(
-                id=f"rbi{k}",
-                junction=junction.id,
-                edge=edge,
-                lanes=blocked,
-                position=round(max(length - 1.0, length * 0.5), 2),
-                start=float(start),
-                end=float(start + round(dur)),
-                blocked_movements=tuple(m.id for m in movements if set(m.lanes) <= set(blocked)),
-                affected_movements=tuple(m.id for m in movements if set(m.lanes) & set(blocked)),
-            )
-        )
-    return incidents
-
-
-def sensor_outages(
-    network: NetworkModel, seed: int, horizon: float, driven: set[str] | None = None
-) -> list[SensorOutage]:
-    """A two-state (working / failed) process per approach with stationary P(failed) = 0.1."""
-    rng = np.random.default_rng([seed, 3])
-    mean_down = sum(SO_OUTAGE) / 2
-    mean_up = mean_down * (1 - SO_PROBABILITY) / SO_PROBABILITY
-    outages = []
-    for jid in sorted(network.junctions):
-        for edge in _approaches(network, jid, driven):
-            failed = rng.random() < SO_PROBABILITY
-            # start inside a spell: a uniform fraction of a spell is the stationary residual
-            t = rng.uniform(*SO_OUTAGE) if failed else rng.gamma(SO_UP_SHAPE, mean_up / SO_UP_SHAPE)
-            t *= rng.random()
-            if failed:
-                outages.append(SensorOutage(jid, edge, 0.0, float(round(t))))
-            while t < horizon:
-                if failed:
-                    t += rng.gamma(SO_UP_SHAPE, mean_up / SO_UP_SHAPE)
-                else:
-                    d = rng.uniform(*SO_OUTAGE)
-                    outages.append(SensorOutage(jid, edge, float(round(t)), float(round(t + d))))
-                    t += d
-                failed = not failed
-    return [o for o in outages if o.end > o.start and o.start < horizon]
+    """``driven``: edges the demand uses (None: all); roadblocks, sensor outages and the
+    other kinds placed on approaches only go where traffic drives in the run."""
+    inputs = PlanInputs(network, seed, horizon, list(emergency or []), driven)
+    planned = {name: KINDS[name].plan(inputs) for name in sorted(parse_scenario(scenario))}
+    return EventSchedule(scenario=scenario, seed=seed, horizon=horizon, planned=planned)

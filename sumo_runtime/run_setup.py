@@ -9,7 +9,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write_routes
-from .events import EventSchedule, build_schedule, parse_scenario
+from .events import EventSchedule, build_schedule, needs_driven_edges, parse_scenario
 from .network_model import NetworkModel
 from .route_demand import check_routes, driven_edges, pick_emergency, read_vehicles
 from .run_spec import RunSpec
@@ -124,7 +124,6 @@ def prepare_run(
     """``demand_scale`` multiplies the bundled demand (RL training varies it); ``network``:
     the spec's network already parsed (``NetworkSource.model``), else it is parsed here."""
     seed = spec.seed
-    kinds = parse_scenario(spec.scenario)
     source = resolve_network(spec.network, list(spec.routes))
     model = network or source.model(spec.phases, spec.timing)
     out_dir = Path(out_dir)
@@ -151,7 +150,7 @@ def prepare_run(
             )
             for v in pick_emergency(vehicles, source.begin, spec.horizon, seed)
         ]
-        if kinds & {"rbi", "so"}:
+        if needs_driven_edges(spec.scenario):
             driven = driven_edges(source.net_file, own_routes, vehicles)
     schedule = build_schedule(model, spec.scenario, seed, spec.horizon, emv, driven)
     generated = out_dir / "demand.rou.xml"

@@ -4,14 +4,16 @@ spillback. Reads the running simulation; used by the server's situation tools.""
 from __future__ import annotations
 
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from .emergency_positions import EmergencyPosition
 from .emergency_route import arrival_eta
 from .emergency_tracking import EmergencyApproach
+from .event_kinds import EventFact
 from .events import Incident
 from .network_model import Junction, serving_phases
 from .observation import STOPPED_SPEED, free_eta
-from .simulation import SUMO_LOCK, EmergencyPosition, Simulation
+from .simulation import SUMO_LOCK, Simulation
 
 MAX_ETA = 999.0
 # metres an approaching emergency vehicle must have come closer in the last PROGRESS_WINDOW
@@ -88,10 +90,12 @@ class SituationFacts:
     failed_sensors: list[str]  # movements whose detectors read -1
     spillback: list[str]  # movements whose exit lanes are backing up
     stuck: list[StuckVehicle]  # vehicles standing still for STUCK_AFTER s on its approaches
+    # what the event kinds without a field of their own say (``EventKind.facts``)
+    events: list[EventFact] = field(default_factory=list)
 
     @property
     def anomalous(self) -> bool:
-        return bool(self.emergency or self.blocked or self.failed_sensors)
+        return bool(self.emergency or self.blocked or self.failed_sensors or self.events)
 
 
 def emergency_facts(
@@ -142,7 +146,8 @@ def junction_situation(sim: Simulation, junction_id: str) -> SituationFacts:
         for vid, lane, seconds in sim.standing_on(sim.zone_lanes[junction_id]):
             stuck.append(StuckVehicle(vid, own_lane.get(lane), round(seconds)))
         stuck.sort(key=lambda s: -s.seconds)
-    return SituationFacts(sim.time, emergency, blocked, failed, spill, stuck)
+        events = sim.schedule.facts(junction, sim.time)
+    return SituationFacts(sim.time, emergency, blocked, failed, spill, stuck, events)
 
 
 def _held(incidents: list[Incident], lane: str | None, movement: str | None) -> str | None:
