@@ -29,6 +29,8 @@ from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from .situation_records import EmergencyFact, SituationRecord
+
 LABEL = "rule (no LLM)"
 UNSEEN_RED = 90.0  # s a movement behind a failed sensor, estimated to hold vehicles, stays red
 STOPPED = 1.0  # m/s: slower than this it is standing in a queue
@@ -67,100 +69,145 @@ class JunctionMemory:
     seen_at: float = -1e9  # when the reasoner last decided this light
 
 
+@dataclass(frozen=True)
+class JunctionNow:
+    """One decision's inputs: the light's state, its queues and its situation."""
+
+    now: float
+    current: str  # the phase showing
+    in_yellow: bool
+    movable: dict[str, float]  # vehicles able to move, per phase
+    queued: dict[str, float]  # vehicles, per movement (failed sensors estimated)
+    situation: SituationRecord
+    fully_blocked: set[str]  # phases whose movements an incident closes completely
+
+    @property
+    def affected(self) -> set[str]:
+        return {b.movement for b in self.situation.blocked}
+
+
+def _not_served_because(
+    e: EmergencyFact, green_now: bool, at: JunctionNow, mem: JunctionMemory
+) -> str | None:
+    """Why an emergency vehicle with a phase is left to the advisor now (None: served)."""
+    phase = e.phase_id
+    lead = service_lead(mem.yellow, mem.all_red)
+    stopped = e.speed < STOPPED
+    if e.vehicle in mem.futile:
+        return (
+            f"{FUTILE_AFTER:g} s of green moved it less than {PROGRESS:g} m: "
+            "left to the advisor until it has moved"
+        )
+    if e.movement in at.situation.spillback:
+        return f"the exit of {e.movement} is backing up: a green would not move it"
+    if stopped and e.movement in at.affected:
+        return f"it stands on {e.movement}, which an incident partly blocks"
+    if stopped and e.via and at.queued.get(e.movement, 0.0) < 1:
+        return f"it stands at {e.via} and the link from there is clear: {e.via} frees it"
+    if not stopped and e.clear_s > lead:
+        how = "its green is kept" if green_now else f"{phase} is asked for"
+        return f"{e.clear_s:.0f} s away: {how} from {lead:g} s"
+    if phase != at.current and e.clear_s > IMMINENT:
+        stranded, served = at.movable.get(at.current, 0.0), at.movable.get(phase, 0.0)
+        if stranded > STRAND_RATIO * (served + 1) + STRAND_SLACK:
+            return f"switching would strand {stranded:.0f} vehicles on {at.current}"
+    return None
+
+
+def _green_was_futile(e: EmergencyFact, at: JunctionNow, mem: JunctionMemory) -> str | None:
+    """A vehicle whose green is held: each window of FUTILE_AFTER s of it must move the
+    vehicle, or (deep in a queue, which the green's start takes a while to reach) the queue
+    ahead of it; a crawl is no better than a standstill. The note when it did not."""
+    start, was_at, ahead = mem.served.setdefault(e.vehicle, (at.now, e.distance_m, e.queued_ahead))
+    if at.now - start < FUTILE_AFTER:
+        return None
+    del mem.served[e.vehicle]
+    if was_at - e.distance_m < PROGRESS and e.queued_ahead >= ahead:
+        mem.futile[e.vehicle] = e.distance_m
+        return (
+            f"{e.vehicle} moved {was_at - e.distance_m:.0f} m in {at.now - start:.0f} s of "
+            "green: what holds it is not this signal; not held for"
+        )
+    mem.served[e.vehicle] = (at.now, e.distance_m, e.queued_ahead)
+    return None
+
+
 def emergency_choice(
-    emergencies: list[dict[str, Any]],
-    now: float,
-    current: str,
-    in_yellow: bool,
-    movable: dict[str, float],
-    queued: dict[str, float],
-    spillback: set[str],
-    affected: set[str],
-    mem: JunctionMemory,
+    emergencies: list[EmergencyFact], at: JunctionNow, mem: JunctionMemory
 ) -> tuple[str | None, str]:
     """The phase to give an emergency vehicle now, or None to follow the auxiliary decision;
-    with the reason either way. ``emergencies`` have a phase and are not fully blocked;
-    ``movable`` is the vehicles able to move per phase, ``queued`` per movement. One waiting
-    at the light before (``via``) is served here only to clear the link between."""
-    where = {e["vehicle"]: e["distance_m"] for e in emergencies}
+    with the reason either way. ``emergencies`` have a phase and are not fully blocked. One
+    waiting at the light before (``via``) is served here only to clear the link between."""
+    where = {e.vehicle: e.distance_m for e in emergencies}
     for vid in [v for v in mem.served if v not in where]:
         del mem.served[vid]
     # one a green did not move is left to the advisor until it has moved: held again and
     # again, the junction's other approaches fill up behind it (the +emergency autopilot's
     # lesson on ingolstadt21)
-    mem.futile = {v: at for v, at in mem.futile.items() if v in where and at - where[v] < PROGRESS}
-    serve: list[tuple[int, float, dict[str, Any]]] = []
+    mem.futile = {v: d for v, d in mem.futile.items() if v in where and d - where[v] < PROGRESS}
+    serve: list[tuple[float, int, EmergencyFact]] = []
     skipped = []
     for e in emergencies:
-        vid, distance = e["vehicle"], e["distance_m"]
         # the current green may serve it too, not only phase_id: any phase that frees it (a
         # give-way green does not, where a phase gives its movement right of way)
-        freed_by = e.get("freed_by") or [p for p, ms in mem.phases.items() if e["movement"] in ms]
-        green_now = current in freed_by
-        phase = current if green_now else e["phase_id"]
-        e = {**e, "phase_id": phase}
-        eta, lead = e["clear_s"], service_lead(mem.yellow, mem.all_red)
-        stopped = e["speed"] < STOPPED
-        why = None
-        if vid in mem.futile:
-            why = (
-                f"{FUTILE_AFTER:g} s of green moved it less than {PROGRESS:g} m: "
-                "left to the advisor until it has moved"
-            )
-        elif e["movement"] in spillback:
-            why = f"the exit of {e['movement']} is backing up: a green would not move it"
-        elif stopped and e["movement"] in affected:
-            why = f"it stands on {e['movement']}, which an incident partly blocks"
-        elif stopped and e.get("via") and queued.get(e["movement"], 0.0) < 1:
-            why = f"it stands at {e['via']} and the link from there is clear: {e['via']} frees it"
-        elif not stopped and eta > lead:
-            how = "its green is kept" if green_now else f"{phase} is asked for"
-            why = f"{eta:.0f} s away: {how} from {lead:g} s"
-        elif phase != current and e["clear_s"] > IMMINENT:
-            stranded, served = movable.get(current, 0.0), movable.get(phase, 0.0)
-            if stranded > STRAND_RATIO * (served + 1) + STRAND_SLACK:
-                why = f"switching would strand {stranded:.0f} vehicles on {current}"
+        freed_by = e.freed_by or [p for p, ms in mem.phases.items() if e.movement in ms]
+        green_now = at.current in freed_by
+        e = e.served_by(at.current if green_now else e.phase_id)
+        why = _not_served_because(e, green_now, at, mem)
         if why is not None:
             skipped.append(
-                f"{vid} on {e['movement']} ({phase}, {distance:.0f} m) not served: {why}"
+                f"{e.vehicle} on {e.movement} ({e.phase_id}, {e.distance_m:.0f} m) "
+                f"not served: {why}"
             )
             continue
         # the nearest in time first (the +emergency autopilot's order), a kept green before
         # a switch: kept greens first held one vehicle's green while a nearer one stood
         # (arterial4x4 emv seeds 1-3: waiting from entering 81.6 -> 70.3 s)
-        serve.append((e["clear_s"], 0 if phase == current else 1, e))
+        serve.append((e.clear_s, 0 if e.phase_id == at.current else 1, e))
     for _, _, e in sorted(serve, key=lambda x: (x[0], x[1])):
-        vid, phase = e["vehicle"], e["phase_id"]
-        held = phase == current and not in_yellow
+        vid, phase = e.vehicle, e.phase_id
+        held = phase == at.current and not at.in_yellow
         # the window of green runs only while its green lasts: served otherwise, it restarts
         for other in [v for v in mem.served if v != vid or not held]:
             del mem.served[other]
-        if held:
-            # a crawl is no better than a standstill: each window of green must move it, or
-            # (deep in a queue, which the green's start takes a while to reach) the queue
-            # ahead of it
-            ahead_now = e["queued_ahead"]
-            start, at, ahead = mem.served.setdefault(vid, (now, e["distance_m"], ahead_now))
-            if now - start >= FUTILE_AFTER:
-                del mem.served[vid]
-                if at - e["distance_m"] < PROGRESS and ahead_now >= ahead:
-                    mem.futile[vid] = e["distance_m"]
-                    skipped.append(
-                        f"{vid} moved {at - e['distance_m']:.0f} m in {now - start:.0f} s of "
-                        "green: what holds it is not this signal; not held for"
-                    )
-                    continue  # the next vehicle, if any, may still be served
-                mem.served[vid] = (now, e["distance_m"], ahead_now)
-        how = "keeps its green" if phase == current else "serves it first"
-        state = "standing" if e["speed"] < STOPPED else f"{e['clear_s']:.0f} s away"
-        where = f"at {e['via']}, next on" if e.get("via") else "approaches on"
+        if held and (futile := _green_was_futile(e, at, mem)) is not None:
+            skipped.append(futile)
+            continue  # the next vehicle, if any, may still be served
+        how = "keeps its green" if phase == at.current else "serves it first"
+        state = "standing" if e.speed < STOPPED else f"{e.clear_s:.0f} s away"
+        place = f"at {e.via}, next on" if e.via else "approaches on"
         reason = (
-            f"emergency vehicle {vid} {where} {e['movement']} ({e['distance_m']:.0f} m, "
+            f"emergency vehicle {vid} {place} {e.movement} ({e.distance_m:.0f} m, "
             f"{state}): {phase} {how}"
         )
         return phase, "; ".join([reason, *skipped])
     mem.served.clear()
     return None, "; ".join(skipped)
+
+
+def event_choice(at: JunctionNow, phases: dict[str, list[str]], aux: str) -> tuple[str, str] | None:
+    """Events that raise some movements' demand (``weight`` over 1, e.g. a demand surge):
+    the phase with the most vehicles able to move, each counted ``weight`` times, when that
+    is not the advisor's phase (which sees queues only); None to follow the advisor."""
+    weight: dict[str, float] = {}
+    for note in at.situation.events:
+        for m in note.movements:
+            weight[m] = max(weight.get(m, 1.0), note.weight)
+    if not any(w > 1.0 for w in weight.values()):
+        return None
+    score = {
+        p: sum(at.queued.get(m, 0.0) * weight.get(m, 1.0) for m in ms)
+        for p, ms in phases.items()
+        if p not in at.fully_blocked
+    }
+    if not score:
+        return None
+    best = max(score, key=lambda p: (score[p], p == aux))
+    if score[best] <= score.get(aux, 0.0):
+        return None
+    listing = ", ".join(f"{p} {v:.0f}" for p, v in score.items())
+    texts = "; ".join(n.text for n in at.situation.events)
+    return best, f"{texts}: {best} has the most vehicles weighted by expected demand ({listing})"
 
 
 @dataclass
@@ -202,15 +249,7 @@ class RuleReasoner:
 
     async def decide(self, jid: str, call: ToolCaller, use_snapshot: bool = True) -> RuleDecision:
         mem = await self._static(jid, call)
-        if use_snapshot:
-            snap = await call("get_junction_snapshot", {"junction_id": jid})
-            phase, queues, situation = snap["phase"], snap["queues"], snap["situation"]
-            actions = snap["actions"]
-        else:
-            phase = await call("get_phase_id", {"junction_id": jid})
-            queues = (await call("get_queue_length", {"junction_id": jid}))["queues"]
-            situation = await call("get_junction_situation", {"junction_id": jid})
-            actions = (await call("get_available_actions", {"junction_id": jid}))["actions"]
+        phase, queues, situation, actions = await self._read(jid, call, use_snapshot)
         current = phase["phase_id"]
         now = float(phase.get("time", 0.0))
         if self.watch_gap is not None and now - mem.seen_at > self.watch_gap:
@@ -227,64 +266,78 @@ class RuleReasoner:
         if not phase["in_yellow"]:
             for m in mem.phases.get(current, ()):
                 mem.last_green[m] = now
-
-        fully_blocked = {a["phase_id"] for a in actions if a["fully_blocked"]}
-        q = self._repaired_queues(mem, queues, situation)
-        movable = {p: sum(q[m] for m in ms) for p, ms in mem.phases.items()}
-        # an emergency vehicle stuck behind a full closure gains nothing from a green
-        # one the light's detectors do not see yet is coming, no more: acted on from the
-        # detectors, as the +emergency autopilot does (from its first warning, standing ones
-        # far back in a queue were served: four_way emv ATT +1.5%, 1.022 -> 1.038 of the best)
-        emergencies = [
-            e
-            for e in (
-                self._phase_that_frees(mem, e, current)
-                for e in situation["emergency_vehicles"]
-                if e.get("detected", True)
-            )
-            if e["phase_id"] and e["phase_id"] not in fully_blocked
-        ]
+        record = SituationRecord.of(situation)
+        q = self._repaired_queues(mem, queues, record)
+        at = JunctionNow(
+            now=now,
+            current=current,
+            in_yellow=phase["in_yellow"],
+            movable={p: sum(q[m] for m in ms) for p, ms in mem.phases.items()},
+            queued=q,
+            situation=record,
+            fully_blocked={a["phase_id"] for a in actions if a["fully_blocked"]},
+        )
         emv_note = ""
+        emergencies = self._servable(mem, at)
         if emergencies:
-            chosen, emv_note = emergency_choice(
-                emergencies,
-                now,
-                current,
-                phase["in_yellow"],
-                movable,
-                q,
-                set(situation.get("spillback", [])),
-                {b["movement"] for b in situation["blocked_movements"]},
-                mem,
-            )
+            chosen, emv_note = emergency_choice(emergencies, at, mem)
             if chosen is not None:
                 return RuleDecision(chosen, emv_note)
             emv_note += "; "
+        return self._without_emergency(mem, at, aux, emv_note)
 
-        blocked = situation["blocked_movements"]
-        failed = [m for m, s in situation["sensor_status"].items() if s != "ok"]
+    @staticmethod
+    async def _read(
+        jid: str, call: ToolCaller, use_snapshot: bool
+    ) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], list[dict[str, Any]]]:
+        """The light's phase, queues, situation and actions: one snapshot, or four calls."""
+        if use_snapshot:
+            snap = await call("get_junction_snapshot", {"junction_id": jid})
+            return snap["phase"], snap["queues"], snap["situation"], snap["actions"]
+        phase = await call("get_phase_id", {"junction_id": jid})
+        queues = (await call("get_queue_length", {"junction_id": jid}))["queues"]
+        situation = await call("get_junction_situation", {"junction_id": jid})
+        actions = (await call("get_available_actions", {"junction_id": jid}))["actions"]
+        return phase, queues, situation, actions
+
+    def _servable(self, mem: JunctionMemory, at: JunctionNow) -> list[EmergencyFact]:
+        """The emergency vehicles a phase can help: one stuck behind a full closure gains
+        nothing from a green; one the light's detectors do not see yet is coming, no more:
+        acted on from the detectors, as the +emergency autopilot does (from its first
+        warning, standing ones far back in a queue were served: four_way emv ATT +1.5%,
+        1.022 -> 1.038 of the best)."""
+        freeing = (
+            self._phase_that_frees(mem, e, at.current) for e in at.situation.emergency if e.detected
+        )
+        return [e for e in freeing if e.phase_id and e.phase_id not in at.fully_blocked]
+
+    def _without_emergency(
+        self, mem: JunctionMemory, at: JunctionNow, aux: dict[str, Any], emv_note: str
+    ) -> RuleDecision:
+        """Roadblocks, failed sensors and other events; the advisor's phase otherwise."""
+        blocked, failed = at.situation.blocked, at.situation.failed
         advice = f"{aux['advisor']}: {aux['rationale']}"
         if not blocked and not failed:
+            weighed = event_choice(at, mem.phases, aux["phase_id"])
+            if weighed is not None:
+                return RuleDecision(weighed[0], f"{emv_note}{weighed[1]}; {advice}")
             kind = "no anomaly to act on" if emv_note else "normal traffic"
             return RuleDecision(aux["phase_id"], f"{emv_note}{kind}; {advice}")
-
         notes = [emv_note.removesuffix("; ")] if emv_note else []
         if blocked:
             notes.append(
                 "blocked: "
-                + ", ".join(
-                    f"{b['movement']} ({b['lanes_blocked']}/{b['lanes']} lanes)" for b in blocked
-                )
+                + ", ".join(f"{b.movement} ({b.lanes_blocked}/{b.lanes} lanes)" for b in blocked)
             )
         if failed:
             notes.append(f"failed sensors estimated: {', '.join(failed)}")
-        listing = ", ".join(f"{p} {movable[p]:.0f}" for p in mem.phases)
-        candidates = [p for p in mem.phases if p not in fully_blocked] or list(mem.phases)
+        listing = ", ".join(f"{p} {at.movable[p]:.0f}" for p in mem.phases)
+        candidates = [p for p in mem.phases if p not in at.fully_blocked] or list(mem.phases)
 
         def most_movable(phases: list[str]) -> str:
-            return max(phases, key=lambda p: (movable[p], p == current))
+            return max(phases, key=lambda p: (at.movable[p], p == at.current))
 
-        if aux["phase_id"] in fully_blocked and candidates != list(mem.phases):
+        if aux["phase_id"] in at.fully_blocked and candidates != list(mem.phases):
             best = most_movable(candidates)
             return RuleDecision(
                 best,
@@ -292,36 +345,36 @@ class RuleReasoner:
                 f"has the most vehicles able to move ({listing}); " + "; ".join(notes),
             )
         unseen = [
-            (now - mem.last_green.setdefault(m, now), m)
+            (at.now - mem.last_green.setdefault(m, at.now), m)
             for m in failed
-            if q.get(m, 0.0) >= 1 and any(m in ms for ms in mem.phases.values())
+            if at.queued.get(m, 0.0) >= 1 and any(m in ms for ms in mem.phases.values())
         ]
         waited, starved = max(unseen, default=(0.0, ""))
-        if waited >= UNSEEN_RED and not phase["in_yellow"]:
+        if waited >= UNSEEN_RED and not at.in_yellow:
             best = most_movable([p for p in candidates if starved in mem.phases[p]] or candidates)
             return RuleDecision(
                 best,
-                f"{starved} (failed sensor, about {q[starved]:.0f} veh) has been red for "
-                f"{waited:.0f} s: {best} serves it ({listing}); " + "; ".join(notes),
+                f"{starved} (failed sensor, about {at.queued[starved]:.0f} veh) has been red "
+                f"for {waited:.0f} s: {best} serves it ({listing}); " + "; ".join(notes),
             )
         return RuleDecision(aux["phase_id"], f"{advice}; " + "; ".join(notes))
 
     @staticmethod
-    def _phase_that_frees(mem: JunctionMemory, e: dict[str, Any], current: str) -> dict[str, Any]:
+    def _phase_that_frees(mem: JunctionMemory, e: EmergencyFact, current: str) -> EmergencyFact:
         """An emergency vehicle on a movement no phase lists (a permissive right turn) waits
         behind whatever shares its lane: the phase serving that movement frees it."""
-        if e["phase_id"] or not e["movement"]:
+        if e.phase_id or not e.movement:
             return e
-        own = set(mem.lanes.get(e["movement"], ()))
+        own = set(mem.lanes.get(e.movement, ()))
         freeing = [
             p for p, ms in mem.phases.items() if any(own & set(mem.lanes.get(m, ())) for m in ms)
         ]
         if not freeing:
             return e
-        return {**e, "phase_id": current if current in freeing else freeing[0]}
+        return e.served_by(current if current in freeing else freeing[0])
 
     def _repaired_queues(
-        self, mem: JunctionMemory, queues: dict[str, Any], situation: dict[str, Any]
+        self, mem: JunctionMemory, queues: dict[str, Any], situation: SituationRecord
     ) -> dict[str, float]:
         raw = {m: v["vehicles"] for m, v in queues.items()}
         for m, v in raw.items():
@@ -342,9 +395,7 @@ class RuleReasoner:
             if not clues and known:
                 clues.append(sum(known) / len(known))
             repaired[m] = sum(clues) / len(clues) if clues else 0.0
-        for b in situation["blocked_movements"]:
-            m = b["movement"]
-            if m in repaired:
-                open_share = 0.0 if b["fully_blocked"] else 1 - b["lanes_blocked"] / b["lanes"]
-                repaired[m] *= open_share
+        for b in situation.blocked:
+            if b.movement in repaired:
+                repaired[b.movement] *= b.open_share
         return repaired
