@@ -193,12 +193,12 @@ def event_choice(at: JunctionNow, phases: dict[str, list[str]], aux: str) -> tup
     for note in at.situation.events:
         for m in note.movements:
             weight[m] = max(weight.get(m, 1.0), note.weight)
-    if not any(w > 1.0 for w in weight.values()):
+    if aux == at.current or not any(w > 1.0 for w in weight.values()):
         return None
     score = {
         p: sum(at.queued.get(m, 0.0) * weight.get(m, 1.0) for m in ms)
         for p, ms in phases.items()
-        if p not in at.fully_blocked
+        if p not in at.fully_blocked and p != at.current
     }
     if not score:
         return None
