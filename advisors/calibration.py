@@ -21,6 +21,7 @@ from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from sumo_runtime.errors import InputError
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.sources import file_sha256
 
@@ -74,7 +75,7 @@ def choose(att: Mapping[str, float]) -> str:
     """The candidate with the lowest score (ATT or delay); a tie goes to the earlier one in
     ``CANDIDATES``."""
     if not att:
-        raise ValueError("no candidate finished its calibration runs")
+        raise InputError("no candidate finished its calibration runs")
     order = {name: k for k, name in enumerate(CANDIDATES)}
     return min(att, key=lambda name: (att[name], order.get(name, len(order))))
 

@@ -6,6 +6,7 @@ of them.
 
 from __future__ import annotations
 
+from sumo_runtime.errors import InputError
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
 from sumo_runtime.static_program import FileProgram, StaticProgram
@@ -57,4 +58,4 @@ def make_controller(name: str, network: NetworkModel, interval: float = 5.0):
     if name in controller_advisor_names() or is_plugin(name):
         return AdvisorController(name, network, interval)
     valid = ", ".join(["static", *controller_advisor_names(), "file_program"])
-    raise ValueError(f"unknown controller {name!r}; valid: {valid}")
+    raise InputError(f"unknown controller {name!r}; valid: {valid}")

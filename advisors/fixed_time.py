@@ -11,6 +11,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from advisors.base import Decision, fmt, hold_during_transition, phase_label
+from sumo_runtime.errors import InputError
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -30,7 +31,7 @@ class FixedTime:
             self.green = tuple(float(g) for g in self.green)
         greens = self.green if isinstance(self.green, tuple) else (self.green,)
         if not greens or any(g <= 0 for g in greens):
-            raise ValueError(f"green times must be positive, got {self.green!r}")
+            raise InputError(f"green times must be positive, got {self.green!r}")
 
     def decide(self, obs: JunctionObservation) -> Decision:
         if obs.in_transition:
@@ -54,7 +55,7 @@ class FixedTime:
         if not isinstance(self.green, tuple):
             return float(self.green)
         if len(self.green) != num_phases:
-            raise ValueError(
+            raise InputError(
                 f"{len(self.green)} green times given for a junction with {num_phases} phases"
             )
         return self.green[phase]

@@ -13,6 +13,8 @@ from __future__ import annotations
 import importlib
 from collections.abc import Callable
 
+from sumo_runtime.errors import InputError
+
 from .base import Advisor
 
 SEP = ":"
@@ -28,24 +30,24 @@ def plugin_factory(name: str) -> Callable[[], Advisor]:
     module_name, _, attribute = name.partition(SEP)
     shown = f"--controller {name}"
     if not module_name or not attribute:
-        raise ValueError(f"{shown}: give a module and a name in it, e.g. mypkg.signals:MyAdvisor")
+        raise InputError(f"{shown}: give a module and a name in it, e.g. mypkg.signals:MyAdvisor")
     try:
         module = importlib.import_module(module_name)
     except ImportError as exc:
-        raise ValueError(
+        raise InputError(
             f"{shown}: cannot import {module_name!r} ({exc}); install it or put it on PYTHONPATH"
         ) from None
     factory = getattr(module, attribute, None)
     if not callable(factory):
-        raise ValueError(f"{shown}: {module_name} has no class or function {attribute!r}")
+        raise InputError(f"{shown}: {module_name} has no class or function {attribute!r}")
     try:
         made = factory()
     except Exception as exc:  # the user's code: whatever it raised, said in one line
-        raise ValueError(f"{shown}: {attribute}() failed: {type(exc).__name__}: {exc}") from None
+        raise InputError(f"{shown}: {attribute}() failed: {type(exc).__name__}: {exc}") from None
     missing = [m for m in ("decide", "reset") if not callable(getattr(made, m, None))]
     if missing or not isinstance(getattr(made, "name", None), str):
         lacking = ", ".join([*(f"{m}()" for m in missing), *(["name"] if not missing else [])])
-        raise ValueError(
+        raise InputError(
             f"{shown}: what {attribute}() makes lacks {lacking}: an advisor has a name, "
             "decide(obs) -> Decision and reset() (advisors.base.Advisor)"
         )

@@ -17,6 +17,7 @@ from advisors.rl import trained_phase_set
 from advisors.rl.weights_folders import network_weights, unitsa_weights
 from advisors.sotl import SOTL
 from advisors.webster import Webster
+from sumo_runtime.errors import InputError
 from sumo_runtime.network_model import NetworkModel
 
 
@@ -90,7 +91,7 @@ def check_name(name: str, kind: str, emergency: bool = True) -> None:
     """ValueError naming what is valid when ``name`` is no advisor (``kind``: what it is for)."""
     valid = controller_advisor_names() if emergency else advisor_names()
     if name not in valid:
-        raise ValueError(f"unknown {kind} {name!r}; valid: {', '.join(valid)}")
+        raise InputError(f"unknown {kind} {name!r}; valid: {', '.join(valid)}")
 
 
 def reads_emergencies(name: str) -> bool:
@@ -127,7 +128,7 @@ def make_advisor(name: str, network: NetworkModel | None = None, **params: objec
         factory = ADVISORS[name]
     except KeyError:
         valid = ", ".join(sorted(ADVISORS))
-        raise ValueError(f"unknown advisor {name!r}; valid names: {valid}") from None
+        raise InputError(f"unknown advisor {name!r}; valid names: {valid}") from None
     if name in PER_NETWORK:
         params["network"] = network
     return factory(**params)

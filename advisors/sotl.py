@@ -43,6 +43,7 @@ from advisors.base import (
     phase_label,
     reading_or_zero,
 )
+from sumo_runtime.errors import InputError
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -66,9 +67,9 @@ class SOTL:
 
     def __post_init__(self) -> None:
         if self.theta <= 0 or self.mu < 0:
-            raise ValueError(f"need theta > 0 and mu >= 0, got {self.theta}, {self.mu}")
+            raise InputError(f"need theta > 0 and mu >= 0, got {self.theta}, {self.mu}")
         if not 0 <= self.phi_min <= self.max_green:
-            raise ValueError(
+            raise InputError(
                 f"need 0 <= phi_min <= max_green, got {self.phi_min}, {self.max_green}"
             )
 

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from statistics import fmean
 
 from advisors.base import Decision, fmt, hold_during_transition, phase_label
+from sumo_runtime.errors import InputError
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -57,7 +58,7 @@ def webster_cycle(
     saturation_limit: Y at or above which the junction counts as oversaturated (C = max_cycle).
     """
     if any(y < 0 for y in flow_ratios):
-        raise ValueError(f"flow ratios must be non-negative, got {list(flow_ratios)}")
+        raise InputError(f"flow ratios must be non-negative, got {list(flow_ratios)}")
     flow_ratio_sum = sum(flow_ratios)
     if flow_ratio_sum >= saturation_limit:
         return max_cycle
@@ -131,15 +132,15 @@ class Webster:
 
     def __post_init__(self) -> None:
         if self.saturation_flow <= 0:
-            raise ValueError(f"saturation_flow must be positive, got {self.saturation_flow}")
+            raise InputError(f"saturation_flow must be positive, got {self.saturation_flow}")
         if self.startup_lost < 0:
-            raise ValueError(f"startup_lost must be non-negative, got {self.startup_lost}")
+            raise InputError(f"startup_lost must be non-negative, got {self.startup_lost}")
         if not 0 < self.min_cycle <= self.max_cycle:
-            raise ValueError(
+            raise InputError(
                 f"need 0 < min_cycle <= max_cycle, got {self.min_cycle}, {self.max_cycle}"
             )
         if not 0 < self.saturation_limit < 1:
-            raise ValueError(f"saturation_limit must be in (0, 1), got {self.saturation_limit}")
+            raise InputError(f"saturation_limit must be in (0, 1), got {self.saturation_limit}")
 
     @property
     def plan(self) -> WebsterPlan | None:

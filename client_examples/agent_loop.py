@@ -35,7 +35,8 @@ from mcp.types import Implementation
 
 from .decision_pictures import PictureKeeper, interest
 from .decision_trace import DecisionRecord, ToolCallRecord, TraceWriter, digest
-from .llm_backends import LLMBackend, Message, ToolSpec
+from .errors import ClientInputError
+from .llm_backends import LLMBackend, LLMFailure, Message, ToolSpec
 from .memory import CycleNote, DialogueMemory
 from .modes import MODES
 from .rule_reasoner import LABEL as RULE_LABEL
@@ -75,16 +76,16 @@ class AgentConfig:
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
-            raise ValueError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
+            raise ClientInputError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
         if self.pace is not None and self.mode != "network":
-            raise ValueError(
+            raise ClientInputError(
                 f"pacing (--realtime, --pace) is for --mode network: {self.mode} decides every "
                 "junction each interval while the simulation waits"
             )
         if self.pace is not None and not (math.isfinite(self.pace) and self.pace > 0):
-            raise ValueError(f"pace must be a positive number, got {self.pace:g}")
+            raise ClientInputError(f"pace must be a positive number, got {self.pace:g}")
         if self.mode == "network" and (self.images or self.pictures):
-            raise ValueError(
+            raise ClientInputError(
                 "--images and --pictures show one junction per decision: not with --mode network"
             )
 
@@ -95,7 +96,18 @@ def without_detail(schema: dict[str, Any]) -> dict[str, Any]:
 
 
 class DecisionAborted(Exception):
-    pass
+    """A tool the decision needs answered with an error."""
+
+
+# what makes one decision fall back: anything else (a bug in the reasoner, a lost
+# connection to the server) ends the run with its traceback instead of hiding as fallbacks
+DECISION_FAILURES = (LLMFailure, DecisionAborted)
+
+
+def failure_reason(exc: Exception) -> str:
+    """``exc`` as a fallback's reason: an LLM failure as the SDK's error."""
+    text = str(exc) if isinstance(exc, LLMFailure) else f"{type(exc).__name__}: {exc}"
+    return text[:REASON_CHARS]
 
 
 class LaLightAgent:
@@ -109,7 +121,9 @@ class LaLightAgent:
         trace: TraceWriter,
     ):
         if backend is None and config.mode == "vanilla-llm":
-            raise ValueError("vanilla-llm mode needs an LLM (openai:MODEL or anthropic:MODEL)")
+            raise ClientInputError(
+                "vanilla-llm mode needs an LLM (openai:MODEL or anthropic:MODEL)"
+            )
         self.client = client
         self.config = config
         self.backend = backend
@@ -202,8 +216,8 @@ class LaLightAgent:
         with anyio.move_on_after(self.config.deadline) as scope:
             try:
                 decision = await self._decision(jid, record)
-            except Exception as exc:  # an LLM or tool failure must not leave the signal undecided
-                record.fallback_reason = f"{type(exc).__name__}: {exc}"[:REASON_CHARS]
+            except DECISION_FAILURES as exc:  # the signal is never left undecided
+                record.fallback_reason = failure_reason(exc)
         if scope.cancelled_caught:
             record.fallback_reason = f"deadline of {self.config.deadline:g} s passed"
         if decision is None:

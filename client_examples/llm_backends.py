@@ -20,6 +20,8 @@ from collections.abc import Awaitable
 from dataclasses import dataclass, field
 from typing import Any, Protocol, TypeVar
 
+from .errors import ClientInputError
+
 DEFAULT_TIMEOUT = 30.0
 DEFAULT_RETRIES = 2
 CHECK_S = 10.0  # s the check before a run gives the endpoint
@@ -103,6 +105,12 @@ class RequestMeter:
         return RequestSize(len(text), shared)
 
 
+class LLMFailure(Exception):
+    """The LLM service gave no answer to one request (unreachable, an error status, a
+    timeout, a reply its SDK could not read): that decision falls back. The message is the
+    SDK's error, by its class name."""
+
+
 class LLMBackend(Protocol):
     label: str
     meter: RequestMeter
@@ -169,19 +177,19 @@ class OpenAIBackend:
         try:
             listed = await self.client.with_options(max_retries=0, timeout=CHECK_S).models.list()
         except openai.APIConnectionError as exc:
-            raise ValueError(
+            raise ClientInputError(
                 f"cannot reach the LLM endpoint {where} ({exc}); start it, or give its address "
                 "with --base-url or $OPENAI_BASE_URL (--llm rule needs none)"
             ) from None
         except openai.AuthenticationError:
-            raise ValueError(
+            raise ClientInputError(
                 f"the LLM endpoint {where} refused the API key: set $OPENAI_API_KEY"
             ) from None
         except openai.APIStatusError:
             return  # no model list there: the first request will tell
         ids = [m.id for m in listed.data]
         if ids and self.model not in ids:
-            raise ValueError(
+            raise ClientInputError(
                 f"the LLM endpoint {where} has no model {self.model!r}; it has: "
                 f"{', '.join(ids[:10])}"
             )
@@ -246,7 +254,12 @@ class OpenAIBackend:
         if tools:
             kwargs["tools"] = self.tool_format(tools)
         size = self.meter.measure(kwargs.get("tools"), kwargs["messages"])
-        response, latency = await timed(self.client.chat.completions.create(**kwargs))
+        import openai
+
+        try:
+            response, latency = await timed(self.client.chat.completions.create(**kwargs))
+        except openai.APIError as exc:
+            raise LLMFailure(f"{type(exc).__name__}: {exc}") from exc
         choice = response.choices[0].message
         calls = []
         for c in choice.tool_calls or []:
@@ -311,16 +324,18 @@ class AnthropicBackend:
 
         where = str(self.client.base_url)
         if not (self.client.api_key or self.client.auth_token):
-            raise ValueError("no Anthropic API key: set $ANTHROPIC_API_KEY (--llm rule needs none)")
+            raise ClientInputError(
+                "no Anthropic API key: set $ANTHROPIC_API_KEY (--llm rule needs none)"
+            )
         try:
             client = self.client.with_options(max_retries=0, timeout=CHECK_S)
             await client.models.retrieve(self.model)
         except anthropic.APIConnectionError as exc:
-            raise ValueError(f"cannot reach the Anthropic API at {where} ({exc})") from None
+            raise ClientInputError(f"cannot reach the Anthropic API at {where} ({exc})") from None
         except anthropic.AuthenticationError:
-            raise ValueError(f"{where} refused the API key: set $ANTHROPIC_API_KEY") from None
+            raise ClientInputError(f"{where} refused the API key: set $ANTHROPIC_API_KEY") from None
         except anthropic.NotFoundError:
-            raise ValueError(f"{where} has no model {self.model!r}") from None
+            raise ClientInputError(f"{where} has no model {self.model!r}") from None
         except anthropic.APIStatusError:
             return  # no model lookup there: the first request will tell
 
@@ -379,7 +394,12 @@ class AnthropicBackend:
         if tools:
             kwargs["tools"] = self.tool_format(tools)
         size = self.meter.measure(kwargs.get("tools"), kwargs["system"], kwargs["messages"])
-        response, latency = await timed(self.client.messages.create(**kwargs))
+        import anthropic
+
+        try:
+            response, latency = await timed(self.client.messages.create(**kwargs))
+        except anthropic.APIError as exc:
+            raise LLMFailure(f"{type(exc).__name__}: {exc}") from exc
         text = "".join(b.text for b in response.content if b.type == "text")
         calls = [
             ToolCall(b.id, b.name, dict(b.input)) for b in response.content if b.type == "tool_use"
@@ -410,9 +430,9 @@ def make_backend(
         return None
     provider, _, model = spec.partition(":")
     if not model:
-        raise ValueError(f"LLM {spec!r} names no model; valid: {LLM_HELP}")
+        raise ClientInputError(f"LLM {spec!r} names no model; valid: {LLM_HELP}")
     if provider == "openai":
         return OpenAIBackend(model, base_url=base_url, timeout=timeout)
     if provider == "anthropic":
         return AnthropicBackend(model, base_url=base_url, timeout=timeout)
-    raise ValueError(f"unknown LLM provider {provider!r}; valid: {LLM_HELP}")
+    raise ClientInputError(f"unknown LLM provider {provider!r}; valid: {LLM_HELP}")

@@ -29,7 +29,14 @@ from typing import Any
 
 import anyio
 
-from .agent_loop import EXPLANATION_CHARS, REASON_CHARS, DecisionAborted, LaLightAgent
+from .agent_loop import (
+    DECISION_FAILURES,
+    EXPLANATION_CHARS,
+    REASON_CHARS,
+    DecisionAborted,
+    LaLightAgent,
+    failure_reason,
+)
 from .decision_trace import DecisionRecord
 from .llm_backends import Message
 from .network_answer import DECISION_FIELDS, LightDecision, parse_answer
@@ -162,10 +169,10 @@ class NetworkSupervisor(LaLightAgent):
                         await self._rule_cycle(records)
                     else:
                         await self._llm_cycle(text, events, records, first)
-                except Exception as exc:  # a failure leaves the lights to the autopilot
+                except DECISION_FAILURES as exc:  # the lights are left to the autopilot
                     for r in records.values():
                         if not r.status:
-                            r.fallback_reason = f"{type(exc).__name__}: {exc}"[:REASON_CHARS]
+                            r.fallback_reason = failure_reason(exc)
             cut_off = False
         finally:  # written even when the run's end cancels the cycle: what it set is logged
             late = f"deadline of {self.cycle_deadline:g} s passed"

@@ -7,11 +7,13 @@ from collections.abc import Callable
 
 import anyio
 
+from .errors import ClientInputError
+
 
 class Pacer:
     def __init__(self, pace: float, start_time: float, clock: Callable[[], float] = time.monotonic):
         if not pace > 0:
-            raise ValueError(f"pace must be a positive number, got {pace:g}")
+            raise ClientInputError(f"pace must be a positive number, got {pace:g}")
         self.pace = pace
         self.start_time = start_time  # simulation time when the run started
         self.clock = clock

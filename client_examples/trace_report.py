@@ -11,6 +11,7 @@ from typing import Any
 
 from .decision_pictures import INDEX as PICTURE_INDEX
 from .decision_trace import LATER_FIELDS, DecisionRecord
+from .errors import ClientInputError
 
 FIELDS = tuple(f.name for f in fields(DecisionRecord) if f.name not in LATER_FIELDS)
 JUNCTIONS_PLOTTED = 6  # junctions a plot shows at most
@@ -22,7 +23,7 @@ def read_records(trace: Path) -> list[dict[str, Any]]:
     """The decision records of ``trace``; ValueError names the line that is not one (a file
     lalight agent did not write, or a record of another version)."""
     if not trace.is_file():
-        raise ValueError(f"trace file not found: {trace}")
+        raise ClientInputError(f"trace file not found: {trace}")
     records = []
     for n, line in enumerate(trace.read_text().splitlines(), start=1):
         if not line.strip():
@@ -30,12 +31,12 @@ def read_records(trace: Path) -> list[dict[str, Any]]:
         try:
             record = json.loads(line)
         except json.JSONDecodeError as exc:
-            raise ValueError(f"{trace} line {n} is not JSON ({exc.msg})") from None
+            raise ClientInputError(f"{trace} line {n} is not JSON ({exc.msg})") from None
         missing = (
             [f for f in FIELDS if f not in record] if isinstance(record, dict) else list(FIELDS)
         )
         if missing:
-            raise ValueError(
+            raise ClientInputError(
                 f"{trace} line {n} is not a decision record of lalight agent "
                 f"(no {', '.join(missing[:3])}{', ...' if len(missing) > 3 else ''})"
             )
@@ -210,7 +211,7 @@ def picture_lines(run_dir: Path, out_dir: Path | None, count: int) -> list[str]:
     when given), one line each; ValueError when the run took none."""
     index_path = run_dir / PICTURE_INDEX
     if not index_path.is_file():
-        raise ValueError(
+        raise ClientInputError(
             f"no decision pictures beside the trace ({index_path} is missing): run "
             "lalight agent with --pictures N"
         )

@@ -32,6 +32,7 @@ from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
 from server.http_transport import TOKEN_ENV, load_token
 from server.settings import AUTOPILOT
+from sumo_runtime.errors import InputError
 from sumo_runtime.events import parse_scenario
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import SERVER_FOLDER, check_inputs, check_run, clear_outputs
@@ -68,26 +69,26 @@ class AgentOptions:
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
-            raise ValueError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
+            raise InputError(f"unknown mode {self.mode!r}; valid: {', '.join(MODES)}")
         if self.mode == "vanilla-llm" and self.llm == "rule":
-            raise ValueError(
+            raise InputError(
                 f"vanilla-llm needs an LLM: pass --llm or set {LLM_ENV} to openai:MODEL or "
                 "anthropic:MODEL (with OPENAI_BASE_URL / OPENAI_API_KEY or ANTHROPIC_API_KEY)"
             )
         if self.url is not None and not self.url.startswith(("http://", "https://")):
-            raise ValueError(f"--url must be an http:// or https:// URL, got {self.url!r}")
+            raise InputError(f"--url must be an http:// or https:// URL, got {self.url!r}")
         if self.url is not None and self.transport == "http":
-            raise ValueError("--view serves a run of its own: it cannot be combined with --url")
+            raise InputError("--view serves a run of its own: it cannot be combined with --url")
         if self.url is not None and self.gui:
-            raise ValueError("--gui runs a simulation of its own: it cannot be combined with --url")
+            raise InputError("--gui runs a simulation of its own: it cannot be combined with --url")
         check_name(self.autopilot, "autopilot")
         deadline = finite("deadline", self.deadline)
         if deadline <= 0:
-            raise ValueError(f"deadline must be a positive number of seconds, got {deadline:g}")
+            raise InputError(f"deadline must be a positive number of seconds, got {deadline:g}")
         if self.concurrency < 1:
-            raise ValueError(f"concurrency must be at least 1, got {self.concurrency}")
+            raise InputError(f"concurrency must be at least 1, got {self.concurrency}")
         if self.pictures < 0:
-            raise ValueError(f"pictures must be 0 or more, got {self.pictures}")
+            raise InputError(f"pictures must be 0 or more, got {self.pictures}")
 
 
 def default_llm() -> str:
@@ -137,12 +138,12 @@ def served_run(options: AgentOptions) -> tuple[dict[str, Any], float]:
         clock = (metrics.structured_content or {}).get("time")
         scenario = json.loads(text).get("scenario")
         if metrics.is_error or clock is None or not isinstance(scenario, dict):
-            raise ValueError(
+            raise InputError(
                 f"the MCP server at {options.url} did not say which run it serves and how far "
                 "along (lalight://scenario, get_metrics): is it an LA-Light server?"
             )
         if (metrics.structured_content or {}).get("final"):
-            raise ValueError(
+            raise InputError(
                 f"the run the MCP server at {options.url} serves is over (t={clock:g} s, its "
                 "horizon): call its load_scenario for a new one, or start another server"
             )
@@ -169,7 +170,7 @@ def check_served_run(asked: dict[str, Any], served: dict[str, Any], url: str) ->
     differ = [f"--{k} {v}" for k, v in asked.items() if not same(k, v)]
     if differ:
         runs = " / ".join(str(served.get(k)) for k in ("network", "scenario", "seed", "horizon"))
-        raise ValueError(
+        raise InputError(
             f"the MCP server at {url} runs {runs} (network / scenario / seed / horizon), not "
             f"what {', '.join(differ)} asks for; leave those out to drive its run, or start "
             "a server for that run"
@@ -229,7 +230,7 @@ def _http_server(
 def _said_error(server_log: Path) -> ValueError | None:
     """The error line our own server ended with, as the caller's mistake it names."""
     said = [line for line in server_log.read_text().splitlines() if SERVE_ERROR in line]
-    return ValueError(said[-1].split(SERVE_ERROR, 1)[1]) if said else None
+    return InputError(said[-1].split(SERVE_ERROR, 1)[1]) if said else None
 
 
 def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Exception | None:
@@ -240,14 +241,14 @@ def _server_error(exc: Exception, options: AgentOptions, server_log: Path) -> Ex
     error = innermost(exc)
     said = str(error).strip() or type(error).__name__
     if options.url and isinstance(error, DecisionAborted):  # a call the loop needs, refused
-        return ValueError(f"the MCP server at {options.url} refused a call: {said}")
+        return InputError(f"the MCP server at {options.url} refused a call: {said}")
     if options.url and isinstance(error, httpx2.ConnectError):
-        return ValueError(f"cannot reach the MCP server at {options.url}: {said}")
+        return InputError(f"cannot reach the MCP server at {options.url}: {said}")
     if options.url and isinstance(error, httpx2.HTTPError):
-        return ValueError(f"the MCP server at {options.url} stopped answering ({said})")
+        return InputError(f"the MCP server at {options.url} stopped answering ({said})")
     if options.url and isinstance(error, MCPError):
         hint = "" if os.environ.get(TOKEN_ENV) else f"; if it needs a token, set ${TOKEN_ENV}"
-        return ValueError(f"the MCP server at {options.url} failed: {error}{hint}")
+        return InputError(f"the MCP server at {options.url} failed: {error}{hint}")
     if options.url or options.transport != "stdio" or not isinstance(error, MCPError):
         return None
     return _said_error(server_log) or ServerStopped(

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from sumo_runtime.errors import InputError
 from sumo_runtime.events import EVENT_KINDS
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args
@@ -92,7 +93,7 @@ def _number(kind: str, text: str, cast: type) -> float | int:
         return cast(text)
     except ValueError:
         what = "an integer" if cast is int else "a number"
-        raise ValueError(f"{kind} must be {what}, got {text!r}") from None
+        raise InputError(f"{kind} must be {what}, got {text!r}") from None
 
 
 def parse_config(args: argparse.Namespace) -> BenchConfig:
@@ -104,15 +105,15 @@ def parse_config(args: argparse.Namespace) -> BenchConfig:
     controllers = split_list(args.controllers or _default_controllers())
     seeds = [int(_number("seed", s, int)) for s in split_list(args.seeds)]
     if not seeds:
-        raise ValueError("no seed given; e.g. --seeds 1,2,3")
+        raise InputError("no seed given; e.g. --seeds 1,2,3")
     base = from_args(args)
     jobs = int(_number("jobs", str(args.jobs), int))
     if jobs < 1:
-        raise ValueError(f"jobs must be at least 1, got {jobs}")
+        raise InputError(f"jobs must be at least 1, got {jobs}")
     if args.executor not in EXECUTORS:
-        raise ValueError(f"unknown executor {args.executor!r}; valid: {', '.join(EXECUTORS)}")
+        raise InputError(f"unknown executor {args.executor!r}; valid: {', '.join(EXECUTORS)}")
     if args.ray_address is not None and args.executor != "ray":
-        raise ValueError("--ray-address needs --executor ray")
+        raise InputError("--ray-address needs --executor ray")
     if args.executor == "ray":
         from benchmarks.ray_executor import ray_module
 

@@ -10,6 +10,7 @@ from pathlib import Path
 from statistics import mean
 
 from advisors.calibration import CANDIDATES, SEEDS, Calibration, choose, metric_of, user_folder
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import add_run_arguments, from_args
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
@@ -48,11 +49,11 @@ def cmd_calibrate(args: argparse.Namespace, argv: Sequence[str] | None = None) -
     try:
         seeds = [int(s) for s in split_list(args.seeds)]
     except ValueError:
-        raise ValueError(f"--seeds must be comma separated integers, got {args.seeds!r}") from None
+        raise InputError(f"--seeds must be comma separated integers, got {args.seeds!r}") from None
     if not seeds:
-        raise ValueError("no seed given; e.g. --seeds 1001,1002")
+        raise InputError("no seed given; e.g. --seeds 1001,1002")
     if args.jobs < 1:
-        raise ValueError(f"jobs must be at least 1, got {args.jobs}")
+        raise InputError(f"jobs must be at least 1, got {args.jobs}")
     base = from_args(args, network=args.net, routes=(), scenario="normal", seed=seeds[0])
     network = resolve_network(args.net).model(base.phases, base.timing)
     out = output_folder(args.out or f"runs/calibration/{network_name(args.net)}")

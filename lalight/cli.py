@@ -12,17 +12,16 @@ import traceback
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from client_examples.errors import ClientInputError
 from client_examples.llm_backends import LLM_HELP
 from client_examples.modes import MODES
 from server.cli_serve import add_arguments as add_serve_arguments
 from server.cli_serve import add_gui_argument, innermost, serve, telling_members
 from server.host_config import HOSTS, absolute_paths, host_config
-from server.live_run import UserError
 from server.settings import AUTOPILOT
-from sumo_runtime.network_model import NetworkError
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_setup import output_folder
 from sumo_runtime.run_spec import add_run_arguments, from_args
-from sumo_runtime.simulation import SimulationError
 
 from .bench_command import add_parser as add_bench_parser
 from .bench_command import cmd_bench
@@ -228,7 +227,7 @@ def _cmd_agent(args: argparse.Namespace) -> int:
     from .agent_command import AgentOptions, default_llm, run_agent
 
     if args.network is None and args.url is None:
-        raise ValueError("--network is needed (or --url, to drive a server's own run)")
+        raise InputError("--network is needed (or --url, to drive a server's own run)")
     # with --url the server runs its own scenario; the spec only carries the timings here
     spec = from_args(args, network=args.network or "four_way")
     options = AgentOptions(
@@ -298,7 +297,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         try:
             seeds = [int(k) for k in split_list(args.seeds or str(spec.seed))]
         except ValueError:
-            raise ValueError(
+            raise InputError(
                 f"--seeds must be comma separated integers, got {args.seeds!r}"
             ) from None
         if args.executor == "ray":
@@ -306,9 +305,9 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
             ray_module()  # one clear error naming the extra when Ray is not installed
     if args.ray_address is not None and args.executor != "ray":
-        raise ValueError("--ray-address needs --executor ray")
+        raise InputError("--ray-address needs --executor ray")
     if args.resume and candidates:
-        raise ValueError(
+        raise InputError(
             "--resume continues one training; candidates (--seeds, --executor ray) start afresh"
         )
     out = output_folder(args.out) if args.out is not None else None
@@ -354,7 +353,7 @@ class _Refusing(argparse.ArgumentParser):
     """A parser whose mistakes are raised, not printed with an exit."""
 
     def error(self, message: str):
-        raise ValueError(message)
+        raise InputError(message)
 
 
 def _cmd_mcp_config(args: argparse.Namespace) -> int:
@@ -368,7 +367,7 @@ def _cmd_mcp_config(args: argparse.Namespace) -> int:
     try:
         parsed = serve_parser.parse_args(serve_args)
     except ValueError as exc:
-        raise ValueError(f"the serve arguments: {exc}") from None
+        raise InputError(f"the serve arguments: {exc}") from None
     check_network(from_args(parsed), (parsed.autopilot, parsed.advisor))
     print(host_config(args.host, serve_args))
     return 0
@@ -406,7 +405,9 @@ INTERRUPTED = {
     "bench": "; the same command again keeps the runs that finished and runs the rest",
 }
 # the caller's mistakes (each names what is wrong and what is valid); anything else is a bug
-USER_ERRORS = (NetworkError, SimulationError, UserError, ValueError)
+# the caller's mistakes: everything else that escapes (a SUMO crash, a bug, an error inside
+# numpy) is an internal error, logged with its traceback
+USER_ERRORS = (InputError, ClientInputError)
 
 
 def _one_line(exc: BaseException) -> str:

@@ -9,6 +9,7 @@ from advisors.controller import signal_controller_names
 from advisors.plugin import is_plugin, plugin_factory
 from advisors.registry import EMERGENCY
 from client_examples.modes import MODES
+from sumo_runtime.errors import InputError
 
 
 def controller_names() -> list[str]:
@@ -23,7 +24,7 @@ def check_controller(name: str) -> None:
         return
     if name not in controller_names() and name not in controller_advisor_names():
         valid = ", ".join(dict.fromkeys([*controller_names(), *controller_advisor_names()]))
-        raise ValueError(f"unknown controller {name!r}; valid: {valid}")
+        raise InputError(f"unknown controller {name!r}; valid: {valid}")
 
 
 def check_weights(

@@ -12,6 +12,7 @@ from pathlib import Path
 from advisors.controller import make_controller
 from client_examples.modes import MODES
 from sumo_runtime.episode import run_episode
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_setup import check_inputs, check_run, clear_outputs, prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import RunSummary
@@ -30,7 +31,7 @@ class Watching:
 
     def __post_init__(self) -> None:
         if self.pace is not None and not (math.isfinite(self.pace) and self.pace > 0):
-            raise ValueError(f"--pace must be a positive number, got {self.pace:g}")
+            raise InputError(f"--pace must be a positive number, got {self.pace:g}")
 
 
 def run_controller(
@@ -43,7 +44,7 @@ def run_controller(
         return _run_agent(spec, controller, out, watching)
     check_weights([spec.network], [controller], spec.phases)  # before --out is touched
     if controller == "file_program" and watching.view:
-        raise ValueError(
+        raise InputError(
             "file_program leaves the lights to SUMO, and the live view reads them through the "
             "interlock: use --gui to watch it, or static for the view"
         )
@@ -77,7 +78,7 @@ def _run_agent(spec: RunSpec, mode: str, out: Path, watching: Watching) -> RunSu
     from .agent_command import AgentOptions, default_llm, run_agent  # loads the MCP SDK
 
     if watching.pace is not None and mode != "network":
-        raise ValueError(
+        raise InputError(
             f"--pace is for the signal controllers and network; {mode} runs at its LLM's pace"
         )
     transport = "http" if watching.view else "memory"

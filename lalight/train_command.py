@@ -17,6 +17,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_spec import RunSpec
 
 Result = tuple[dict, dict[str, bytes]]  # a candidate's record and its files
@@ -79,14 +80,14 @@ def train_candidates(
     """Train ``job`` once per seed and ship the best candidate's weights and record to
     ``out_dir``; returns the shipped record."""
     if not seeds:
-        raise ValueError("no seed given; e.g. --seeds 1,2,3")
+        raise InputError("no seed given; e.g. --seeds 1,2,3")
     jobs = [replace(job, spec=replace(job.spec, seed=k)) for k in seeds]
     if executor == "ray":
         finished = _on_ray(jobs, ray_address)
     elif executor == "local":
         finished = ((j, train_in_scratch(j)) for j in jobs)
     else:
-        raise ValueError(f"unknown executor {executor!r}; valid: local, ray")
+        raise InputError(f"unknown executor {executor!r}; valid: local, ray")
     results: dict[int, Result] = {}
     for done, result in finished:  # each candidate kept as soon as it is trained
         seed = done.spec.seed

@@ -18,6 +18,7 @@ import numpy as np
 
 from advisors.max_pressure import MaxPressure
 from advisors.rl.junction_matrix import MAX_MOVEMENTS
+from sumo_runtime.errors import InputError
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
@@ -40,9 +41,9 @@ class JunctionEnv(SimulatedEnv):
         super().__init__()
         specs = [RunSpec()] if spec is None else [spec] if isinstance(spec, RunSpec) else spec
         if not specs:
-            raise ValueError("no network to train on")
+            raise InputError("no network to train on")
         if len({s.steps_per_decision for s in specs}) != 1:
-            raise ValueError("the training networks need one decision interval between them")
+            raise InputError("the training networks need one decision interval between them")
         self.specs = list(specs)
         self.run_spec = self.specs[0]  # the current episode's
         self.interval = self.run_spec.steps_per_decision

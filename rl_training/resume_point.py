@@ -23,6 +23,7 @@ import numpy as np
 import torch
 from stable_baselines3 import DQN
 
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_spec import with_junction_blocker
 
 SERIALIZED = ":serialized:"  # how SB3 marks a pickled entry of the model's data
@@ -32,7 +33,7 @@ UNREADABLE = (OSError, ValueError, KeyError, EOFError, RuntimeError, AssertionEr
               zipfile.BadZipFile, pickle.UnpicklingError)  # fmt: skip
 
 
-class ResumeError(ValueError):
+class ResumeError(InputError):
     """The resume point cannot be used; the message names the file and what to do."""
 
 
@@ -133,7 +134,7 @@ def _restore_buffer(buffer, path: Path) -> None:
         for name in BUFFER_ARRAYS:
             array, wanted = saved[name], getattr(buffer, name)
             if array.shape != wanted.shape or array.dtype != wanted.dtype:
-                raise ValueError(f"{name} is {array.shape} {array.dtype}, not {wanted.shape}")
+                raise InputError(f"{name} is {array.shape} {array.dtype}, not {wanted.shape}")
             setattr(buffer, name, array.copy())
         buffer.pos, full = (int(v) for v in saved["meta"])
         buffer.full = bool(full)

@@ -33,6 +33,7 @@ from advisors.rl.attention_model import MovementAttention, PolicyHead
 from advisors.rl.baseline_models import MAX_PHASES, PhaseAttention, build_network
 from advisors.rl.weights_folders import user_weights
 from sumo_runtime.child_process import ctrl_c_held_from_children
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_setup import check_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
@@ -338,13 +339,13 @@ def resume_point(
     state = point.record()
     differs = [k for k, v in expected.items() if state.get(k) != v]
     if differs:
-        raise ValueError(
+        raise InputError(
             f"the training to resume in {point.folder} differs in {', '.join(differs)}; "
             "give the command it was started with, or drop --resume to start afresh"
         )
     model = point.load_model(fresh, vec, tensorboard)
     if model.num_timesteps != state.get("at_steps"):
-        raise ValueError(f"the resume point in {point.folder} is incomplete; start afresh")
+        raise InputError(f"the resume point in {point.folder} is incomplete; start afresh")
     try:
         checkpoints.scores = [tuple(s) for s in state["scores"]]
         checkpoints.reference = state.get("reference", {})
@@ -357,7 +358,7 @@ def resume_point(
     except ResumeError:
         raise
     except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(
+        raise InputError(
             f"{point.file('.json')} lacks what a resume needs ({exc}); start afresh"
         ) from None
 
@@ -405,24 +406,24 @@ def train(
     same command from its last validation (``ResumePoint``)."""
     seed = spec.seed
     if advisor not in RECIPES:
-        raise ValueError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
+        raise InputError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
     if steps < 1 or jobs < 1 or eval_every < 1:
-        raise ValueError("steps, jobs and eval_every must be at least 1")
+        raise InputError("steps, jobs and eval_every must be at least 1")
     imitate = RECIPES[advisor].teacher if imitate is None else imitate
     imitate = None if imitate == "none" else imitate
     if imitate and imitate not in TEACHERS and imitate not in ADVISORS:
         valid = ", ".join([*TEACHERS, *sorted(ADVISORS), "none"])
-        raise ValueError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
+        raise InputError(f"unknown teacher {imitate!r} to imitate; valid: {valid}")
     if imitate and RECIPES[advisor].algorithm is not PPO:
-        raise ValueError("imitation warm start is for the policy-gradient advisors")
+        raise InputError("imitation warm start is for the policy-gradient advisors")
     # each network once: a repeat would weigh it twice in training but once in validation
     names = list(dict.fromkeys([spec.network, *networks]))
     specs = [spec, *(replace(spec, network=n, routes=()) for n in names[1:])]
     if len(specs) > 1 and advisor in PER_NETWORK:
-        raise ValueError(f"{advisor} is trained per network: give it one --network")
+        raise InputError(f"{advisor} is trained per network: give it one --network")
     if len(specs) > 1 and imitate and imitate not in TEACHERS:
         valid = ", ".join(TEACHERS)
-        raise ValueError(f"on several networks the warm start's teacher must be one of: {valid}")
+        raise InputError(f"on several networks the warm start's teacher must be one of: {valid}")
     for s in specs:  # a mistake in a network or its demand: one error here, not a worker's
         check_run(s)
     out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
@@ -433,7 +434,7 @@ def train(
         same["networks"] = [s.network for s in specs]
     same |= {"imitate": imitate, "eval_every": eval_every}
     if resume and not point.exists():
-        raise ValueError(
+        raise InputError(
             f"nothing to resume in {out_dir}: no {advisor}.resume.json there; "
             "start without --resume"
         )

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from sumo_runtime.errors import InputError
 
-class UserError(ValueError):
+
+class UserError(InputError):
     """A caller mistake; the message names what was wrong and what is valid."""

@@ -8,6 +8,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from sumo_runtime.errors import InputError
+
 HOSTS = ("claude-desktop", "cursor", "vscode", "claude-code")
 # serve's options that name files: a host starts the server from a folder of its own choosing
 PATH_OPTIONS = ("--network", "--routes", "--out", "--token-file")
@@ -20,7 +22,7 @@ def lalight_command() -> str:
         return str(beside)
     found = shutil.which("lalight")
     if found is None:
-        raise ValueError("the lalight command is not installed: run pip install -e . first")
+        raise InputError("the lalight command is not installed: run pip install -e . first")
     return found
 
 
@@ -60,4 +62,4 @@ def host_config(host: str, serve_args: list[str]) -> str:
         return json.dumps({"servers": {"lalight": entry}}, indent=2)
     if host == "claude-code":
         return shlex.join(["claude", "mcp", "add", "lalight", "--", cmd, *args])
-    raise ValueError(f"unknown host {host!r}; valid: {', '.join(HOSTS)}")
+    raise InputError(f"unknown host {host!r}; valid: {', '.join(HOSTS)}")

@@ -22,6 +22,8 @@ from mcp.server.transport_security import TransportSecuritySettings
 from starlette.responses import JSONResponse
 from starlette.types import ASGIApp, Receive, Scope, Send
 
+from sumo_runtime.errors import InputError
+
 TOKEN_ENV = "LALIGHT_TOKEN"
 
 
@@ -79,14 +81,14 @@ def load_token(token_file: str | None) -> str | None:
     if token_file:
         path = Path(token_file)
         if not path.is_file():
-            raise ValueError(f"token file not found: {path}")
+            raise InputError(f"token file not found: {path}")
         token = path.read_text().strip()
         if not token:
-            raise ValueError(f"token file {path} is empty")
+            raise InputError(f"token file {path} is empty")
         return token
     token = os.environ.get(TOKEN_ENV)
     if token is not None and not token.strip():
-        raise ValueError(f"${TOKEN_ENV} is blank: set it to the bearer token, or unset it")
+        raise InputError(f"${TOKEN_ENV} is blank: set it to the bearer token, or unset it")
     return token.strip() if token else None
 
 
@@ -103,11 +105,11 @@ class HttpLimits:
         for name in ("session_idle_timeout", "request_timeout"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
-                raise ValueError(
+                raise InputError(
                     f"--{name.replace('_', '-')} must be a positive number of seconds, got {value}"
                 )
         if self.max_sessions < 1:
-            raise ValueError(f"--max-sessions must be at least 1, got {self.max_sessions}")
+            raise InputError(f"--max-sessions must be at least 1, got {self.max_sessions}")
 
 
 def http_app(
@@ -121,7 +123,7 @@ def http_app(
     """The Streamable HTTP app. DNS-rebinding protection admits only requests whose Host is
     loopback, the bound address, or one of ``extra_hosts`` (the names remote clients use)."""
     if not is_loopback(host) and not token:
-        raise ValueError(
+        raise InputError(
             f"binding {host} (not loopback) needs a bearer token: set {TOKEN_ENV} or pass "
             "--token-file FILE"
         )
@@ -355,7 +357,7 @@ def listening_socket(host: str, port: int) -> socket.socket:
         sock.bind((host, port))
     except OSError as exc:
         sock.close()
-        raise ValueError(f"cannot listen on {host} port {port}: {exc.strerror or exc}") from None
+        raise InputError(f"cannot listen on {host} port {port}: {exc.strerror or exc}") from None
     return sock
 
 

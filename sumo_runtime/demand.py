@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .errors import InputError
+
 # Desired speed ~ N(10, sqrt(3)) m/s on 13.9 m/s roads, expressed as SUMO's speedFactor.
 SPEED_LIMIT = 13.9
 PASSENGER_SPEED_FACTOR = f"normc({10 / SPEED_LIMIT:.4f},{math.sqrt(3) / SPEED_LIMIT:.4f},0.2,2.0)"
@@ -139,7 +141,7 @@ def write_routes(
         if other is None:
             root.append(vtype)
         elif dict(other) != vtype.attrib:
-            raise ValueError(
+            raise InputError(
                 f"the route files define vType {vtype.get('id')!r}, a name lalight keeps for "
                 "its own vehicle type, differently: rename it"
             )

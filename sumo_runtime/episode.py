@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 from typing import Protocol
 
+from .errors import InputError
 from .metrics import Metrics
 from .simulation import Simulation
 
@@ -21,7 +22,7 @@ def check_interval(interval: float) -> int:
     step = int(interval)
     if step != interval or step < 1:
         # SUMO steps 1 s: any other interval would silently become a different one
-        raise ValueError(f"the decision interval must be a whole number of seconds, got {interval}")
+        raise InputError(f"the decision interval must be a whole number of seconds, got {interval}")
     return step
 
 

@@ -17,5 +17,6 @@ class SimulationError(LalightError, RuntimeError):
     """SUMO refused to start or failed while running."""
 
 
-class ScenarioLoadError(SimulationError, InputError):
-    """SUMO could not load what the user gave it (a network, routes, options)."""
+class SumoStartError(SimulationError, InputError):
+    """SUMO could not start with what the user gave it (a network, routes, options, a
+    display for sumo-gui)."""

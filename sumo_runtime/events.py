@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from .demand import Trip
+from .errors import InputError
 from .event_kinds import KINDS, EventFact, EventKind, PlanInputs
 from .event_kinds.roadblocks import RBI_SHARE, Incident, roadblocks
 from .event_kinds.sensor_outages import SensorOutage, sensor_outages
@@ -41,13 +42,13 @@ SCENARIOS_HELP = (
 def parse_scenario(text: str) -> frozenset[str]:
     parts = [p.strip() for p in text.lower().split("+") if p.strip()]
     if not parts:
-        raise ValueError(f"empty scenario; valid: {SCENARIOS_HELP}")
+        raise InputError(f"empty scenario; valid: {SCENARIOS_HELP}")
     kinds = set()
     for p in parts:
         if p == "normal":
             continue
         if p not in KINDS:
-            raise ValueError(f"unknown scenario part {p!r}; valid: {SCENARIOS_HELP}")
+            raise InputError(f"unknown scenario part {p!r}; valid: {SCENARIOS_HELP}")
         kinds.add(p)
     return frozenset(kinds)
 

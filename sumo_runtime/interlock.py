@@ -12,6 +12,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import Enum
 
+from .errors import InputError
+
 
 @dataclass(frozen=True)
 class InterlockConfig:
@@ -28,16 +30,16 @@ class InterlockConfig:
             timings["max_green"] = self.max_green
         for name, value in timings.items():
             if isinstance(value, bool) or not isinstance(value, int | float):
-                raise ValueError(f"{name} must be a number of seconds, got {value!r}")
+                raise InputError(f"{name} must be a number of seconds, got {value!r}")
             if not math.isfinite(value):
-                raise ValueError(f"{name} must be a finite number of seconds, got {value}")
+                raise InputError(f"{name} must be a finite number of seconds, got {value}")
         if self.yellow < 1 or self.all_red < 0 or self.min_green < 1:
-            raise ValueError(
+            raise InputError(
                 f"yellow and min_green must be >= 1 s and all_red >= 0 s, got yellow "
                 f"{self.yellow:g}, min_green {self.min_green:g}, all_red {self.all_red:g}"
             )
         if self.max_green is not None and self.max_green < self.min_green:
-            raise ValueError(
+            raise InputError(
                 f"max_green ({self.max_green:g} s) must be at least min_green "
                 f"({self.min_green:g} s)"
             )
@@ -100,12 +102,12 @@ class SignalInterlock:
         conflicts: Mapping[int, frozenset[int]] | None = None,
     ):
         if not green_states:
-            raise ValueError("a signal needs at least one green phase")
+            raise InputError("a signal needs at least one green phase")
         for k, state in enumerate(green_states):
             clash = conflicting_greens(state, conflicts or {})
             if clash:
                 i, j = clash[0]
-                raise ValueError(
+                raise InputError(
                     f"phase P{k + 1} ({state}) gives links {i} and {j}, which conflict, "
                     "priority green at once; the interlock shows no such green"
                 )
@@ -156,7 +158,7 @@ class SignalInterlock:
 
     def _check(self, phase: int) -> None:
         if not 0 <= phase < self.num_phases:
-            raise ValueError(
+            raise InputError(
                 f"phase {phase} does not exist; valid phases are 0..{self.num_phases - 1}"
             )
 

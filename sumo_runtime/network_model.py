@@ -15,13 +15,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .errors import InputError
+
 log = logging.getLogger("lalight.network")
 
 DIRECTION_NAMES = {"s": "s", "l": "l", "L": "l", "r": "r", "R": "r", "t": "t"}
 GREEN = "Gg"
 
 
-class NetworkError(ValueError):
+class NetworkError(InputError):
     """The network file cannot be used (unreadable, malformed, no traffic lights)."""
 
 

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .demand import EMERGENCY_SHARE
+from .errors import InputError
 from .network_model import NetworkError, NetworkModel
 
 DEFAULT_VCLASS = "passenger"  # SUMO's class for a vehicle without a vType of its own
@@ -248,7 +249,7 @@ def driven_edges(
             check=False,
         )
         if result.returncode != 0 or not routed.is_file():
-            raise ValueError(
+            raise InputError(
                 f"could not route the network's trips to place its events: "
                 f"{result.stderr.strip().splitlines()[-1:] or 'duarouter failed'}"
             )

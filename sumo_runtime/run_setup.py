@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .demand import EMERGENCY_TYPE, Trip, emergency_trips, generate_trips, write_routes
+from .errors import InputError
 from .events import EventSchedule, build_schedule, needs_driven_edges, parse_scenario
 from .network_model import NetworkModel
 from .route_demand import check_routes, driven_edges, pick_emergency, read_vehicles
@@ -61,18 +62,18 @@ def output_folder(text: str, flag: str = "--out") -> Path:
     """``text`` as a folder that exists and can be written (created if need be); ValueError
     says what is wrong with it."""
     if not text.strip():
-        raise ValueError(f"{flag} must name a folder, got {text!r}")
+        raise InputError(f"{flag} must name a folder, got {text!r}")
     path = Path(text)
     if path.exists() and not path.is_dir():
-        raise ValueError(f"{flag} {path} is a file, not a folder")
+        raise InputError(f"{flag} {path} is a file, not a folder")
     blocker = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
     if blocker is not None:
-        raise ValueError(f"{flag} {path} lies under {blocker}, which is a file, not a folder")
+        raise InputError(f"{flag} {path} lies under {blocker}, which is a file, not a folder")
     try:
         path.mkdir(parents=True, exist_ok=True)
         tempfile.TemporaryFile(dir=path).close()  # the one check that also holds for root
     except OSError as exc:
-        raise ValueError(f"{flag} {path} is not a writable folder: {exc.strerror or exc}") from None
+        raise InputError(f"{flag} {path} is not a writable folder: {exc.strerror or exc}") from None
     return path
 
 
@@ -87,7 +88,7 @@ def check_inputs(folder: Path, inputs: Iterable[Path] = ()) -> dict[Path, Path]:
     }
     for f in inputs:
         if Path(f).resolve() in ours:
-            raise ValueError(
+            raise InputError(
                 f"{f} is an output of a run into {folder}, which a new run there replaces: "
                 "copy it elsewhere or choose another --out"
             )

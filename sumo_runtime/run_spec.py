@@ -11,6 +11,7 @@ import argparse
 import math
 from dataclasses import dataclass, field, replace
 
+from .errors import InputError
 from .events import SCENARIOS_HELP, parse_scenario
 from .interlock import InterlockConfig
 from .sources import network_name
@@ -31,7 +32,7 @@ TIMED_OPTIONS = {"interval": 5.0, "yellow": 3.0, "detector_length": 150.0}  # th
 PHASE_SETS = ("program", "pairs")
 
 
-class RunSpecError(ValueError):
+class RunSpecError(InputError):
     """A run parameter out of range; the message names it and what is valid."""
 
 

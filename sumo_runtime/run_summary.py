@@ -6,6 +6,7 @@ import json
 from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 
+from .errors import InputError
 from .interlock import InterlockConfig
 from .metrics import DEADLOCK_SHARE, Metrics
 from .run_setup import PreparedRun
@@ -133,9 +134,9 @@ class RunSummary:
         try:
             data = json.loads(Path(path).read_text())
         except json.JSONDecodeError as exc:
-            raise ValueError(f"{path}: not JSON ({exc.msg})") from None
+            raise InputError(f"{path}: not JSON ({exc.msg})") from None
         if not isinstance(data, dict):
-            raise ValueError(f"{path}: not a run summary (expected a JSON object)")
+            raise InputError(f"{path}: not a run summary (expected a JSON object)")
         try:
             metrics = Metrics.from_dict(data, _number)
             agent = None
@@ -166,9 +167,9 @@ class RunSummary:
                 spec=_spec(data["spec"]) if "spec" in data else None,
             )
         except KeyError as exc:
-            raise ValueError(f"{path}: field {exc.args[0]!r} is missing") from None
+            raise InputError(f"{path}: field {exc.args[0]!r} is missing") from None
         except (TypeError, ValueError) as exc:
-            raise ValueError(f"{path}: {exc}") from None
+            raise InputError(f"{path}: {exc}") from None
 
     def text(self) -> str:
         """The few lines ``lalight run`` and ``lalight agent`` print."""
@@ -237,7 +238,7 @@ def _count(n: int, thing: str) -> str:
 def _number(data: dict, name: str) -> float:
     value = data[name]
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"field {name!r} must be a number, got {value!r}")
+        raise InputError(f"field {name!r} must be a number, got {value!r}")
     return value
 
 

@@ -27,7 +27,7 @@ from .demand import INCIDENT_TYPE
 from .emergency_positions import EmergencyPosition, EmergencyWatch
 from .emergency_record import EmergencyRecord
 from .emergency_tracking import EmergencyTracker
-from .errors import ScenarioLoadError, SimulationError
+from .errors import SimulationError, SumoStartError
 from .event_kinds import EventRuntime, RunContext
 from .events import EventSchedule
 from .interlock import RequestResult, SignalInterlock, Stage
@@ -44,7 +44,7 @@ from .sumo_process import start_sumo, sumo_api, sumo_options
 __all__ = [
     "SUMO_LOCK",
     "EmergencyPosition",
-    "ScenarioLoadError",
+    "SumoStartError",
     "Simulation",
     "SimulationError",
     "StepReport",

@@ -1,5 +1,5 @@
 """Starting SUMO: libsumo in this process, or sumo-gui over TraCI, with its load errors
-caught from file descriptor 2 or its log and raised as one ``SimulationError``."""
+caught from file descriptor 2 or its log and raised as one ``SumoStartError``."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ import sumo
 import traci
 from sumolib.miscutils import getFreeSocketPort
 
-from .errors import ScenarioLoadError, SimulationError
+from .errors import SimulationError, SumoStartError
 from .run_spec import RunSpec
 
 TELEPORT_AFTER = -1.0  # teleporting disabled: a gridlock must stay visible in the metrics
@@ -55,13 +55,13 @@ def _gui_command() -> list[str]:
     """sumo-gui from the installed SUMO, started running and closed at the end; a clear
     error where there is no display for it."""
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        raise SimulationError(
+        raise SumoStartError(
             "--gui needs a display and none is set (DISPLAY is empty): run on a desktop, "
             "under a virtual one (xvfb-run -a lalight ...), or without --gui"
         )
     binary = Path(sumo.SUMO_HOME) / "bin" / "sumo-gui"
     if not binary.is_file():
-        raise SimulationError(f"--gui needs sumo-gui, which is not in {binary.parent}")
+        raise SumoStartError(f"--gui needs sumo-gui, which is not in {binary.parent}")
     return [str(binary), "--start", "--quit-on-end"]
 
 
@@ -129,7 +129,7 @@ def sumo_options(
 
 
 def start_sumo(options: list[str], gui: bool, out_dir: Path) -> None:
-    """Start SUMO with ``options``; its load errors as one SimulationError."""
+    """Start SUMO with ``options``; its load errors as one SumoStartError."""
     cmd = [*(_gui_command() if gui else ["sumo"]), *options]
     errors = out_dir / "sumo.err"
     try:
@@ -148,4 +148,4 @@ def start_sumo(options: list[str], gui: bool, out_dir: Path) -> None:
         # sumo-gui writes its load errors to its log, libsumo to file descriptor 2
         log = out_dir / "sumo.log"
         why = _sumo_errors(errors) or _sumo_errors(log) or f"{exc}; see {log}"
-        raise ScenarioLoadError(f"SUMO could not load the scenario: {why}") from None
+        raise SumoStartError(f"SUMO could not load the scenario: {why}") from None

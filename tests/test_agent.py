@@ -11,6 +11,7 @@ from benchmarks.fake_llm import FakeLLM, last, reply_text, reply_tools
 from client_examples.agent_loop import AgentConfig, run_agent
 from client_examples.decision_trace import TraceWriter, read_trace
 from client_examples.llm_backends import OpenAIBackend
+from client_examples.rule_reasoner import RuleReasoner
 from server.app import build_server
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
@@ -160,6 +161,36 @@ def test_rule_reasoner_round_trips(use_snapshot: bool, expected: int, tmp_path: 
     assert agent.llm_label == "rule (no LLM)" and agent.llm_calls == 0
     assert {r.round_trips for r in later} == {expected}
     assert metrics["final"]
+
+
+def _innermost(exc: BaseException) -> BaseException:
+    while isinstance(exc, BaseExceptionGroup) and len(exc.exceptions) == 1:
+        exc = exc.exceptions[0]
+    return exc
+
+
+@pytest.mark.slow
+def test_the_rule_agent_never_falls_back_and_its_bugs_are_no_fallbacks(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    spec = RunSpec(scenario="emv+rbi+so+surge", seed=3, horizon=900)
+    server = build_server(spec, ServerSettings(out_dir=tmp_path / "sim"))
+    trace = TraceWriter(None)
+    metrics, agent = anyio.run(run_agent, server, AgentConfig(), None, trace)
+    assert metrics["final"] and len(trace.records) == 180
+    assert [r for r in trace.records if r.fallback] == []
+    said = " ".join(r.explanation for r in trace.records)
+    for event in ("emergency vehicle", "blocked", "failed sensors", "demand surge"):
+        assert event in said  # every kind of event was met and decided by the rules
+
+    async def broken(*_: object, **__: object) -> None:
+        raise KeyError("eta_s")
+
+    monkeypatch.setattr(RuleReasoner, "decide", broken)
+    server = build_server(RunSpec(horizon=10), ServerSettings(out_dir=tmp_path / "again"))
+    with pytest.raises(BaseException) as raised:
+        anyio.run(run_agent, server, AgentConfig(), None, TraceWriter(None))
+    assert isinstance(_innermost(raised.value), KeyError)
 
 
 @pytest.mark.slow

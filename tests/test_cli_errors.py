@@ -22,6 +22,7 @@ from lalight.cli import main
 from server.host_config import host_config
 from server.http_transport import BearerAuth, load_token
 from sumo_runtime import run_setup
+from sumo_runtime.errors import InputError, SimulationError
 from sumo_runtime.run_setup import clear_outputs, output_folder, prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.scenarios import BUNDLED
@@ -254,14 +255,20 @@ def test_errors_inside_exception_groups_are_told_by_their_innermost(
 
         return command
 
-    monkeypatch.setitem(cli.COMMANDS, "mcp-config", grouped(ValueError("bad\n value")))
+    monkeypatch.setitem(cli.COMMANDS, "mcp-config", grouped(InputError("bad\n value")))
     assert main(["mcp-config"]) == 2
     assert capsys.readouterr().err == "lalight: error: bad value\n"
-    monkeypatch.setitem(cli.COMMANDS, "mcp-config", grouped(KeyError("k")))
-    assert main(["mcp-config"]) == 1
-    err = capsys.readouterr().err
-    assert err.startswith("lalight: internal error: KeyError: 'k' (traceback in ")
-    Path(err.rsplit("traceback in ", 1)[1].rstrip(")\n")).unlink()
+    # a bare ValueError (from numpy, say) or a failure of SUMO is no mistake of the caller's
+    for error, shown in [
+        (KeyError("k"), "KeyError: 'k'"),
+        (ValueError("inside numpy"), "ValueError: inside numpy"),
+        (SimulationError("SUMO crashed"), "SimulationError: SUMO crashed"),
+    ]:
+        monkeypatch.setitem(cli.COMMANDS, "mcp-config", grouped(error))
+        assert main(["mcp-config"]) == 1
+        err = capsys.readouterr().err
+        assert err.startswith(f"lalight: internal error: {shown} (traceback in "), err
+        Path(err.rsplit("traceback in ", 1)[1].rstrip(")\n")).unlink()
 
 
 def test_rerun_clears_the_earlier_result(tmp_path: Path) -> None:

@@ -37,6 +37,7 @@ import torch
 from torch import nn
 
 from advisors.base import Decision, hold_during_transition, phase_label
+from sumo_runtime.errors import InputError
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.observation import JunctionObservation
 from sumo_runtime.scenarios import BUNDLED
@@ -169,7 +170,7 @@ class ShippedPolicy(BatchedPolicy):
         if network is not None:
             widest = max(len(j.phases) for j in network.junctions.values())
             if widest > MAX_PHASES:
-                raise ValueError(
+                raise InputError(
                     f"{name} chooses among at most {MAX_PHASES} phases; a light of "
                     f"{network.name!r} has {widest} (with --phases pairs, use --phases program)"
                 )
@@ -178,7 +179,7 @@ class ShippedPolicy(BatchedPolicy):
         elif network is not None:
             path = shipped_weights(name, network)
         else:
-            raise ValueError(f"{name} is trained per network: give the network it runs on")
+            raise InputError(f"{name} is trained per network: give the network it runs on")
         # one copy for every junction (the network is stateless), so they share a batch
         self.net = _load(name, str(path.resolve()), path.stat().st_mtime_ns)
 
@@ -223,14 +224,14 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
     if not found:
         have = sorted({p.parent.name for f in weights_folders() for p in f.glob(f"*/{name}.pt")})
         shipped = f"has weights for {', '.join(have)}" if have else "has weights for no network yet"
-        raise ValueError(
+        raise InputError(
             f"{name} has no weights for network {network.name!r}: it is trained per network, "
             f"and {shipped}; train it for {network.name!r} with {train}"
         )
     sha = file_sha256(network.path)
     same_file = [p for p in found if record_of(p).get("net_sha256") == sha]
     if not same_file:
-        raise ValueError(
+        raise InputError(
             f"{name}'s weights for {network.name!r} ({', '.join(map(str, found))}) were trained "
             f"on another network of that name, not on {network.path}: give this network a file "
             f"name of its own and train it with lalight train --advisor {name} --network <that "
@@ -241,7 +242,7 @@ def shipped_weights(name: str, network: NetworkModel) -> Path:
         if trained_phase_set(record_of(path)) == wanted:
             return said(path)
     trained = trained_phase_set(record_of(same_file[0]))
-    raise ValueError(
+    raise InputError(
         f"{name}'s weights for {network.name!r} choose among the {trained!r} phase set, "
         f"not {wanted!r}: run it with --phases {trained}, or train weights of your own with "
         f"{train} --phases {wanted} (they go to {user_weights() / network.name})"

@@ -16,13 +16,14 @@ import torch
 from torch import nn
 
 from advisors.base import Decision
+from sumo_runtime.errors import InputError
 from sumo_runtime.observation import JunctionObservation
 
 
 def weights_file(path: Path, advisor: str) -> Path:
     """``path`` if it is a file; ValueError naming the command that trains ``advisor``."""
     if not path.is_file():
-        raise ValueError(
+        raise InputError(
             f"no trained weights at {path}; train them with lalight train --advisor {advisor}"
         )
     return path
