@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from advisors import Advisor, Decision, make_advisor
 from advisors.base import decide_each, phase_label
 from advisors.registry import reads_emergencies
+from sumo_runtime.interlock import RequestStatus
 from sumo_runtime.network_model import NetworkModel
 from sumo_runtime.simulation import Simulation
 
@@ -75,7 +76,7 @@ class Autopilot:
     def client_set(
         self,
         junction_id: str,
-        status: str,
+        status: RequestStatus,
         hold: Hold | None = None,
         by: tuple[str, str] = ("", ""),
     ) -> None:
@@ -89,7 +90,7 @@ class Autopilot:
         else:
             kept = [h for h in self.holds.get(junction_id, []) if h.vehicle != hold.vehicle]
             self.holds[junction_id] = [*kept, hold]
-        if status == "deferred":
+        if status == RequestStatus.DEFERRED:
             self.held.add(junction_id)
         else:
             self.held.discard(junction_id)
@@ -146,7 +147,10 @@ class Autopilot:
         decisions = decide_each([self.advisors[j] for j in every], observations)
         applied = []
         for jid, decision in zip(every, decisions, strict=True):
-            if jid in free and sim.request_phase(jid, decision.phase).status == "applied":
+            if (
+                jid in free
+                and sim.request_phase(jid, decision.phase).status == RequestStatus.APPLIED
+            ):
                 applied.append((jid, decision))
         return [j for j in every if j in free], applied
 

@@ -8,6 +8,7 @@ import math
 from collections.abc import Callable
 
 from advisors.base import phase_label
+from sumo_runtime.interlock import RequestStatus
 from sumo_runtime.simulation import Simulation
 
 from . import control_models as cm
@@ -107,5 +108,12 @@ class Stepper:
             label, name = phase_label(decision.phase), self.names.name[jid]
             switches.append(f"{name} {label} t={self.sim.time:g}")
             self.log.record(
-                LogEntry(self.sim.time, name, "autopilot", label, "applied", decision.rationale)
+                LogEntry(
+                    self.sim.time,
+                    name,
+                    "autopilot",
+                    label,
+                    RequestStatus.APPLIED,
+                    decision.rationale,
+                )
             )

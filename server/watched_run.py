@@ -22,6 +22,7 @@ from starlette.routing import Route
 
 from advisors.base import phase_label
 from sumo_runtime.episode import Controller, Pace, check_interval
+from sumo_runtime.interlock import RequestStatus
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import PreparedRun
 from sumo_runtime.simulation import SUMO_LOCK
@@ -70,11 +71,11 @@ def record_changes(run: LiveRun, controller: Controller, act: Callable[[], None]
         if (il.phase, il.pending) == (phase, pending):
             continue
         if il.pending is not None:
-            target, status = il.pending, "deferred"
+            target, status = il.pending, RequestStatus.DEFERRED
         elif il.phase != phase:
-            target, status = il.phase, "applied"
+            target, status = il.phase, RequestStatus.APPLIED
         else:  # the controller asked for the current phase: the queued switch is withdrawn
-            target, status = il.phase, "kept"
+            target, status = il.phase, RequestStatus.KEPT
         entry = LogEntry(
             sim.time, run.names.name[jid], controller.name, phase_label(target), status,
             reasons.get(jid, ""),

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from enum import Enum
+from enum import Enum, StrEnum
 
 from .errors import InputError
 
@@ -51,9 +51,17 @@ class Stage(Enum):
     ALL_RED = "all_red"
 
 
+class RequestStatus(StrEnum):
+    """What became of a phase request."""
+
+    APPLIED = "applied"  # the transition to it started
+    KEPT = "kept"  # it shows already, or the transition to it runs
+    DEFERRED = "deferred"  # queued until the minimum green allows it
+
+
 @dataclass(frozen=True)
 class RequestResult:
-    status: str  # "applied", "kept", "deferred"
+    status: RequestStatus
     phase: int
     green_at: float  # when the requested green starts (or started)
     reason: str
@@ -171,13 +179,16 @@ class SignalInterlock:
         if phase == self.phase:
             self.pending = None
             reason = "phase is already green" if green else "already switching to it"
-            return RequestResult("kept", phase, self._green_start(), reason + note)
+            return RequestResult(RequestStatus.KEPT, phase, self._green_start(), reason + note)
         age = now - self.green_since
         if green and age >= self.config.min_green:
             self.pending = None
             self._start_transition(phase, now)
             return RequestResult(
-                "applied", phase, self._green_start(), "transition started (yellow first)" + note
+                RequestStatus.APPLIED,
+                phase,
+                self._green_start(),
+                "transition started (yellow first)" + note,
             )
         self.pending = phase
         if green:
@@ -189,7 +200,7 @@ class SignalInterlock:
             )
         at = self.earliest_switch(now)
         return RequestResult(
-            "deferred",
+            RequestStatus.DEFERRED,
             phase,
             self.earliest_green(phase, now),
             f"{why}; switch queued for t={at:g}{note}",
