@@ -34,7 +34,8 @@ from dataclasses import replace
 
 from .conflicts import ConflictMatrix
 from .interlock import conflicting_greens
-from .network_model import Junction, NetworkModel, Phase, derive_junction
+from .junction_phases import derive_junction
+from .network_model import Junction, NetworkModel, Phase
 
 MAX_PHASES = 16  # more maximal sets than this (a cluster of several nodes): the largest ones
 

@@ -10,7 +10,8 @@ from functools import lru_cache
 from pathlib import Path
 
 from .conflicts import load_conflicts
-from .network_model import NetworkError, NetworkModel, load_network
+from .network_file import load_network
+from .network_model import NetworkError, NetworkModel
 from .phase_pairs import with_pair_phases
 from .scenarios import BUNDLED, TRAINING, BundledNetwork, bundled_names
 

@@ -71,7 +71,7 @@ GRID_AND_CITY = [
 
 def bundled_model(name: str):
     """The NetworkModel of bundled network ``name``, named as runs name it."""
-    from sumo_runtime.network_model import load_network
+    from sumo_runtime.network_file import load_network
     from sumo_runtime.scenarios import BUNDLED
 
     return load_network(BUNDLED[name].net_file, name)

@@ -36,7 +36,7 @@ OWN_DEMAND = '<routes><vehicle id="v0" depart="0"><route edges="{edges}"/></vehi
 
 def _edges() -> str:
     """Two edges of four_way that make a route: one into the junction and one out."""
-    from sumo_runtime.network_model import load_network
+    from sumo_runtime.network_file import load_network
 
     model = load_network(NET)
     into = next(e for e, n in model.edge_to.items() if n == "J")

@@ -13,7 +13,7 @@ from server.prompt import network_prompt
 from sumo_runtime.event_kinds.demand_surge import SURGE_DURATION, SURGE_FACTOR
 from sumo_runtime.events import SCENARIOS_HELP, build_schedule, parse_scenario
 from sumo_runtime.interlock import InterlockConfig
-from sumo_runtime.network_model import load_network
+from sumo_runtime.network_file import load_network
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.scenarios import BUNDLED

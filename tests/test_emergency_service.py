@@ -22,7 +22,7 @@ from advisors.calibration import (
 )
 from advisors.emergency_service import EmergencyAware
 from lalight.cli import main
-from sumo_runtime.network_model import load_network
+from sumo_runtime.network_file import load_network
 from sumo_runtime.observation import EmergencyCall
 from sumo_runtime.sources import file_sha256
 

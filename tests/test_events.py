@@ -4,7 +4,7 @@ import pytest
 
 from sumo_runtime.demand import emergency_trips, generate_trips
 from sumo_runtime.events import RBI_SHARE, build_schedule, parse_scenario
-from sumo_runtime.network_model import load_network
+from sumo_runtime.network_file import load_network
 from sumo_runtime.scenarios import BUNDLED, bundled_demand
 
 FOUR = load_network(BUNDLED["four_way"].net_file)

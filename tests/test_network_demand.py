@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from sumo_runtime.events import roadblocks, sensor_outages
-from sumo_runtime.network_model import load_network
+from sumo_runtime.network_file import load_network
 from sumo_runtime.route_demand import pick_emergency, read_vehicles
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec

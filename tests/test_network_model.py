@@ -4,7 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from sumo_runtime.network_model import NetworkError, load_network
+from sumo_runtime.network_file import load_network
+from sumo_runtime.network_model import NetworkError
 from sumo_runtime.scenarios import BUNDLED, TRAINING
 from sumo_runtime.scenarios.network_generator import generate_all
 
@@ -140,7 +141,7 @@ def test_lights_without_a_green_phase_are_left_to_their_program_not_fatal(tmp_pa
 
     import sumo
 
-    from sumo_runtime.network_model import load_network
+    from sumo_runtime.network_file import load_network
 
     net = tmp_path / "g3.net.xml"
     netgenerate = str(Path(sumo.SUMO_HOME) / "bin" / "netgenerate")

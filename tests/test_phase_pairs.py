@@ -17,7 +17,8 @@ import pytest
 
 from sumo_runtime.conflicts import ConflictMatrix, load_conflicts
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, conflicting_greens
-from sumo_runtime.network_model import NetworkError, load_network
+from sumo_runtime.network_file import load_network
+from sumo_runtime.network_model import NetworkError
 from sumo_runtime.phase_pairs import movement_groups, pair_states, with_pair_phases
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec, add_run_arguments, from_args

@@ -9,7 +9,8 @@ import pytest
 from advisors.max_pressure import MaxPressure
 from advisors.sotl import SOTL
 from sumo_runtime.detection import detection_layout
-from sumo_runtime.network_model import load_network, serving_phases
+from sumo_runtime.network_file import load_network
+from sumo_runtime.network_model import serving_phases
 from sumo_runtime.observation import JunctionObservation, MovementObservation
 
 from .conftest import needs_shared, shared_config

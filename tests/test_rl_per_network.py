@@ -26,7 +26,7 @@ from advisors.rl.baseline_models import (
 from advisors.rl.weights_folders import SHIPPED, user_weights
 from rl_training.train import _make_env, _model, inference_network, weights_folder
 from server.settings import ServerSettings
-from sumo_runtime.network_model import load_network
+from sumo_runtime.network_file import load_network
 from sumo_runtime.observation import JunctionObservation, MovementObservation
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.scenarios import BUNDLED

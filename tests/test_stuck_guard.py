@@ -53,7 +53,7 @@ def test_a_stuck_vehicle_is_placed_at_the_light_of_its_lane() -> None:
     """Approach lanes by the light's detection zones; a lane inside a junction by its node,
     which on a cluster is not the light's name."""
     from sumo_runtime.lane_lights import LaneLights
-    from sumo_runtime.network_model import load_network
+    from sumo_runtime.network_file import load_network
     from sumo_runtime.scenarios import BUNDLED
 
     grid = load_network(BUNDLED["shanghai"].net_file)
