@@ -109,32 +109,13 @@ def plotted_junctions(by_junction: dict[str, list[dict[str, Any]]]) -> tuple[lis
     return shown, f" ({len(shown)} busiest of {len(by_junction)} junctions)"
 
 
-def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+def _phase_timeline(fig: Any, by_junction: dict[str, list[dict]], shown: list[str], which: str):
+    """One band per junction, coloured by the phase chosen, from each decision to the next:
+    an hour of 5 s decisions stays readable, where a step line of them was a solid block."""
     from matplotlib.patches import Patch
 
-    out_dir.mkdir(parents=True, exist_ok=True)
-    by_junction: dict[str, list[dict[str, Any]]] = defaultdict(list)
-    for r in records:
-        if r["phase_id"]:  # network mode: a light left to the autopilot got no phase
-            by_junction[r["junction_id"]].append(r)
-    if not by_junction:
-        return []
-    shown, which = plotted_junctions(by_junction)
-    paths = []
-
-    def save(fig: Figure, name: str) -> None:
-        FigureCanvasAgg(fig)
-        path = out_dir / name
-        fig.savefig(path, dpi=110)
-        paths.append(path)
-
-    # one band per junction, coloured by the phase chosen, from each decision to the next:
-    # an hour of 5 s decisions stays readable, where a step line of them was a solid block
-    fig = Figure(figsize=(10, 1.4 + 0.5 * len(shown)))
     ax = fig.add_subplot(1, 1, 1)
-    colours = {}
+    colours: dict[str, str] = {}
     for row, jid in enumerate(shown):
         rs = by_junction[jid]
         ends = [r["time"] for r in rs[1:]] + [rs[-1]["time"] + rs[-1].get("interval", 5.0)]
@@ -152,9 +133,9 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
     ax.set_title(f"Phase chosen at each decision (red marks: fallback decisions){which}")
     fig.tight_layout()
-    save(fig, "phase_timeline.png")
 
-    fig = Figure(figsize=(10, 4))
+
+def _queues(fig: Any, by_junction: dict[str, list[dict]], shown: list[str], which: str):
     ax = fig.add_subplot(1, 1, 1)
     for jid in shown:
         rs = by_junction[jid]
@@ -163,9 +144,9 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     ax.set_ylabel("halting vehicles")
     ax.set_title(f"Queues at decision times{which}")
     ax.legend(loc="upper right", fontsize="small")
-    save(fig, "queues.png")
 
-    fig = Figure(figsize=(10, 4))
+
+def _emergency(fig: Any, by_junction: dict[str, list[dict]], shown: list[str], which: str):
     ax = fig.add_subplot(1, 1, 1)
     for k, jid in enumerate(shown):
         times = [r["time"] for r in by_junction[jid] if r["emergency"]]
@@ -173,7 +154,33 @@ def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
     ax.set_yticks(range(len(shown)), shown)
     ax.set_xlabel("simulation time (s)")
     ax.set_title(f"Decisions with an emergency vehicle approaching{which}")
-    save(fig, "emergency_passages.png")
+
+
+def plot(records: list[dict[str, Any]], out_dir: Path) -> list[Path]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    by_junction: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for r in records:
+        if r["phase_id"]:  # network mode: a light left to the autopilot got no phase
+            by_junction[r["junction_id"]].append(r)
+    if not by_junction:
+        return []
+    shown, which = plotted_junctions(by_junction)
+    paths = []
+    charts = [
+        (_phase_timeline, (10, 1.4 + 0.5 * len(shown)), "phase_timeline.png"),
+        (_queues, (10, 4), "queues.png"),
+        (_emergency, (10, 4), "emergency_passages.png"),
+    ]
+    for draw, size, name in charts:
+        fig = Figure(figsize=size)
+        draw(fig, by_junction, shown, which)
+        FigureCanvasAgg(fig)
+        path = out_dir / name
+        fig.savefig(path, dpi=110)
+        paths.append(path)
     return paths
 
 

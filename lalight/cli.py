@@ -285,25 +285,27 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def _candidate_seeds(args: argparse.Namespace, seed: int) -> list[int]:
+    """The seeds of the candidate trainings (--seeds, else the run's seed)."""
+    from .bench_command import split_list
+
+    try:
+        seeds = [int(k) for k in split_list(args.seeds or str(seed))]
+    except ValueError:
+        raise InputError(f"--seeds must be comma separated integers, got {args.seeds!r}") from None
+    if args.executor == "ray":
+        from benchmarks.ray_executor import ray_module
+
+        ray_module()  # one clear error naming the extra when Ray is not installed
+    return seeds
+
+
 def _cmd_train(args: argparse.Namespace) -> int:
     # UniTSA trains one model over several networks: --network four_way,cross_2lane,...
     first, *networks = [n.strip() for n in args.network.split(",") if n.strip()] or [""]
     spec = from_args(args, network=first)
     candidates = args.seeds is not None or args.executor == "ray"
-    if candidates:
-        from .bench_command import split_list
-        from .train_command import TrainJob
-
-        try:
-            seeds = [int(k) for k in split_list(args.seeds or str(spec.seed))]
-        except ValueError:
-            raise InputError(
-                f"--seeds must be comma separated integers, got {args.seeds!r}"
-            ) from None
-        if args.executor == "ray":
-            from benchmarks.ray_executor import ray_module
-
-            ray_module()  # one clear error naming the extra when Ray is not installed
+    seeds = _candidate_seeds(args, spec.seed) if candidates else []
     if args.ray_address is not None and args.executor != "ray":
         raise InputError("--ray-address needs --executor ray")
     if args.resume and candidates:
@@ -318,7 +320,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if candidates:
         from rl_training.train import own_command
 
-        from .train_command import train_candidates
+        from .train_command import TrainJob, train_candidates
 
         job = TrainJob(
             args.advisor,

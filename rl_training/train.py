@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 import torch
 from gymnasium import spaces
@@ -384,27 +385,17 @@ def own_command() -> str:
     return " ".join(["lalight", "train", *sys.argv[2:]]) if len(sys.argv) > 1 else ""
 
 
-def train(
+def _checked(
     advisor: str,
     steps: int,
     jobs: int,
+    eval_every: int,
+    imitate: str | None,
     spec: RunSpec,
-    out_dir: Path | None = None,
-    tensorboard: str | None = None,
-    imitate: str | None = None,
-    eval_every: int = 10_000,
-    command: str | None = None,
-    resume: bool = False,
-    networks: Sequence[str] = (),
-) -> dict:
-    """``spec``: the network, scenario, horizon and timings of the training hours, and the
-    training seed. ``networks``: further networks (bundled or training shapes) whose hours
-    are mixed in, one network drawn per episode; UniTSA's one model for every layout.
-    ``imitate``: the teacher of the warm start; None means the advisor's default (its
-    recipe's teacher), "none" none at all. ``command``: the command line the record keeps
-    (default: this process's own). ``resume``: continue the interrupted training of the
-    same command from its last validation (``ResumePoint``)."""
-    seed = spec.seed
+    networks: Sequence[str],
+) -> tuple[str | None, list[RunSpec]]:
+    """The teacher of the warm start (None: none) and the training networks' specs; one
+    InputError for a mistake in any of them, before anything runs or is written."""
     if advisor not in RECIPES:
         raise InputError(f"unknown advisor {advisor!r} to train; valid: {', '.join(RECIPES)}")
     if steps < 1 or jobs < 1 or eval_every < 1:
@@ -426,24 +417,32 @@ def train(
         raise InputError(f"on several networks the warm start's teacher must be one of: {valid}")
     for s in specs:  # a mistake in a network or its demand: one error here, not a worker's
         check_run(s)
-    out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
-    out_dir.mkdir(parents=True, exist_ok=True)
-    point = ResumePoint(out_dir, advisor)
-    same = {"advisor": advisor, "run": spec.to_argv(), "steps": steps, "jobs": jobs}
-    if len(specs) > 1:
-        same["networks"] = [s.network for s in specs]
-    same |= {"imitate": imitate, "eval_every": eval_every}
-    if resume and not point.exists():
-        raise InputError(
-            f"nothing to resume in {out_dir}: no {advisor}.resume.json there; "
-            "start without --resume"
-        )
-    torch.manual_seed(seed)
-    # the environments already keep the cores busy: more torch threads only contend
-    torch.set_num_threads(1)
+    return imitate, specs
+
+
+@dataclass
+class _Learned:
+    model: Any
+    imitation: dict | None  # the warm start's record
+    spent: float  # wall seconds of the interrupted trainings this one resumed
+    resumed: list[int]  # the steps it was resumed at
+
+
+def _learn(
+    advisor: str,
+    specs: list[RunSpec],
+    steps: int,
+    jobs: int,
+    tensorboard: str | None,
+    imitate: str | None,
+    resume: bool,
+    point: ResumePoint,
+    same: dict,
+    checkpoints: BestCheckpoint,
+) -> _Learned:
+    """The training itself, validated and saved at every ``eval_every`` steps."""
+    seed = specs[0].seed
     started = time.perf_counter()
-    weights = out_dir / f"{advisor}.pt"
-    checkpoints = BestCheckpoint(advisor, specs, weights, eval_every)
     envs = [_make_env(k, specs, advisor) for k in range(jobs)]
     vec = None
     try:
@@ -451,42 +450,58 @@ def train(
         # raised here, inside the try that closes them
         with ctrl_c_held_from_children():
             vec = SubprocVecEnv(envs, start_method="spawn") if jobs > 1 else DummyVecEnv(envs)
+        fresh = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
         if resume:
-            fresh = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
             model, state = resume_point(point, fresh, vec, checkpoints, same, tensorboard)
-            imitation, spent = state["warm_start"], state["wall_seconds"]
-            resumed = [*state["resumed_at_steps"], model.num_timesteps]
+            done = _Learned(
+                model,
+                state["warm_start"],
+                state["wall_seconds"],
+                [*state["resumed_at_steps"], model.num_timesteps],
+            )
         else:
-            model = _model(advisor, vec, seed, tensorboard, fine_tune=bool(imitate))
-            imitation, spent, resumed = None, 0.0, []
+            done = _Learned(fresh, None, 0.0, [])
             if imitate:
                 teacher_env = _make_env(99, specs, advisor)()
-                imitation = dagger(model.policy, teacher_env, imitate, seed=seed)
+                done.imitation = dagger(fresh.policy, teacher_env, imitate, seed=seed)
 
         def save() -> None:
-            wall = spent + time.perf_counter() - started
-            state = {**same, "warm_start": imitation, "wall_seconds": wall}
-            save_point(point, model, checkpoints, {**state, "resumed_at_steps": resumed})
+            wall = done.spent + time.perf_counter() - started
+            state = {**same, "warm_start": done.imitation, "wall_seconds": wall}
+            save_point(point, done.model, checkpoints, {**state, "resumed_at_steps": done.resumed})
 
         checkpoints.after_score = save
-        if imitation and not resume:
-            checkpoints.score(model, 0)
-        progress = Progress(advisor, steps, checkpoints, started - spent)
-        model.learn(
-            total_timesteps=steps - model.num_timesteps,
+        if done.imitation and not resume:
+            checkpoints.score(done.model, 0)
+        progress = Progress(advisor, steps, checkpoints, started - done.spent)
+        done.model.learn(
+            total_timesteps=steps - done.model.num_timesteps,
             progress_bar=False,
             callback=CallbackList([checkpoints, progress]),
             reset_num_timesteps=not resume,
         )
-        if not checkpoints.scores or checkpoints.scores[-1][0] != model.num_timesteps:
-            checkpoints.score(model, model.num_timesteps)
+        if not checkpoints.scores or checkpoints.scores[-1][0] != done.model.num_timesteps:
+            checkpoints.score(done.model, done.model.num_timesteps)
     finally:
         if vec is not None:
             vec.close()
         checkpoints.remove_scratch()  # a failed or interrupted training leaves no folder
-    wall = spent + time.perf_counter() - started
-    checkpoints.save_best()
-    point.remove()
+    done.spent += time.perf_counter() - started
+    return done
+
+
+def _record(
+    advisor: str,
+    specs: list[RunSpec],
+    steps: int,
+    jobs: int,
+    command: str | None,
+    done: _Learned,
+    weights: Path,
+    checkpoints: BestCheckpoint,
+) -> dict:
+    """What the weights' JSON record says: how they were trained and validated."""
+    spec = specs[0]
     hashes = {
         s.network: file_sha256(resolve_network(s.network, list(s.routes)).net_file) for s in specs
     }
@@ -498,14 +513,14 @@ def train(
         "net_sha256": hashes[spec.network],
         "phases": spec.phases,
         **({"networks": hashes} if len(specs) > 1 else {}),
-        "seed": seed,
+        "seed": spec.seed,
         "steps": steps,
         "jobs": jobs,
-        "wall_seconds": round(wall, 1),
-        "resumed_at_steps": resumed,
+        "wall_seconds": round(done.spent, 1),
+        "resumed_at_steps": done.resumed,
         "weights_bytes": weights.stat().st_size,
-        "algorithm": type(model).__name__ + " (stable-baselines3), 5 s decisions",
-        "warm_start": imitation,
+        "algorithm": type(done.model).__name__ + " (stable-baselines3), 5 s decisions",
+        "warm_start": done.imitation,
         "validation": {
             "seeds": list(VALIDATION_SEEDS),
             "att_by_steps": checkpoints.scores,
@@ -520,5 +535,52 @@ def train(
             "reference_att": checkpoints.reference,
             "att_by_network_by_steps": checkpoints.by_network,
         }
+    return record
+
+
+def train(
+    advisor: str,
+    steps: int,
+    jobs: int,
+    spec: RunSpec,
+    out_dir: Path | None = None,
+    tensorboard: str | None = None,
+    imitate: str | None = None,
+    eval_every: int = 10_000,
+    command: str | None = None,
+    resume: bool = False,
+    networks: Sequence[str] = (),
+) -> dict:
+    """``spec``: the network, scenario, horizon and timings of the training hours, and the
+    training seed. ``networks``: further networks (bundled or training shapes) whose hours
+    are mixed in, one network drawn per episode; UniTSA's one model for every layout.
+    ``imitate``: the teacher of the warm start; None means the advisor's default (its
+    recipe's teacher), "none" none at all. ``command``: the command line the record keeps
+    (default: this process's own). ``resume``: continue the interrupted training of the
+    same command from its last validation (``ResumePoint``)."""
+    imitate, specs = _checked(advisor, steps, jobs, eval_every, imitate, spec, networks)
+    out_dir = weights_folder(advisor, spec) if out_dir is None else out_dir
+    out_dir.mkdir(parents=True, exist_ok=True)
+    point = ResumePoint(out_dir, advisor)
+    same = {"advisor": advisor, "run": spec.to_argv(), "steps": steps, "jobs": jobs}
+    if len(specs) > 1:
+        same["networks"] = [s.network for s in specs]
+    same |= {"imitate": imitate, "eval_every": eval_every}
+    if resume and not point.exists():
+        raise InputError(
+            f"nothing to resume in {out_dir}: no {advisor}.resume.json there; "
+            "start without --resume"
+        )
+    torch.manual_seed(spec.seed)
+    # the environments already keep the cores busy: more torch threads only contend
+    torch.set_num_threads(1)
+    weights = out_dir / f"{advisor}.pt"
+    checkpoints = BestCheckpoint(advisor, specs, weights, eval_every)
+    done = _learn(
+        advisor, specs, steps, jobs, tensorboard, imitate, resume, point, same, checkpoints
+    )
+    checkpoints.save_best()
+    point.remove()
+    record = _record(advisor, specs, steps, jobs, command, done, weights, checkpoints)
     (out_dir / f"{advisor}.json").write_text(json.dumps(record, indent=1))
     return record

@@ -119,89 +119,100 @@ class SharedViews:
                 self._locks[key] = (lock, users - 1)
 
 
-def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[str, Handler]:
-    """Each view path and its GET handler."""
-    views = views or SharedViews()
-    waiting = [0]
+class _ViewHandlers:
+    """The view's GET handlers over one run holder; at most MAX_VIEW_REQUESTS wait at once."""
 
-    async def bounded(respond: Callable[[], Awaitable[Response]]) -> Response:
-        if waiting[0] >= MAX_VIEW_REQUESTS:
+    def __init__(self, holder: RunHolder, views: SharedViews):
+        self.holder = holder
+        self.views = views
+        self.waiting = 0
+
+    async def bounded(self, respond: Callable[[], Awaitable[Response]]) -> Response:
+        if self.waiting >= MAX_VIEW_REQUESTS:
             return JSONResponse(
                 {"error": f"more than {MAX_VIEW_REQUESTS} view requests at once; retry"},
                 status_code=503,
                 headers={"Retry-After": "1"},
             )
-        waiting[0] += 1
+        self.waiting += 1
         try:
             return await respond()
         finally:
-            waiting[0] -= 1
+            self.waiting -= 1
 
-    async def made(read: Callable[[], Any], build: Callable[[Any], T]) -> tuple[T, float]:
+    async def made(self, read: Callable[[], Any], build: Callable[[Any], T]) -> tuple[T, float]:
         """``build(read())``: the reading on the run's thread under its lock, the building
         on a worker thread; and the seconds both worked (not those spent waiting)."""
-        facts, reading = await holder.call(lambda: timed(read))
+        facts, reading = await self.holder.call(lambda: timed(read))
         value, building = await anyio.to_thread.run_sync(lambda: timed(lambda: build(facts)))
         return value, reading + building
 
     async def run_json(
-        kind: str, read: Callable[[LiveRun], Any], build: Callable[[Any], Any], lasting: bool
+        self, kind: str, read: Callable[[LiveRun], Any], build: Callable[[Any], Any], lasting: bool
     ) -> Response:
         def encoded(facts: Any) -> bytes:  # once for every page that is sent it
             return json.dumps(build(facts)).encode()
 
+        def make(run: LiveRun) -> Awaitable[tuple[bytes, float]]:
+            return self.made(lambda: read(run), encoded)
+
         try:
-            body = await views.get(
-                kind, "", holder.current, lambda run: made(lambda: read(run), encoded), lasting
-            )
+            body = await self.views.get(kind, "", self.holder.current, make, lasting)
             return Response(body, media_type="application/json")
         except UserError as exc:
             return JSONResponse({"error": str(exc)}, status_code=503)
 
-    async def page(_: Request) -> Response:
+    async def page(self, _: Request) -> Response:
         return HTMLResponse(live_view.page())
 
-    async def network(_: Request) -> Response:
+    async def network(self, _: Request) -> Response:
         geometry = live_view.network_geometry
-        return await bounded(lambda: run_json("network", geometry, lambda g: g, lasting=True))
+        return await self.bounded(
+            lambda: self.run_json("network", geometry, lambda g: g, lasting=True)
+        )
 
-    async def state(_: Request) -> Response:
+    async def state(self, _: Request) -> Response:
         facts, build = live_view.state_facts, live_view.state_json
-        return await bounded(lambda: run_json("state", facts, build, lasting=False))
+        return await self.bounded(lambda: self.run_json("state", facts, build, lasting=False))
 
-    async def history(_: Request) -> Response:
+    async def history(self, _: Request) -> Response:
         # what the view has read of the running metrics: small, and never made anew
         async def respond() -> Response:
             try:
+                holder = self.holder
                 past = await holder.call(lambda: live_view.view_history(holder.current()))
                 return JSONResponse(past)
             except UserError as exc:
                 return JSONResponse({"error": str(exc)}, status_code=503)
 
-        return await bounded(respond)
+        return await self.bounded(respond)
 
-    async def junction(request: Request) -> Response:
+    async def junction(self, request: Request) -> Response:
         # the junction's detail: render_junction's picture, drawn by the same renderer
         name = request.query_params.get("name", "")
 
-        async def respond() -> Response:
-            def make(run: LiveRun) -> Awaitable[tuple[tuple[bytes, float], float]]:
-                return made(lambda: run.picture_parts(name), lambda p: (p.draw(), p.time))
+        def make(run: LiveRun) -> Awaitable[tuple[tuple[bytes, float], float]]:
+            return self.made(lambda: run.picture_parts(name), lambda p: (p.draw(), p.time))
 
+        async def respond() -> Response:
             try:
-                png, at = await views.get("junction", name, holder.current, make)
+                png, at = await self.views.get("junction", name, self.holder.current, make)
             except UserError as exc:
                 return JSONResponse({"error": str(exc)}, status_code=404)
             # the simulated second it shows: a shared picture may be older than the state
             headers = {"Cache-Control": "no-store", "X-Time": repr(at)}
             return Response(png, media_type="image/png", headers=headers)
 
-        return await bounded(respond)
+        return await self.bounded(respond)
 
+
+def view_handlers(holder: RunHolder, views: SharedViews | None = None) -> dict[str, Handler]:
+    """Each view path and its GET handler."""
+    h = _ViewHandlers(holder, views or SharedViews())
     return {
-        VIEW: page,
-        f"{VIEW}/network": network,
-        f"{VIEW}/state": state,
-        f"{VIEW}/history": history,
-        f"{VIEW}/junction": junction,
+        VIEW: h.page,
+        f"{VIEW}/network": h.network,
+        f"{VIEW}/state": h.state,
+        f"{VIEW}/history": h.history,
+        f"{VIEW}/junction": h.junction,
     }

@@ -17,7 +17,7 @@ import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -96,6 +96,86 @@ def read_vehicles(paths: Iterable[Path]) -> list[DemandVehicle]:
     return out
 
 
+@dataclass
+class _DemandRead:
+    """What ``check_routes`` gathers from the route files."""
+
+    network: NetworkModel
+    vtypes: dict[str, dict[str, str]] = field(default_factory=dict)
+    unknown: dict[str, str] = field(default_factory=dict)  # edge -> first vehicle or route
+    gaps: dict[str, tuple[str, str, str]] = field(default_factory=dict)  # route -> (user, a, b)
+    driven: list[str] = field(default_factory=list)  # routes driven, in file order
+    demand: int = 0  # vehicles, trips and flows
+
+    def read(self, path: Path) -> None:
+        owner = ""  # the vehicle, trip or flow being read, for a route nested in it
+        for event, el in _elements(path, ("start", "end")):
+            if event == "end":
+                if el.tag in VEHICLE_TAGS:
+                    owner = ""
+                el.clear()  # attributes are read at the start; keeps big files small
+                continue
+            if el.tag in CHECKED_TAGS:
+                _check_written(path, el)
+            if el.tag == "vType":
+                self.vtypes.setdefault(el.get("id", ""), dict(el.attrib))
+            elif el.tag in VEHICLE_TAGS:
+                self.demand += 1
+                owner = f"{el.tag} {el.get('id', '')!r}"
+                if el.get("route"):
+                    self.driven.append(el.get("route", ""))
+                edges = [el.get(a, "") for a in ("from", "to")] + el.get("via", "").split()
+                self._edges(path, owner, edges)
+            elif el.tag == "route":
+                self._route(path, el, owner)
+
+    def _edges(self, path: Path, user: str, edges: list[str]) -> None:
+        for edge in edges:
+            if edge and edge not in self.network.edge_from:
+                self.unknown.setdefault(edge, f"{path}: {user}")
+
+    def _route(self, path: Path, el: ET.Element, owner: str) -> None:
+        """A route's edges, and the first step between two that no connection joins (a
+        trip's route SUMO finds itself)."""
+        edges = el.get("edges", "").split()
+        user = owner or f"route {el.get('id', '')!r}"
+        self._edges(path, user, edges)
+        name = f"{path}: {user}"
+        key = f"\0{name}" if owner else el.get("id", "")  # nested: driven by its owner
+        if owner:
+            self.driven.append(key)
+        net = self.network
+        for a, b in zip(edges, edges[1:], strict=False):
+            known = a in net.edge_from and b in net.edge_from
+            if known and b not in net.edge_successors.get(a, ()):
+                self.gaps.setdefault(key, (name, a, b))
+                break
+
+    def refuse(self, paths: Sequence[Path]) -> None:
+        """NetworkError for the first problem found, if any."""
+        net = self.network
+        if self.unknown:
+            edge, user = next(iter(self.unknown.items()))
+            more = f" ({len(self.unknown)} unknown edges in all)" if len(self.unknown) > 1 else ""
+            raise NetworkError(
+                f"{user} uses edge {edge!r}, which {net.path.name} does not have{more}"
+            )
+        if not self.demand:
+            names = ", ".join(str(p) for p in paths)
+            raise NetworkError(
+                f"the demand ({names}) has no <vehicle>, <trip> or <flow>: a run would measure "
+                "nothing (every metric 0)"
+            )
+        gap = next((self.gaps[r] for r in self.driven if r in self.gaps), None)
+        if gap is not None:
+            user, a, b = gap
+            following = ", ".join(sorted(net.edge_successors.get(a, ()))) or "none"
+            raise NetworkError(
+                f"{user} goes from edge {a!r} to edge {b!r}, which no connection of "
+                f"{net.path.name} joins (edges that follow {a!r}: {following})"
+            )
+
+
 def check_routes(
     paths: Sequence[Path], network: NetworkModel, more_demand: Sequence[Path] = ()
 ) -> dict[str, dict[str, str]]:
@@ -107,69 +187,11 @@ def check_routes(
     or flow drives are checked), or when there is no demand at all in them or in
     ``more_demand`` (additional files, which may hold vehicles too), which would report ATT 0
     as if it were a perfect run."""
-    vtypes: dict[str, dict[str, str]] = {}
-    unknown: dict[str, str] = {}  # edge -> the first vehicle or route using it
-    gaps: dict[str, tuple[str, str, str]] = {}  # route -> (user, a, b): no connection a -> b
-    driven: list[str] = []  # routes a vehicle, trip or flow drives, in file order
-    demand = sum(_demand_elements(p) for p in more_demand)  # vehicles, trips and flows
+    found = _DemandRead(network, demand=sum(_demand_elements(p) for p in more_demand))
     for path in paths:
-        owner = ""  # the vehicle, trip or flow being read, for a route nested in it
-        for event, el in _elements(path, ("start", "end")):
-            if event == "end":
-                if el.tag in VEHICLE_TAGS:
-                    owner = ""
-                el.clear()  # attributes are read at the start; keeps big files small
-                continue
-            if el.tag in CHECKED_TAGS:
-                _check_written(path, el)
-            if el.tag == "vType":
-                vtypes.setdefault(el.get("id", ""), dict(el.attrib))
-                continue
-            if el.tag in VEHICLE_TAGS:
-                demand += 1
-                owner = f"{el.tag} {el.get('id', '')!r}"
-                if el.get("route"):
-                    driven.append(el.get("route", ""))
-                edges = [el.get(a, "") for a in ("from", "to")] + el.get("via", "").split()
-            elif el.tag == "route":
-                edges = el.get("edges", "").split()
-            else:
-                continue
-            user = owner or f"route {el.get('id', '')!r}"
-            for edge in edges:
-                if edge and edge not in network.edge_from:
-                    unknown.setdefault(edge, f"{path}: {user}")
-            if el.tag == "route":  # a trip's route SUMO finds itself
-                name = f"{path}: {user}"
-                key = f"\0{name}" if owner else el.get("id", "")  # nested: driven by its owner
-                if owner:
-                    driven.append(key)
-                for a, b in zip(edges, edges[1:], strict=False):
-                    known = a in network.edge_from and b in network.edge_from
-                    if known and b not in network.edge_successors.get(a, ()):
-                        gaps.setdefault(key, (name, a, b))
-                        break
-    if unknown:
-        edge, user = next(iter(unknown.items()))
-        more = f" ({len(unknown)} unknown edges in all)" if len(unknown) > 1 else ""
-        raise NetworkError(
-            f"{user} uses edge {edge!r}, which {network.path.name} does not have{more}"
-        )
-    if not demand:
-        names = ", ".join(str(p) for p in paths)
-        raise NetworkError(
-            f"the demand ({names}) has no <vehicle>, <trip> or <flow>: a run would measure "
-            "nothing (every metric 0)"
-        )
-    gap = next((gaps[r] for r in driven if r in gaps), None)
-    if gap is not None:
-        user, a, b = gap
-        following = ", ".join(sorted(network.edge_successors.get(a, ()))) or "none"
-        raise NetworkError(
-            f"{user} goes from edge {a!r} to edge {b!r}, which no connection of "
-            f"{network.path.name} joins (edges that follow {a!r}: {following})"
-        )
-    return vtypes
+        found.read(path)
+    found.refuse(paths)
+    return found.vtypes
 
 
 def _check_written(path: Path, el: ET.Element) -> None:

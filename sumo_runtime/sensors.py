@@ -49,6 +49,13 @@ class Sensors:
         self.layout = detection_layout(network, detector_length)
         self.detected = set(self.layout.zones)  # signalised lanes
         self.lane_edge = {lane: network.lanes[lane].edge for lane in self.layout.detectors}
+        # per junction, every lane its detection zones cover: stop-line lanes and upstream ones
+        self.zone_lanes = {
+            jid: tuple(
+                dict.fromkeys(part for lane in j.incoming_lanes for part in self.layout.zones[lane])
+            )
+            for jid, j in network.junctions.items()
+        }
         self.sumo: Any = None  # set when SUMO has started
         self.time = 0.0
         self._cache: dict[str, Any] = {}

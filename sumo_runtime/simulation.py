@@ -54,6 +54,18 @@ SUMO_LOCK = threading.RLock()
 _open: list[Simulation] = []
 
 
+def interlocks(network: NetworkModel, config: RunSpec) -> dict[str, SignalInterlock]:
+    """The safety interlock of every light: the only writer of its signal states."""
+    return {
+        jid: SignalInterlock(
+            [p.state for p in j.phases],
+            config.interlock,
+            conflicts=None if network.conflicts is None else network.conflicts[jid],
+        )
+        for jid, j in network.junctions.items()
+    }
+
+
 class Simulation:
     """One SUMO run with its interlocks, detectors and event schedule."""
 
@@ -82,28 +94,13 @@ class Simulation:
         # False: SUMO runs every light's own program from the file, untouched by the
         # interlocks (``static_program.FileProgram``); set before the start
         self.signals_driven = True
-        self.interlocks = {
-            jid: SignalInterlock(
-                [p.state for p in j.phases],
-                config.interlock,
-                conflicts=None if network.conflicts is None else network.conflicts[jid],
-            )
-            for jid, j in network.junctions.items()
-        }
+        self.interlocks = interlocks(network, config)
         self.time = 0.0  # seconds since begin
         self.arrived = 0
         self.departed = 0
         self.sensors = Sensors(network, schedule, config.detector_length)
         self.detection = self.sensors.layout
-        # per junction, every lane its detection zones cover: stop-line lanes and upstream ones
-        self.zone_lanes = {
-            jid: tuple(
-                dict.fromkeys(
-                    part for lane in j.incoming_lanes for part in self.detection.zones[lane]
-                )
-            )
-            for jid, j in network.junctions.items()
-        }
+        self.zone_lanes = self.sensors.zone_lanes
         # the emergency vehicles' ways through the lights of their routes
         self.emergency_route = EmergencyTracker(network, self.sumo, config.detector_length)
         self.emergency = EmergencyRecord(
