@@ -18,8 +18,8 @@ from collections import defaultdict
 from pathlib import Path
 
 from .emergency_waiting import run_waiting
-from .harness import read_sweeps
 from .real_network_checks import _num, _ratio
+from .sweep_csv import read_sweeps
 
 PLAIN = ("static", "sotl", "max_pressure", "unitsa")
 

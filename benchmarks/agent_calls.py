@@ -19,14 +19,15 @@ from pathlib import Path
 
 import anyio
 
-from benchmarks.fake_llm import FakeLLM, last, reply_text, reply_tools
 from benchmarks.result_file import report
-from client_examples.agent_loop import AgentConfig, run_agent
+from client_examples.agent_loop import AgentConfig
+from client_examples.agent_run import run_agent
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import OpenAIBackend
 from server.app import build_server
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
+from testkit.fake_llm import FakeLLM, last, reply_text, reply_tools
 
 OBSERVE_ONE = ("get_junction_snapshot",)
 OBSERVE_MANY = (

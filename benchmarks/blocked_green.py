@@ -20,7 +20,8 @@ from pathlib import Path
 import anyio
 
 from advisors.controller import AdvisorController
-from client_examples.agent_loop import AgentConfig, run_agent
+from client_examples.agent_loop import AgentConfig
+from client_examples.agent_run import run_agent
 from client_examples.decision_trace import TraceWriter
 from server.app import build_server
 from server.live_run import LiveRun

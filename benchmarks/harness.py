@@ -15,94 +15,40 @@ Layout under ``out_dir``::
 from __future__ import annotations
 
 import contextlib
-import csv
 import fcntl
 import json
-import multiprocessing
 import os
 import sys
 import time
-import traceback
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
 from tqdm import tqdm
 
-from sumo_runtime.child_process import ctrl_c_held_from_children, die_with_parent, end_workers
+from sumo_runtime.child_process import ctrl_c_held_from_children, end_workers
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import SUMMARY_FILE, RunSummary
 from sumo_runtime.sources import network_name
 
+from .bench_run import (
+    TIMING_FILE,
+    BenchRun,
+    Runner,
+    execute_run,
+    run_pool,
+)
+from .sweep_csv import COLUMNS, TIMING_COLUMNS, write_csv
 from .tables import render_tables
 
-COLUMNS: tuple[str, ...] = (
-    "network",
-    "scenario",
-    "controller",
-    "seed",
-    "horizon",
-    "timing",
-    "phases",
-    "status",
-    "att",
-    "awt",
-    "aett",
-    "aewt",
-    "delay",
-    "vehicles",
-    "emergency_vehicles",
-    "finished",
-    "unfinished",
-    "stuck_vehicles",
-    "stuck_emergency",
-    "longest_stop",
-    "stuck_share",
-    "junctions",
-    "incidents",
-    "sensor_outage_share",
-    "synthetic_network",
-    "error",
-)
-# wall time is not a result: it goes to timings.csv, so results.csv repeats byte for byte
-TIMING_COLUMNS: tuple[str, ...] = ("network", "scenario", "controller", "seed", "status")
-TIMING_COLUMNS += ("wall_seconds",)
 EXECUTORS = ("local", "ray")
 STATUSES = ("ran", "resumed", "failed")
 OUTPUT_FILES = ("results.csv", "timings.csv", "tables.md", "sweep.json")  # of the sweep whole
-TIMING_FILE = "bench_timing.json"  # run() does not store its wall time in summary.json
 LOCK_FILE = "sweep.lock"  # held (flock) by the one process running a sweep in this folder
-LOG_FILE = "worker.log"  # the worker's stdout/stderr, so SUMO chatter stays off the bar
-
-
-Runner = Callable[[RunSpec, str, Path], RunSummary]  # (spec, controller, folder)
-
-
-@dataclass(frozen=True)
-class BenchRun:
-    """One run of a sweep: a controller on a spec."""
-
-    spec: RunSpec
-    controller: str
-
-    @property
-    def label(self) -> str:
-        return network_name(self.spec.network)
-
-    def folder(self, out_dir: Path) -> Path:
-        return (
-            Path(out_dir)
-            / "runs"
-            / self.label
-            / self.spec.scenario
-            # one's own controller, module:Name: SUMO reads a ":" in a file path as a port
-            / self.controller.replace(":", "--")
-            / f"seed{self.spec.seed}"
-        )
 
 
 def check_networks(networks: Sequence[str]) -> None:
@@ -147,33 +93,6 @@ def plan(
     ]
 
 
-# --- one run, inside the worker process -------------------------------------------------
-
-
-def execute_run(runner: Runner, run: BenchRun, folder: str) -> dict:
-    """Run one simulation; never raises, returns the summary or {'error': message}."""
-    out = Path(folder)
-    out.mkdir(parents=True, exist_ok=True)
-    _redirect_output(out / LOG_FILE)
-    try:
-        summary = runner(run.spec, run.controller, out)
-    except Exception as exc:
-        traceback.print_exc()  # into worker.log
-        return {"error": f"{type(exc).__name__}: {exc}"}
-    (out / TIMING_FILE).write_text(json.dumps({"wall_seconds": summary.wall_seconds}))
-    return {**summary.as_dict(), "wall_seconds": summary.wall_seconds}
-
-
-def _redirect_output(path: Path) -> None:
-    # At file-descriptor level, so SUMO's C++ output is caught too; the worker is ours alone.
-    sys.stdout.flush()
-    sys.stderr.flush()
-    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
-    os.dup2(fd, 1)
-    os.dup2(fd, 2)
-    os.close(fd)
-
-
 # --- resume -------------------------------------------------------------------------------
 
 
@@ -194,37 +113,6 @@ def load_done(run: BenchRun, out_dir: Path) -> dict | None:
 
 
 # --- scheduling ---------------------------------------------------------------------------
-
-
-class RunProcessDied(RuntimeError):
-    """The process running a simulation died abruptly (a crash in SUMO, a kill)."""
-
-
-def _run_pool() -> ProcessPoolExecutor:
-    """A pool of one fresh spawned process, which ends with this one."""
-    return ProcessPoolExecutor(
-        max_workers=1,
-        mp_context=multiprocessing.get_context("spawn"),
-        initializer=die_with_parent,
-        initargs=(os.getpid(),),
-    )
-
-
-def run_in_child(runner: Runner, run: BenchRun, folder: str) -> dict:
-    """``execute_run`` in a fresh process of its own (libsumo: one simulation per process);
-    RunProcessDied when that process dies."""
-    pool = _run_pool()
-    try:
-        with ctrl_c_held_from_children():
-            future = pool.submit(execute_run, runner, run, folder)
-        result = future.result()
-    except BrokenProcessPool:
-        raise RunProcessDied(f"the process running {run.controller} died") from None
-    except BaseException:  # an interrupt: the run is not waited for
-        end_workers(pool)
-        raise
-    pool.shutdown(wait=True)
-    return result
 
 
 def _outcome(future: Future) -> dict:
@@ -250,7 +138,7 @@ def execute_all(
         while queue or in_flight:
             while queue and len(in_flight) < jobs:
                 spec = queue.popleft()
-                pool = _run_pool()
+                pool = run_pool()
                 with ctrl_c_held_from_children():  # the process starts at the submit
                     future = pool.submit(execute_run, runner, spec, str(spec.folder(out_dir)))
                 in_flight[future] = (spec, pool)
@@ -289,29 +177,6 @@ def sort_key(row: dict) -> tuple:
 
 def failed_rows(rows: Iterable[dict]) -> list[dict]:
     return [r for r in rows if r["status"] == "failed"]
-
-
-def write_csv(rows: Sequence[dict], path: Path, columns: Sequence[str] = COLUMNS) -> None:
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(columns), extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(rows)
-
-
-def read_csv(path: Path) -> list[dict]:
-    with Path(path).open(newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def read_sweeps(paths: Sequence[Path | str]) -> list[dict]:
-    """The runs of several results.csv files, in the order they come. A run (network,
-    scenario, controller, seed) in a later file replaces the same run of an earlier one, so a
-    partial rerun can be laid over a whole sweep."""
-    runs: dict[tuple[str, str, str, str], dict] = {}
-    for path in paths:
-        for row in read_csv(Path(path)):
-            runs[row["network"], row["scenario"], row["controller"], row["seed"]] = row
-    return list(runs.values())
 
 
 def write_outputs(

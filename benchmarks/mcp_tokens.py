@@ -27,14 +27,15 @@ import anyio
 from mcp import Client
 
 from benchmarks.agent_calls import OBSERVE_ONE, scripted
-from benchmarks.fake_llm import FakeLLM
 from benchmarks.result_file import report
-from client_examples.agent_loop import AgentConfig, run_agent
+from client_examples.agent_loop import AgentConfig
+from client_examples.agent_run import run_agent
 from client_examples.decision_trace import TraceWriter
 from client_examples.llm_backends import OpenAIBackend
 from server.app import build_server
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
+from testkit.fake_llm import FakeLLM
 
 SCENARIO = "emv+rbi+so"
 # measured on the surface before the MCP-surface rework (32 KB tools/list, text + structure)

@@ -29,10 +29,10 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from benchmarks.fake_llm import FakeLLM, reply_text, reply_tools
 from benchmarks.result_file import report
 from client_examples.decision_trace import read_trace
 from sumo_runtime.run_summary import RunSummary
+from testkit.fake_llm import FakeLLM, reply_text, reply_tools
 
 EMERGENCY = re.compile(
     r"^(?P<light>\S+): EMERGENCY (?P<vehicle>\S+) for \S+ (?P<m>\d+) m[^(]*\((?P<phase>P\d+)"

@@ -25,7 +25,7 @@ from typing import Any, TypeVar
 
 from sumo_runtime.run_summary import SUMMARY_FILE
 
-from .harness import BenchRun, Runner, RunProcessDied, run_in_child
+from .bench_run import BenchRun, Runner, RunProcessDied, run_in_child
 
 EXTRA = "pip install -e '.[cluster]'"
 Key = TypeVar("Key")

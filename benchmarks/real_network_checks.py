@@ -15,7 +15,7 @@ import argparse
 import math
 from pathlib import Path
 
-from .harness import read_sweeps
+from .sweep_csv import read_sweeps
 
 
 def _mean(rows: list[dict], network: str, scenario: str, controller: str, key: str) -> float:

@@ -13,7 +13,7 @@ import statistics
 import sys
 from collections.abc import Iterable, Sequence
 
-from .harness import read_sweeps
+from .sweep_csv import read_sweeps
 from .tables import ok_rows
 
 # RESCO's medians (s): Fixed, MaxPressure and its greedy controller (MaxWave); "–" not published

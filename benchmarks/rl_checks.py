@@ -15,8 +15,8 @@ from pathlib import Path
 
 from advisors.registry import RL_ADVISORS
 
-from .harness import read_sweeps
 from .real_network_checks import _mean, _num, _ratio
+from .sweep_csv import read_sweeps
 from .tables import _line
 
 HEADER = [

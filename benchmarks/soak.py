@@ -42,10 +42,10 @@ import httpx2
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
-from benchmarks.local_port import free_port, wait_listening
 from benchmarks.result_file import report
-from benchmarks.safety_monitor import SafetyMonitor
+from server.local_port import free_port, wait_listening
 from server.session import TEMP_PREFIX
+from testkit.safety_monitor import SafetyMonitor
 
 ROOT = Path(__file__).resolve().parent.parent
 NEWCOMER_EVERY = 50  # calls between two newcomers' initialize

@@ -19,6 +19,8 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from .sweep_csv import read_sweeps
+
 METRICS: tuple[str, ...] = ("att", "awt", "aett", "aewt", "delay")
 # counts that show a gridlock: trips not finished at the horizon, vehicles stuck >= 300 s
 DEADLOCK_METRICS: tuple[str, ...] = ("unfinished", "stuck_vehicles")
@@ -214,8 +216,6 @@ def main(argv: list[str] | None = None) -> None:
     as the rows come)."""
     import argparse
     import sys
-
-    from .harness import read_sweeps  # the harness imports these tables
 
     parser = argparse.ArgumentParser(description="tables.md from one or more results.csv")
     parser.add_argument("results", nargs="+", help="results.csv files of sweeps")

@@ -28,8 +28,8 @@ import httpx2
 from mcp import Client
 from mcp.client.streamable_http import streamable_http_client
 
-from benchmarks.local_port import free_port, wait_listening
 from benchmarks.result_file import report
+from server.local_port import free_port, wait_listening
 
 ROOT = Path(__file__).resolve().parent.parent
 STEP_S = 5

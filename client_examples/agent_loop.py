@@ -23,15 +23,12 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
-from importlib.metadata import version
 from pathlib import Path
 from typing import Any
 
 import anyio
 from mcp import Client
-from mcp.types import Implementation
 
 from .decision_pictures import PictureKeeper, interest
 from .decision_trace import DecisionRecord, ToolCallRecord, TraceWriter, digest
@@ -415,29 +412,3 @@ class LaLightAgent:
 
 def trace_path(out_dir: Path) -> Path:
     return out_dir / "trace.jsonl"
-
-
-async def run_agent(
-    target: Any,
-    config: AgentConfig,
-    backend: LLMBackend | None,
-    trace: TraceWriter,
-    on_connected: Callable[[Client], Awaitable[None]] | None = None,
-) -> tuple[dict[str, Any], LaLightAgent]:
-    """Connect to ``target`` (anything ``mcp.Client`` accepts) and run to the horizon."""
-    # the server's decision log and live view name the client: the agent and its LLM
-    label = backend.label if backend else RULE_LABEL
-    info = Implementation(
-        name=f"lalight agent, {config.mode}, {label}", version=version("lalight-mcp")
-    )
-    async with Client(target, client_info=info) as client:
-        if on_connected is not None:
-            await on_connected(client)
-        if config.mode == "network":
-            from .network_supervisor import NetworkSupervisor
-
-            agent: LaLightAgent = NetworkSupervisor(client, config, backend, trace)
-        else:
-            agent = LaLightAgent(client, config, backend, trace)
-        metrics = await agent.run()
-        return metrics, agent

@@ -26,7 +26,7 @@ from client_examples.agent_loop import (
     LaLightAgent,
     trace_path,
 )
-from client_examples.agent_loop import run_agent as run_loop
+from client_examples.agent_run import run_agent as run_loop
 from client_examples.decision_trace import DecisionRecord, TraceWriter
 from client_examples.llm_backends import make_backend
 from server.cli_serve import SERVE_ERROR, innermost
@@ -197,7 +197,7 @@ def _http_server(
 ) -> Iterator[str]:
     """Our server over HTTP on a free loopback port for the run; its /mcp URL. The live view
     is printed for the user to open."""
-    from benchmarks.local_port import free_port, wait_listening
+    from server.local_port import free_port, wait_listening
 
     port = free_port()
     argv = ["-m", "server", "--transport", "http", "--port", str(port)]

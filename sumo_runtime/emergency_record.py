@@ -8,7 +8,7 @@ from collections.abc import Iterable
 
 from .demand import EMERGENCY_TYPE
 from .emergency_tracking import EmergencyTracker
-from .event_kinds import EventRuntime
+from .event_kinds.kind import EventRuntime
 
 
 class EmergencyRecord(EventRuntime):

@@ -113,7 +113,7 @@ class Simulation:
         self.standstills = StandstillRecord(
             LaneLights.of(network, self.zone_lanes), self.emergency.ids
         )
-        context = RunContext(self.sumo, begin, self.emergency)
+        context = RunContext(self.sumo, begin, self.emergency, frozenset(self.emergency.ids))
         runtimes = (kind.runtime(events, context) for kind, events in schedule.kinds())
         self._runtimes: list[EventRuntime] = [r for r in runtimes if r is not None]
         self._started = False

@@ -7,13 +7,13 @@ import os
 import subprocess
 import sys
 
-from benchmarks.local_port import free_port, wait_listening
-from benchmarks.safety_monitor import SafetyMonitor
 from server.app import build_server
 from server.live_run import LiveRun
+from server.local_port import free_port, wait_listening
 from server.session import Session
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
+from testkit.safety_monitor import SafetyMonitor
 
 from .conftest import ROOT
 

@@ -7,14 +7,15 @@ from pathlib import Path
 import anyio
 import pytest
 
-from benchmarks.fake_llm import FakeLLM, last, reply_text, reply_tools
-from client_examples.agent_loop import AgentConfig, run_agent
+from client_examples.agent_loop import AgentConfig
+from client_examples.agent_run import run_agent
 from client_examples.decision_trace import TraceWriter, read_trace
 from client_examples.llm_backends import OpenAIBackend
 from client_examples.rule_reasoner import RuleReasoner
 from server.app import build_server
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
+from testkit.fake_llm import FakeLLM, last, reply_text, reply_tools
 
 
 def _previous_tool(body: dict) -> str | None:

@@ -8,8 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from benchmarks.harness import LOCK_FILE, read_csv, run_sweep
+from benchmarks.harness import LOCK_FILE, run_sweep
 from benchmarks.sim_speed import METHODS, Sample, schedule, summarise
+from benchmarks.sweep_csv import read_csv
 from benchmarks.tables import DASH, mean_std, overview_table, render_tables, scenario_table
 from lalight import bench_command
 from lalight.cli import main as lalight_main
@@ -394,7 +395,7 @@ def test_tables_of_several_sweeps_render_together(tmp_path: Path, capsys) -> Non
 
 def test_a_later_results_file_replaces_the_same_runs(tmp_path: Path, capsys) -> None:
     """A partial rerun laid over a whole sweep: its runs replace the sweep's, the rest stay."""
-    from benchmarks.harness import read_sweeps
+    from benchmarks.sweep_csv import read_sweeps
     from benchmarks.tables import main
 
     header = "network,scenario,controller,seed,horizon,status,att,awt,aett,aewt\n"
@@ -412,7 +413,7 @@ def test_a_later_results_file_replaces_the_same_runs(tmp_path: Path, capsys) -> 
 
 def test_agent_bars_take_the_best_plain_controller_per_cell(tmp_path: Path) -> None:
     from benchmarks.agent_bars import Means, agent_table, autopilot_table
-    from benchmarks.harness import write_csv
+    from benchmarks.sweep_csv import write_csv
 
     rows = [
         row("max_pressure", 1, 100.0, aewt=40.0, scenario="emv", emv=1),

@@ -16,11 +16,11 @@ from pathlib import Path
 import anyio
 import pytest
 
-from benchmarks.local_port import free_port, wait_listening
 from lalight import cli
 from lalight.cli import main
 from server.host_config import host_config
 from server.http_transport import BearerAuth, load_token
+from server.local_port import free_port, wait_listening
 from sumo_runtime import run_setup
 from sumo_runtime.errors import InputError, SimulationError
 from sumo_runtime.run_setup import clear_outputs, output_folder, prepare_run
@@ -517,7 +517,7 @@ def test_agent_at_a_url_names_the_servers_run_and_when_it_joined(tmp_path: Path)
 def test_an_llm_that_cannot_serve_the_run_is_one_error_before_out_is_touched(tmp_path) -> None:
     """No endpoint, or one without the model, ended in a run of fallbacks that exited 0,
     after --out was cleared; now each is one error line and the folder stays as it was."""
-    from benchmarks.fake_llm import FakeLLM, reply_text
+    from testkit.fake_llm import FakeLLM, reply_text
 
     out = tmp_path / "out"
     out.mkdir()
@@ -536,7 +536,7 @@ def test_an_llm_that_cannot_serve_the_run_is_one_error_before_out_is_touched(tmp
 def test_a_run_mostly_of_fallbacks_says_so_and_exits_3(tmp_path) -> None:
     """An endpoint that answers every request with an error: the run falls back throughout
     and used to exit 0 under the model's name."""
-    from benchmarks.fake_llm import FakeLLM
+    from testkit.fake_llm import FakeLLM
 
     with FakeLLM(lambda body: (None, 0.0)) as fake:
         proc = _cli("agent", "--network", "four_way", "--horizon", "10", "--llm", "openai:m",

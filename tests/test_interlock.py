@@ -5,10 +5,10 @@ from pathlib import Path
 
 import pytest
 
-from benchmarks.safety_monitor import SafetyMonitor
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage, transition_states
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
+from testkit.safety_monitor import SafetyMonitor
 
 GREENS = ["GGrrg", "rrGGg", "rGrGg"]
 

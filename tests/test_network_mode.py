@@ -10,8 +10,8 @@ from pathlib import Path
 import anyio
 import pytest
 
-from benchmarks.fake_llm import FakeLLM, reply_text, reply_tools
-from client_examples.agent_loop import AgentConfig, run_agent
+from client_examples.agent_loop import AgentConfig
+from client_examples.agent_run import run_agent
 from client_examples.decision_trace import TraceWriter, read_trace
 from client_examples.llm_backends import (
     AnthropicBackend,
@@ -30,6 +30,7 @@ from server.app import build_server
 from server.session import Session
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
+from testkit.fake_llm import FakeLLM, reply_text, reply_tools
 
 EMERGENCY = re.compile(r"^(\S+): EMERGENCY (\S+) for \S+ \d+ m[^(]*\((P\d+)", re.MULTILINE)
 

@@ -11,7 +11,7 @@ import pytest
 from mcp import Client, StdioServerParameters
 from mcp.client.streamable_http import streamable_http_client
 
-from benchmarks.local_port import free_port, wait_listening
+from server.local_port import free_port, wait_listening
 from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 

@@ -105,7 +105,7 @@ class SurgeRuntime(EventRuntime):
     def __init__(self, surges: Sequence[DemandSurge], context: RunContext):
         self._surges = list(surges)
         self._sumo: Any = context.sumo
-        self._emergency = context.emergency.ids
+        self._emergency = context.emergency_ids
         self._rng = {s.id: np.random.default_rng(s.draws) for s in surges}
         self._copies = {s.id: 0 for s in surges}
         self._made: set[str] = set()  # the copies: never copied again

@@ -10,14 +10,11 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 from ..demand import Trip
 from ..network_model import Junction, NetworkModel
 from ..step_report import StepReport
-
-if TYPE_CHECKING:
-    from ..emergency_record import EmergencyRecord
 
 
 @dataclass(frozen=True)
@@ -42,7 +39,8 @@ class RunContext:
 
     sumo: Any  # libsumo, or TraCI for sumo-gui
     begin: float  # the network's own begin: times here count from it
-    emergency: EmergencyRecord
+    emergency: EventRuntime  # the simulation's emergency record: the emv kind's runtime
+    emergency_ids: frozenset[str]  # the run's emergency vehicles
 
 
 @dataclass(frozen=True)
