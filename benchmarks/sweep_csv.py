@@ -5,35 +5,17 @@ from __future__ import annotations
 
 import csv
 from collections.abc import Sequence
+from dataclasses import fields
 from pathlib import Path
 
+from sumo_runtime.metrics import Metrics
+
+# the metrics as ``Metrics`` defines them (stuck_at, a list, is in each run's summary.json)
+METRIC_COLUMNS = tuple(f.name for f in fields(Metrics) if f.name != "stuck_at")
 COLUMNS: tuple[str, ...] = (
-    "network",
-    "scenario",
-    "controller",
-    "seed",
-    "horizon",
-    "timing",
-    "phases",
-    "status",
-    "att",
-    "awt",
-    "aett",
-    "aewt",
-    "delay",
-    "vehicles",
-    "emergency_vehicles",
-    "finished",
-    "unfinished",
-    "stuck_vehicles",
-    "stuck_emergency",
-    "longest_stop",
-    "stuck_share",
-    "junctions",
-    "incidents",
-    "sensor_outage_share",
-    "synthetic_network",
-    "error",
+    *("network", "scenario", "controller", "seed", "horizon", "timing", "phases", "status"),
+    *METRIC_COLUMNS,
+    *("junctions", "incidents", "sensor_outage_share", "synthetic_network", "error"),
 )
 # wall time is not a result: it goes to timings.csv, so results.csv repeats byte for byte
 TIMING_COLUMNS: tuple[str, ...] = ("network", "scenario", "controller", "seed", "status")

@@ -3,10 +3,13 @@ with a compact text rendering each (``to_text``)."""
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
+from typing import Any, get_type_hints
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, create_model
 
+from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import PreparedRun
 
 from .autopilot import Hold
@@ -185,30 +188,28 @@ class StepResult(BaseModel):
         )
 
 
-class MetricsReport(BaseModel):
+def _metric_fields() -> dict[str, Any]:
+    """The fields of ``Metrics``, with their descriptions, for pydantic: every one given in
+    a reply, but ``delay`` (None in old records) and ``stuck_at`` (as JSON lists)."""
+    hints = get_type_hints(Metrics)
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(Metrics):
+        about = f.metadata.get("about")
+        if f.name == "stuck_at":
+            out[f.name] = (list[tuple[str, int]], Field(default_factory=list, description=about))
+        elif f.default is None:
+            out[f.name] = (hints[f.name], Field(default=None, description=about))
+        else:
+            out[f.name] = (hints[f.name], Field(description=about))
+    return out
+
+
+class _MetricsText(BaseModel):
+    """get_metrics' text; its fields are ``Metrics``' (``MetricsReport``)."""
+
+    # the fields of MetricsReport, for the type checker
     time: float
-    final: bool = Field(description="true once the horizon is reached (from tripinfo)")
-    att: float
-    awt: float
-    aett: float
-    aewt: float
-    vehicles: int
-    emergency_vehicles: int
-    finished: int
-    unfinished: int
-    stuck_vehicles: int = Field(description="vehicles that stood still >= 300 s at once")
-    stuck_emergency: int
-    longest_stop: float
-    stuck_share: float = Field(description="share of all waiting spent in those stops")
-    stuck_at: list[tuple[str, int]] = Field(
-        default_factory=list,
-        description="the (at most 3) lights with the most stuck vehicles: [light, count]",
-    )
-    delay: float | None = Field(
-        default=None,
-        description="RESCO's mean delay (s): finished trips' time loss and departure delay, "
-        "never-departed vehicles' wait",
-    )
+    final: bool
 
     def to_text(self) -> str:
         if self.final:
@@ -231,6 +232,15 @@ class MetricsReport(BaseModel):
             f"AETT {self.aett:.1f} s, AEWT {self.aewt:.1f} s over {self.emergency_vehicles} "
             f"emergency vehicles{delay}{stuck}"
         )
+
+
+MetricsReport = create_model(
+    "MetricsReport",
+    __base__=_MetricsText,
+    time=(float, ...),
+    final=(bool, Field(description="true once the horizon is reached (from tripinfo)")),
+    **_metric_fields(),
+)
 
 
 class NetworkSituation(BaseModel):

@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Collection, Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
+from typing import Any
 
 from .demand import EMERGENCY_TYPE, INCIDENT_TYPE
 
@@ -36,8 +37,16 @@ class TripRecord:
     departed: bool = True
 
 
+def _about(default: object, text: str) -> Any:
+    """A field with the description clients see (get_metrics' schema)."""
+    return field(default=default, metadata={"about": text})
+
+
 @dataclass(frozen=True)
 class Metrics:
+    """The one definition of a run's metrics: the summary, get_metrics' reply and the sweep's
+    results.csv columns are made from these fields."""
+
     att: float
     awt: float
     aett: float
@@ -47,15 +56,21 @@ class Metrics:
     finished: int
     unfinished: int
     # vehicles that stood still STUCK_AFTER s or more at once: a deadlock, not a slow signal
-    stuck_vehicles: int = 0
+    stuck_vehicles: int = _about(0, "vehicles that stood still >= 300 s at once")
     stuck_emergency: int = 0
     longest_stop: float = 0.0  # s, the longest time any vehicle stood still at once
-    stuck_share: float = 0.0  # share of all waiting time spent by stuck vehicles in such stops
+    # share of all waiting time spent by stuck vehicles in such stops
+    stuck_share: float = _about(0.0, "share of all waiting spent in those stops")
     # the lights with the most stuck vehicles on their approaches or inside them, most first
-    stuck_at: tuple[tuple[str, int], ...] = ()
-    # RESCO's mean delay per vehicle (s), see the module's docstring; None in a record from
-    # before it existed (a resumed sweep's old run), which is no measurement
-    delay: float | None = None
+    stuck_at: tuple[tuple[str, int], ...] = _about(
+        (), "the (at most 3) lights with the most stuck vehicles: [light, count]"
+    )
+    # None in a record from before it existed (a resumed sweep's old run): no measurement
+    delay: float | None = _about(
+        None,
+        "RESCO's mean delay (s): finished trips' time loss and departure delay, "
+        "never-departed vehicles' wait",
+    )
 
     @property
     def deadlocked(self) -> bool:

@@ -79,9 +79,9 @@ def test_reading_live_metrics_often_leaves_the_final_figures_alone(
     """The final stuck figures come from the run's own 10 s scans, however often get_metrics
     or the live view asked in between. With a 40 s threshold, the red phases of a cycling
     signal leave many vehicles that stood past it and then moved between two scans."""
-    import sumo_runtime.simulation as simulation
+    import sumo_runtime.standstills as standstills
 
-    monkeypatch.setattr(simulation, "STUCK_AFTER", 40.0)
+    monkeypatch.setattr(standstills, "STUCK_AFTER", 40.0)
 
     def run(folder: str, read_every_second: bool):
         prepared = prepare_run(RunSpec(horizon=600), tmp_path / folder)
