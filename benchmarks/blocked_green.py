@@ -32,6 +32,8 @@ from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.simulation import Simulation
 
+from .result_file import stamped
+
 
 @dataclass
 class WastedGreen:
@@ -104,7 +106,7 @@ def main(argv: list[str] | None = None) -> int:
                 )
                 print(json.dumps(rows[-1]))
     if args.out:
-        Path(args.out).write_text(json.dumps(rows, indent=1))
+        Path(args.out).write_text(json.dumps(stamped({"runs": rows}), indent=1))
     return 0
 
 

@@ -11,12 +11,12 @@ network pays it once.
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
+
+from .result_file import report
 
 
 def _observation():
@@ -65,10 +65,7 @@ def main() -> int:
         }
     result["total_weights_bytes"] = sum(p.stat().st_size for p in SHIPPED.rglob("*.pt"))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.out).write_text(json.dumps(result, indent=1))
-    json.dump(result, sys.stdout, indent=1)
-    print()
-    return 0
+    return report(result, args.out)
 
 
 if __name__ == "__main__":
