@@ -2,7 +2,9 @@
 
 The run is the one ``lalight run`` makes (the same simulation, controller and numbers); a
 web server in a thread of its own reads it between decision intervals, only when a page
-asks, so with no page open the run pays nothing but an idle thread.
+asks, so with no page open the run pays nothing but an idle thread. As in the server
+(``Session``), every SUMO call of the run, the page's readings included, runs on the run's
+own ``SimulationThread``, one at a time.
 """
 
 from __future__ import annotations
@@ -15,7 +17,6 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import TypeVar
 
-import anyio.to_thread
 import uvicorn
 from starlette.applications import Starlette
 from starlette.routing import Route
@@ -25,7 +26,7 @@ from sumo_runtime.episode import Controller, Pace, check_interval
 from sumo_runtime.interlock import RequestStatus
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import PreparedRun
-from sumo_runtime.simulation import SUMO_LOCK
+from sumo_runtime.simulation_thread import SimulationThread
 
 from .decision_log import LogEntry
 from .http_transport import ViewGuard, listening_socket
@@ -40,10 +41,12 @@ LINGER = 2.0  # s the view stays up after the run when a page is open (it polls 
 
 
 class WatchedRun:
-    """The run as the view's routes read it: one call at a time, between decision intervals."""
+    """The run as the view's routes read it: on the run's thread, between decision
+    intervals."""
 
-    def __init__(self, run: LiveRun):
+    def __init__(self, run: LiveRun, thread: SimulationThread):
         self.run = run
+        self.thread = thread
         self.asked = False  # whether a page has asked for anything
 
     def current(self) -> LiveRun:
@@ -51,12 +54,7 @@ class WatchedRun:
 
     async def call(self, fn: Callable[..., T], *args: object) -> T:
         self.asked = True
-        return await anyio.to_thread.run_sync(self._locked, functools.partial(fn, *args))
-
-    @staticmethod
-    def _locked(fn: Callable[[], T]) -> T:
-        with SUMO_LOCK:
-            return fn()
+        return await self.thread.run_async(functools.partial(fn, *args))
 
 
 def record_changes(run: LiveRun, controller: Controller, act: Callable[[], None]) -> None:
@@ -119,13 +117,15 @@ def _view_server(holder: WatchedRun) -> Iterator[str]:
 def watched(prepared: PreparedRun, gui: bool = False) -> Iterator[WatchedRun]:
     """The run of ``prepared`` with its live view served until the block ends (and 2 s more
     when a page is open, so that it sees the end)."""
-    run = LiveRun(prepared, ServerSettings(out_dir=prepared.out_dir, gui=gui))
-    holder = WatchedRun(run)
+    thread = SimulationThread()
+    settings = ServerSettings(out_dir=prepared.out_dir, gui=gui)
+    run = thread.run(lambda: LiveRun(prepared, settings))
+    holder = WatchedRun(run, thread)
     try:
         with _view_server(holder):
             yield holder
     finally:
-        run.sim.stop()  # after a failure: SUMO stops, nothing is computed
+        thread.run(run.sim.stop)  # after a failure: SUMO stops, nothing is computed
 
 
 def run_watched(holder: WatchedRun, controller: Controller, pace: float | None = None) -> Metrics:
@@ -134,10 +134,12 @@ def run_watched(holder: WatchedRun, controller: Controller, pace: float | None =
     step = check_interval(controller.interval)
     run, pacer = holder.run, Pace(pace)
     sim = run.sim
+
+    def interval() -> None:  # the page reads between intervals, never inside one
+        record_changes(run, controller, lambda: controller.act(sim))
+        sim.step(step)
+
     while not sim.done:
-        with SUMO_LOCK:  # the page reads between intervals, never inside one
-            record_changes(run, controller, lambda: controller.act(sim))
-            sim.step(step)
+        holder.thread.run(interval)
         pacer.wait(sim.time)
-    with SUMO_LOCK:
-        return run.close()
+    return holder.thread.run(run.close)
