@@ -47,14 +47,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from advisors.base import (
-    Decision,
-    fmt,
-    hold_during_transition,
-    lane_shares,
-    phase_label,
-    reading_or_zero,
-)
+from advisors.base import Decision, fmt, hold_during_transition, phase_label, reading_or_zero
+from advisors.movement_counts import movement_counts, phase_totals
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -95,14 +89,10 @@ class MaxPressure:
 
 def movement_pressures(obs: JunctionObservation) -> dict[str, float]:
     """Queue minus downstream queue, a shared lane's share split between its users."""
-    share = lane_shares(obs)
-    return {
-        m.movement_id: share[m.movement_id]
-        * (reading_or_zero(m.queue) - reading_or_zero(m.downstream_queue))
-        for m in obs.movements
-    }
+    return movement_counts(
+        obs, lambda m: reading_or_zero(m.queue) - reading_or_zero(m.downstream_queue)
+    )
 
 
 def phase_pressures(obs: JunctionObservation) -> list[float]:
-    pressure = movement_pressures(obs)
-    return [sum(pressure[mid] for mid in phase) for phase in obs.phases]
+    return phase_totals(obs, movement_pressures(obs))

@@ -24,14 +24,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from advisors.base import (
-    Decision,
-    fmt,
-    hold_during_transition,
-    lane_shares,
-    phase_label,
-    reading_or_zero,
-)
+from advisors.base import Decision, fmt, hold_during_transition, phase_label, reading_or_zero
+from advisors.movement_counts import movement_counts, phase_totals
 from sumo_runtime.observation import JunctionObservation
 
 
@@ -91,8 +85,4 @@ class MaxWave:
 
 def phase_waves(obs: JunctionObservation) -> list[float]:
     """Per phase, the vehicles on the detected lanes of the movements it serves."""
-    share = lane_shares(obs)
-    wave = {
-        m.movement_id: share[m.movement_id] * reading_or_zero(m.vehicles) for m in obs.movements
-    }
-    return [sum(wave[mid] for mid in phase) for phase in obs.phases]
+    return phase_totals(obs, movement_counts(obs, lambda m: reading_or_zero(m.vehicles)))

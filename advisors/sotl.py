@@ -35,14 +35,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from advisors.base import (
-    Decision,
-    fmt,
-    hold_during_transition,
-    lane_shares,
-    phase_label,
-    reading_or_zero,
-)
+from advisors.base import Decision, fmt, hold_during_transition, phase_label, reading_or_zero
+from advisors.movement_counts import movement_counts
 from sumo_runtime.errors import InputError
 from sumo_runtime.observation import JunctionObservation
 
@@ -88,10 +82,7 @@ class SOTL:
             self._last_time = obs.time
             return hold_during_transition(obs)
 
-        share = lane_shares(obs)
-        queue = {
-            m.movement_id: share[m.movement_id] * reading_or_zero(m.queue) for m in obs.movements
-        }
+        queue = movement_counts(obs, lambda m: reading_or_zero(m.queue))
         # ordered, never a set: a sum of fractional (shared-lane) counts must not depend on
         # string hashing, or the same seed could switch at another time
         served = obs.phases[current]

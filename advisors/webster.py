@@ -44,26 +44,30 @@ def lost_time_per_cycle(
     return num_phases * (yellow + all_red + startup_lost)
 
 
+@dataclass(frozen=True)
+class CycleBounds:
+    """Where Webster's cycle may lie: within [min_cycle, max_cycle] (s), and max_cycle once Y
+    reaches saturation_limit (the junction counts as oversaturated)."""
+
+    min_cycle: float = 40.0
+    max_cycle: float = 120.0
+    saturation_limit: float = 0.95
+
+
 def webster_cycle(
-    lost_time: float,
-    flow_ratios: Sequence[float],
-    *,
-    min_cycle: float = 40.0,
-    max_cycle: float = 120.0,
-    saturation_limit: float = 0.95,
+    lost_time: float, flow_ratios: Sequence[float], bounds: CycleBounds = CycleBounds()
 ) -> float:
-    """Webster's cycle C = (1.5 L + 5) / (1 - Y), clamped to [min_cycle, max_cycle].
+    """Webster's cycle C = (1.5 L + 5) / (1 - Y), kept within ``bounds``.
 
     lost_time: L, lost time per cycle (s). flow_ratios: critical y_i = q / s of each phase.
-    saturation_limit: Y at or above which the junction counts as oversaturated (C = max_cycle).
     """
     if any(y < 0 for y in flow_ratios):
         raise InputError(f"flow ratios must be non-negative, got {list(flow_ratios)}")
     flow_ratio_sum = sum(flow_ratios)
-    if flow_ratio_sum >= saturation_limit:
-        return max_cycle
+    if flow_ratio_sum >= bounds.saturation_limit:
+        return bounds.max_cycle
     cycle = (1.5 * lost_time + 5.0) / (1.0 - flow_ratio_sum)
-    return min(max(cycle, min_cycle), max_cycle)
+    return min(max(cycle, bounds.min_cycle), bounds.max_cycle)
 
 
 def webster_plan(
@@ -71,22 +75,14 @@ def webster_plan(
     flow_ratios: Sequence[float],
     *,
     min_green: float = 5.0,
-    min_cycle: float = 40.0,
-    max_cycle: float = 120.0,
-    saturation_limit: float = 0.95,
+    bounds: CycleBounds = CycleBounds(),
 ) -> WebsterPlan:
     """Cycle from ``webster_cycle`` and the effective green C - L split in proportion to y_i.
 
     min_green: least effective green of a phase (s); phases below it are raised to it and the rest
     re-split among the others. If the minimums do not fit, the plan's cycle grows to hold them.
     """
-    cycle = webster_cycle(
-        lost_time,
-        flow_ratios,
-        min_cycle=min_cycle,
-        max_cycle=max_cycle,
-        saturation_limit=saturation_limit,
-    )
+    cycle = webster_cycle(lost_time, flow_ratios, bounds)
     greens = _split_green(cycle - lost_time, flow_ratios, min_green)
     return WebsterPlan(max(cycle, lost_time + sum(greens)), greens, sum(flow_ratios))
 
@@ -205,7 +201,5 @@ class Webster:
             flow_ratios,
             # obs.min_green bounds the green shown, which is startup_lost longer than the effective
             min_green=max(obs.min_green - self.startup_lost, 0.0),
-            min_cycle=self.min_cycle,
-            max_cycle=self.max_cycle,
-            saturation_limit=self.saturation_limit,
+            bounds=CycleBounds(self.min_cycle, self.max_cycle, self.saturation_limit),
         )

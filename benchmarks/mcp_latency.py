@@ -61,20 +61,26 @@ async def _latency(target, calls: int) -> dict[str, float]:
     return _percentiles(samples)
 
 
+async def follow_max_pressure(c: Client) -> None:
+    """Drives four_way's junction J to the end of the run by MCP calls alone: every 5 s, the
+    phase MaxPressure advises."""
+    done = False
+    while not done:
+        aux = await c.call_tool(
+            "get_auxiliary_decision",
+            {"detail": True, "junction_id": "J", "advisor": "max_pressure"},
+        )
+        phase = aux.structured_content["phase_id"]
+        await c.call_tool("set_phase", {"detail": True, "junction_id": "J", "phase_id": phase})
+        done = (await c.call_tool("step", {"detail": True, "seconds": 5})).structured_content[
+            "done"
+        ]
+
+
 async def _driven_hour(target) -> tuple[float, dict]:
     async with Client(target) as c:
         started = time.perf_counter()
-        done = False
-        while not done:
-            aux = await c.call_tool(
-                "get_auxiliary_decision",
-                {"detail": True, "junction_id": "J", "advisor": "max_pressure"},
-            )
-            phase = aux.structured_content["phase_id"]
-            await c.call_tool("set_phase", {"detail": True, "junction_id": "J", "phase_id": phase})
-            done = (await c.call_tool("step", {"detail": True, "seconds": 5})).structured_content[
-                "done"
-            ]
+        await follow_max_pressure(c)
         wall = time.perf_counter() - started
         metrics = (await c.call_tool("get_metrics", {"detail": True})).structured_content
     return wall, metrics

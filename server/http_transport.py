@@ -117,11 +117,12 @@ def http_app(
     host: str,
     port: int,
     token: str | None,
-    extra_hosts: tuple[str, ...] = (),
-    limits: HttpLimits = HttpLimits(),
+    extra_hosts: tuple[str, ...],
+    limits: HttpLimits,
 ) -> ASGIApp:
-    """The Streamable HTTP app. DNS-rebinding protection admits only requests whose Host is
-    loopback, the bound address, or one of ``extra_hosts`` (the names remote clients use)."""
+    """The Streamable HTTP app for ``serve_http`` (which holds the defaults). DNS-rebinding
+    protection admits only requests whose Host is loopback, the bound address, or one of
+    ``extra_hosts`` (the names remote clients use)."""
     if not is_loopback(host) and not token:
         raise InputError(
             f"binding {host} (not loopback) needs a bearer token: set {TOKEN_ENV} or pass "

@@ -40,6 +40,14 @@ TOOLS = (
 )
 WRITING = {"load_scenario", "justify_decision_logic", "set_phase", "step"}
 READ_ONLY = set(TOOLS) - WRITING
+# the headings of the paper's prompt, which both LA-Light prompts keep
+PROMPT_SECTIONS = (
+    "Task description",
+    "Tools synopsis",
+    "Observations",
+    "Attention points",
+    "Output format",
+)
 # the tools that take a junction_id
 JUNCTION_TOOLS = [
     t

@@ -14,7 +14,13 @@ from advisors.fixed_time import FixedTime
 from advisors.max_pressure import MaxPressure
 from advisors.max_wave import MaxWave
 from advisors.sotl import SOTL
-from advisors.webster import Webster, lost_time_per_cycle, webster_cycle, webster_plan
+from advisors.webster import (
+    CycleBounds,
+    Webster,
+    lost_time_per_cycle,
+    webster_cycle,
+    webster_plan,
+)
 from sumo_runtime.observation import FAILED, JunctionObservation, MovementObservation
 
 from .conftest import bundled_model
@@ -242,12 +248,14 @@ def test_webster_cycle_clamps_to_bounds() -> None:
     # 23 / 0.9 = 25.6 s -> min_cycle; 23 / 0.1 = 230 s -> max_cycle
     assert webster_cycle(12.0, [0.05, 0.05]) == 40.0
     assert webster_cycle(12.0, [0.5, 0.4]) == 120.0
-    assert webster_cycle(12.0, [0.05, 0.05], min_cycle=20.0) == pytest.approx(23.0 / 0.9)
+    assert webster_cycle(12.0, [0.05, 0.05], CycleBounds(min_cycle=20.0)) == pytest.approx(
+        23.0 / 0.9
+    )
 
 
 def test_webster_oversaturated_uses_max_cycle() -> None:
     # The formula alone would give 23 / 0.04 = 575 s, inside this max_cycle.
-    assert webster_cycle(12.0, [0.5, 0.46], max_cycle=1000.0) == 1000.0
+    assert webster_cycle(12.0, [0.5, 0.46], CycleBounds(max_cycle=1000.0)) == 1000.0
     assert webster_cycle(12.0, [0.7, 0.6]) == 120.0  # Y > 1: no division by a negative
 
 
@@ -260,7 +268,9 @@ def test_webster_plan_raises_short_greens_to_min_green() -> None:
 
 
 def test_webster_plan_grows_cycle_when_min_greens_do_not_fit() -> None:
-    plan = webster_plan(12.0, [0.1, 0.1], min_green=20.0, min_cycle=30.0, max_cycle=30.0)
+    plan = webster_plan(
+        12.0, [0.1, 0.1], min_green=20.0, bounds=CycleBounds(min_cycle=30.0, max_cycle=30.0)
+    )
     assert plan.greens == pytest.approx((20.0, 20.0))
     assert plan.cycle == pytest.approx(52.0)
 

@@ -6,7 +6,7 @@ import anyio
 
 from client_examples.llm_backends import AnthropicBackend, Message, OpenAIBackend, ToolCall
 from client_examples.memory import CycleNote, DialogueMemory
-from client_examples.rule_reasoner import RuleReasoner
+from client_examples.rule_reasoner import RuleDecision, RuleReasoner
 
 PHASES = {
     "P1": ["E1-s", "E3-s"],
@@ -83,6 +83,14 @@ def decide(snap: dict, aux_phase: str = "P1", reasoner: RuleReasoner | None = No
 
     decision = anyio.run(reasoner.decide, "J", call)
     return decision, calls
+
+
+def decide_expecting(reasoner: RuleReasoner, snap: dict, expected: str) -> RuleDecision:
+    """``reasoner``'s decision on ``snap``, the advisor asking for P1; it must be ``expected``
+    (a failure names the snapshot's time)."""
+    decision, _ = decide(snap, aux_phase="P1", reasoner=reasoner)
+    assert decision.phase_id == expected, (snap["phase"]["time"], decision.explanation)
+    return decision
 
 
 def test_normal_traffic_follows_the_advisor() -> None:
@@ -195,12 +203,8 @@ def test_a_green_that_does_not_move_the_vehicle_stops_being_held() -> None:
     reasoner = RuleReasoner()
     standing = [emv("emv1", "E2-s", "P3", 20, 0.0)]
     for t, expected in ((100.0, "P3"), (110.0, "P3"), (115.0, "P1"), (300.0, "P1")):
-        decision, _ = decide(
-            snapshot({"E1-s": 5}, emergency=standing, phase="P3", time=t),
-            aux_phase="P1",
-            reasoner=reasoner,
-        )
-        assert decision.phase_id == expected, (t, decision.explanation)
+        snap = snapshot({"E1-s": 5}, emergency=standing, phase="P3", time=t)
+        decision = decide_expecting(reasoner, snap, expected)
     assert "left to the advisor until it has moved" in decision.explanation
     moved = [emv("emv1", "E2-s", "P3", 4, 0.0)]  # 16 m on: it is served again
     decision, _ = decide(
@@ -218,22 +222,14 @@ def test_a_crawl_under_green_is_not_held_for_and_is_reconsidered_later() -> None
     timeline += [(200.0, 60.0, "P3")]  # once it has moved on, it is reconsidered and served
     for t, distance, expected in timeline:
         vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
-        decision, _ = decide(
-            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
-            aux_phase="P1",
-            reasoner=reasoner,
-        )
-        assert decision.phase_id == expected, (t, decision.explanation)
+        snap = snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t)
+        decide_expecting(reasoner, snap, expected)
     first = RuleReasoner()
     moving = [(100.0, 120.0), (130.0, 100.0), (160.0, 80.0), (190.0, 60.0)]
     for t, distance in moving:  # 20 m in each window: it keeps its green
         vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
-        decision, _ = decide(
-            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
-            aux_phase="P1",
-            reasoner=first,
-        )
-        assert decision.phase_id == "P3", (t, decision.explanation)
+        snap = snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t)
+        decide_expecting(first, snap, "P3")
 
 
 def test_fully_blocked_phase_is_never_chosen() -> None:
@@ -268,12 +264,8 @@ def test_a_movement_behind_a_failed_sensor_is_served_after_90_s_of_red() -> None
     # E2 and E4 fail at t=110: an advisor reading 0 there keeps P1 green for good
     failed = ("E2-s", "E4-s", "E2-l", "E4-l")
     for t, expected in ((110.0, "P1"), (185.0, "P1"), (195.0, "P3")):
-        decision, _ = decide(
-            snapshot({"E1-s": 4}, failed=failed, phase="P1", time=t),
-            aux_phase="P1",
-            reasoner=reasoner,
-        )
-        assert decision.phase_id == expected, (t, decision.explanation)
+        snap = snapshot({"E1-s": 4}, failed=failed, phase="P1", time=t)
+        decision = decide_expecting(reasoner, snap, expected)
     assert "has been red for 95 s" in decision.explanation
 
 
@@ -316,12 +308,8 @@ def test_only_green_time_counts_towards_the_progress_window() -> None:
     timeline = [(100.0, "P3", 120.0), (110.0, "P1", 118.0), (140.0, "P3", 110.0)]
     for t, shown, distance in timeline:
         vehicles = [emv("emv1", "E2-s", "P3", distance, 0.3)]
-        decision, _ = decide(
-            snapshot({"E1-s": 5}, emergency=vehicles, phase=shown, time=t),
-            aux_phase="P1",
-            reasoner=reasoner,
-        )
-        assert decision.phase_id == "P3", (t, decision.explanation)
+        snap = snapshot({"E1-s": 5}, emergency=vehicles, phase=shown, time=t)
+        decide_expecting(reasoner, snap, "P3")
 
 
 def test_deep_in_a_queue_the_queue_ahead_leaving_is_progress() -> None:
@@ -329,12 +317,8 @@ def test_deep_in_a_queue_the_queue_ahead_leaving_is_progress() -> None:
     # 170 m back it stands while the start of P3's green works back to it
     for t, ahead in ((100.0, 22), (115.0, 18), (130.0, 12)):
         vehicles = [emv("emv1", "E2-s", "P3", 170.0, 0.0, ahead=ahead)]
-        decision, _ = decide(
-            snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t),
-            aux_phase="P1",
-            reasoner=reasoner,
-        )
-        assert decision.phase_id == "P3", (t, decision.explanation)
+        snap = snapshot({"E1-s": 5}, emergency=vehicles, phase="P3", time=t)
+        decide_expecting(reasoner, snap, "P3")
     # a window in which nothing ahead of it left: given up
     vehicles = [emv("emv1", "E2-s", "P3", 170.0, 0.0, ahead=12)]
     decision, _ = decide(

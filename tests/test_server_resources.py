@@ -18,7 +18,7 @@ from server.settings import ServerSettings
 from sumo_runtime.run_spec import RunSpec
 
 from .conftest import needs_shared, shared_config
-from .server_helpers import MonitoredServer
+from .server_helpers import PROMPT_SECTIONS, MonitoredServer
 
 
 def _city(tmp_path: Path) -> MonitoredServer:
@@ -206,11 +206,7 @@ def test_a_network_prompt_supervises_every_light_beside_the_autopilot(tmp_path: 
     assert listed == ["la_light", "la_light_network"]
     assert "la_light_network" in instructions
     for part in (
-        "Task description",
-        "Tools synopsis",
-        "Observations",
-        "Attention points",
-        "Output format",
+        *PROMPT_SECTIONS,
         "get_network_situation",
         '"approaching" or "left"',
         "set_phase(..., hold_s=N) or until_left=<vehicle>",

@@ -8,12 +8,13 @@ import pytest
 from mcp import Client
 
 from advisors.controller import AdvisorController
+from benchmarks.mcp_latency import follow_max_pressure
 from server.settings import ServerSettings
 from sumo_runtime.episode import run_episode
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 
-from .server_helpers import READ_ONLY, TOOLS, MonitoredServer
+from .server_helpers import PROMPT_SECTIONS, READ_ONLY, TOOLS, MonitoredServer
 
 
 def run_async(fn):
@@ -114,14 +115,7 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
             log = (await c.read_resource("lalight://decision-log")).contents[0].text
             assert '"source": "justify"' in log and '"source": "set_phase"' in log
             prompt = (await c.get_prompt("la_light", {"junction_id": "J"})).messages[0]
-            for part in (
-                "Task description",
-                "Tools synopsis",
-                "Observations",
-                "Attention points",
-                "Output format",
-                "P1: E1-s + E3-s",
-            ):
+            for part in (*PROMPT_SECTIONS, "P1: E1-s + E3-s"):
                 assert part in prompt.content.text
             await call("step", seconds=195)
             final = await call("get_metrics")
@@ -181,19 +175,7 @@ def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
 
     async def go():
         async with Client(srv.server) as c:
-            done = False
-            while not done:
-                aux = await c.call_tool(
-                    "get_auxiliary_decision",
-                    {"detail": True, "junction_id": "J", "advisor": "max_pressure"},
-                )
-                phase = aux.structured_content["phase_id"]
-                await c.call_tool(
-                    "set_phase", {"detail": True, "junction_id": "J", "phase_id": phase}
-                )
-                done = (
-                    await c.call_tool("step", {"detail": True, "seconds": 5})
-                ).structured_content["done"]
+            await follow_max_pressure(c)
             return (await c.call_tool("get_metrics", {"detail": True})).structured_content
 
     via_mcp = run_async(go)
