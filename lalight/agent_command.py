@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import json
 import os
 import signal
@@ -316,15 +317,9 @@ def run_agent(
     backend = make_backend(options.llm, base_url=options.base_url, timeout=options.deadline)
     if backend is not None:  # before --out is touched: no key or no endpoint is one error
         anyio.run(backend.check)
-    config = AgentConfig(
-        mode=options.mode,
-        deadline=options.deadline,
-        concurrency=options.concurrency,
-        use_snapshot=options.use_snapshot,
-        images=options.images,
-        pictures=options.pictures,
-        pace=options.pace,
-    )
+    # the agent's settings that the options carry, under the same names
+    shared = [f.name for f in dataclasses.fields(AgentConfig) if hasattr(options, f.name)]
+    config = AgentConfig(**{name: getattr(options, name) for name in shared})
     inputs = () if options.url else resolve_network(spec.network, list(spec.routes)).files()
     if not options.url:  # our own server's run and autopilot, before --out is touched
         check_inputs(out, inputs)

@@ -26,8 +26,9 @@ from .live_run import LiveRun
 from .prompt import network_prompt, system_prompt
 from .session import Session
 from .settings import ServerSettings
+from .tool_arguments import MAX_ID
 from .tool_server import ToolServer
-from .toolkit import MAX_ID, Toolset
+from .toolkit import Toolset
 from .view_routes import view_handlers
 
 T = TypeVar("T")

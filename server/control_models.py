@@ -149,11 +149,9 @@ class SetPhaseResult(BaseModel):
     replaced: str | None = Field(None, description="another client's request this replaced")
 
     def to_text(self) -> str:
-        replaced = f"; replaces {self.replaced}" if self.replaced else ""
-        return (
-            f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}; "
-            f"{self.holds}{replaced}"
-        )
+        said = f"{self.phase_id} {self.status} (green at t={self.green_at:g}): {self.reason}"
+        parts = [said, self.holds] + ([f"replaces {self.replaced}"] if self.replaced else [])
+        return "; ".join(parts)
 
 
 class StepResult(BaseModel):

@@ -24,16 +24,12 @@ from . import control_models as cm
 from .autopilot import MAX_HOLD_S
 from .live_run import LiveRun
 from .stepping import MAX_STEP
+from .tool_arguments import WHOLE, Detail, Explanation, JunctionId, PhaseId
 from .toolkit import (
     READ,
     RESET,
     SET,
-    WHOLE,
     WRITE,
-    Detail,
-    Explanation,
-    JunctionId,
-    PhaseId,
     Toolset,
     answer,
     call_run,

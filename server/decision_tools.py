@@ -12,18 +12,8 @@ from pydantic import Field
 
 from . import decision_models as dm
 from .live_run import LiveRun
-from .toolkit import (
-    READ,
-    WRITE,
-    Detail,
-    Explanation,
-    JunctionId,
-    PhaseId,
-    Toolset,
-    call_run,
-    client_name,
-    doc,
-)
+from .tool_arguments import Detail, Explanation, JunctionId, PhaseId
+from .toolkit import READ, WRITE, Toolset, call_run, client_name, doc
 
 
 def advice(advisors: Sequence[str]) -> Toolset:

@@ -4,6 +4,7 @@ with a compact text rendering and a one-line summary for the network overview.""
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 
 from pydantic import BaseModel, Field
@@ -77,6 +78,17 @@ class EmergencyInfo(BaseModel):
             f"{state}, {eta} ({self.clear_s:.0f} s clear); {frees}" + (then if self.then else "")
         )
 
+    def summary(self) -> str:
+        """This vehicle in the network overview's line of its light."""
+        way = "held" if self.held_by else "/".join(self.freed_by) or "no phase"
+        via = f" via {self.via}" if self.via else ""
+        eta = f"ETA {self.eta_s:.0f} s" if self.eta_s is not None else "ETA unknown"
+        then = f", then {self.then[0].light}" if self.then else ""
+        return (
+            f"EMERGENCY {self.vehicle} for {self.movement or '?'} {self.distance_m:.0f} m{via} "
+            f"({way}), {eta}{then}"
+        )
+
     @classmethod
     def of(cls, e: ApproachingEmergency, j: Junction, names: Mapping[str, str]) -> EmergencyInfo:
         freed_by, sharers = freeing_phases(e, j)
@@ -148,17 +160,8 @@ class JunctionSituation(BaseModel):
             junction_id=names[j.id],
             time=s.time,
             emergency_vehicles=[EmergencyInfo.of(e, j, names) for e in s.emergency],
-            blocked_movements=[
-                BlockedInfo(
-                    movement=b.movement,
-                    incident=b.incident,
-                    since=b.since,
-                    fully_blocked=b.fully_blocked,
-                    lanes_blocked=b.lanes_blocked,
-                    lanes=b.lanes,
-                )
-                for b in s.blocked
-            ],
+            # BlockedInfo has BlockedMovement's fields, as they are
+            blocked_movements=[BlockedInfo(**dataclasses.asdict(b)) for b in s.blocked],
             sensor_status={
                 mv.id: "failed" if mv.id in s.failed_sensors else "ok" for mv in j.movements
             },
@@ -167,10 +170,7 @@ class JunctionSituation(BaseModel):
                 StuckInfo(vehicle=v.vehicle, movement=v.movement, standing_s=v.seconds)
                 for v in s.stuck
             ],
-            events=[
-                EventInfo(kind=e.kind, text=e.text, movements=list(e.movements), weight=e.weight)
-                for e in s.events
-            ],
+            events=[EventInfo(**dataclasses.asdict(e)) for e in s.events],
             anomaly=s.anomalous,
         )
 
@@ -183,10 +183,8 @@ class JunctionSituation(BaseModel):
         for b in self.blocked_movements:
             kind = "BLOCKED" if b.fully_blocked else "partly blocked"
             parts.append(f"{b.movement} {kind} by {b.incident} since t={b.since:g}")
-        if self.failed_sensors:
-            parts.append(f"sensors failed (read -100%): {', '.join(self.failed_sensors)}")
-        if self.spillback:
-            parts.append(f"spillback at exits of: {', '.join(self.spillback)}")
+        parts += _listed("sensors failed (read -100%)", self.failed_sensors)
+        parts += _listed("spillback at exits of", self.spillback)
         if self.stuck_vehicles:
             longest = self.stuck_vehicles[0]
             parts.append(
@@ -199,23 +197,19 @@ class JunctionSituation(BaseModel):
 
     def summary(self) -> str:
         """What is unusual here, in one line (get_network_situation); empty when nothing is."""
-        parts = []
-        for e in self.emergency_vehicles:
-            way = "held" if e.held_by else "/".join(e.freed_by) or "no phase"
-            via = f" via {e.via}" if e.via else ""
-            eta = f"ETA {e.eta_s:.0f} s" if e.eta_s is not None else "ETA unknown"
-            then = f", then {e.then[0].light}" if e.then else ""
-            parts.append(
-                f"EMERGENCY {e.vehicle} for {e.movement or '?'} {e.distance_m:.0f} m{via} "
-                f"({way}), {eta}{then}"
-            )
-        for b in self.blocked_movements:
-            parts.append(f"{b.movement} {'BLOCKED' if b.fully_blocked else 'partly blocked'}")
-        if self.failed_sensors:
-            parts.append(f"sensor failed: {', '.join(self.failed_sensors)}")
-        if self.spillback:
-            parts.append(f"spillback: {', '.join(self.spillback)}")
+        parts = [e.summary() for e in self.emergency_vehicles]
+        parts += [
+            f"{b.movement} {'BLOCKED' if b.fully_blocked else 'partly blocked'}"
+            for b in self.blocked_movements
+        ]
+        parts += _listed("sensor failed", self.failed_sensors)
+        parts += _listed("spillback", self.spillback)
         if self.stuck_vehicles:
             parts.append(f"{len(self.stuck_vehicles)} STUCK")
         parts += [e.text for e in self.events]
         return "; ".join(parts)
+
+
+def _listed(label: str, items: list[str]) -> list[str]:
+    """``label: a, b`` as a part of a situation's line; none when there are no items."""
+    return [f"{label}: {', '.join(items)}"] if items else []

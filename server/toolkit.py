@@ -1,25 +1,26 @@
 """What the tool modules share: a tool set that keeps each description beside its tool, the
-call into the run with its error mapping, the structured result, annotations and argument
-types, and the paper's tool-prompt format."""
+call into the run with its error mapping, the structured result, annotations, and the
+paper's tool-prompt format. The argument types are ``tool_arguments``."""
 
 from __future__ import annotations
 
 import base64
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
-from typing import Annotated, Any, Protocol, TypeVar
+from typing import Any, Protocol, TypeVar
 
 from mcp.server.mcpserver import Context
 from mcp.server.mcpserver.exceptions import ToolError
 from mcp.server.streamable_http import MCP_SESSION_ID_HEADER
 from mcp.types import CallToolResult, ImageContent, TextContent, ToolAnnotations
-from pydantic import BaseModel, BeforeValidator, Field
+from pydantic import BaseModel
 
 from sumo_runtime.simulation import SimulationError
 
 from .client_labels import UNNAMED
 from .errors import UserError
 from .session import Session
+from .tool_arguments import Detail, JunctionId
 from .tool_server import ToolServer
 
 Tool = TypeVar("Tool", bound=Callable[..., Awaitable[CallToolResult]])
@@ -32,31 +33,6 @@ class Output(Protocol):
 
     def model_dump(self, *, mode: str) -> dict[str, Any]: ...
 
-
-MAX_ID = 200  # characters of a junction id a client may send
-# no length bounds in the schema (bytes in every listing): an unknown id, however long, gets
-# "unknown junction" with the valid ids, its echo cut to 60 characters
-JunctionId = Annotated[str, Field(description="from list_junctions")]
-# strict: a boolean is not a phase number (lax pydantic would read true as 1, P1)
-PhaseId = Annotated[
-    Annotated[str, Field(strict=True, min_length=1, max_length=16)]
-    | Annotated[int, Field(strict=True, ge=1, le=999)],
-    Field(description='"P1".."Pn" (a bare number n means Pn)'),
-]
-# every tool takes it; the server's instructions say what it does, once
-Detail = Annotated[bool, Field(strict=True)]
-
-
-def _whole(value: object) -> object:
-    """A whole number a model wrote as a float (600.0) is that number; 600.5, "600" and
-    true are still refused by the strict check after this."""
-    return int(value) if isinstance(value, float) and value.is_integer() else value
-
-
-# for an int argument: integer-valued floats accepted; it goes after the Field (or around
-# the Optional), where the JSON schema keeps the Field's minimum and maximum
-WHOLE = BeforeValidator(_whole)
-Explanation = Annotated[str, Field(max_length=4000)]
 
 # the destructive and idempotent hints mean nothing for a read-only tool (MCP spec): not sent
 READ = ToolAnnotations(read_only_hint=True, open_world_hint=False)

@@ -16,7 +16,7 @@ from server.control_models import MetricsReport
 from server.decision_models import ActionOption, AvailableActions
 from server.perception_models import IntersectionLayout, MovementLayout, PhaseState
 from server.settings import ServerSettings
-from server.toolkit import PhaseId
+from server.tool_arguments import PhaseId
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock
 from sumo_runtime.run_spec import RunSpec
 

@@ -43,16 +43,6 @@ class DemandSurge:
 
 
 class DemandSurges(EventKind):
-    name = "surge"
-    title = "demand surges"
-    json_key = "demand_surges"
-    order = 4
-    needs_driven = True
-    prompt = (
-        'A demand surge ("surge" under events) multiplies arrivals on an approach for a while\n'
-        "   (its weight): its queues grow faster than they show; serve them a little sooner."
-    )
-
     def plan(self, inputs: PlanInputs) -> list[DemandSurge]:
         rng = np.random.default_rng([inputs.seed, 5])
         network, horizon = inputs.network, inputs.horizon
@@ -150,4 +140,8 @@ class SurgeRuntime(EventRuntime):
             )
 
 
-KIND = DemandSurges()
+PROMPT = (
+    'A demand surge ("surge" under events) multiplies arrivals on an approach for a while\n'
+    "   (its weight): its queues grow faster than they show; serve them a little sooner."
+)
+KIND = DemandSurges("surge", "demand surges", "demand_surges", 4, needs_driven=True, prompt=PROMPT)

@@ -11,11 +11,6 @@ from .kind import EventKind, EventRuntime, PlanInputs, RunContext
 
 
 class EmergencyVehicles(EventKind):
-    name = "emv"
-    title = "emergency vehicles"
-    json_key = "emergency_vehicles"
-    order = 1
-
     def plan(self, inputs: PlanInputs) -> list[Trip]:
         return list(inputs.emergency)
 
@@ -27,4 +22,4 @@ class EmergencyVehicles(EventKind):
         return context.emergency if events else None
 
 
-KIND = EmergencyVehicles()
+KIND = EmergencyVehicles("emv", "emergency vehicles", "emergency_vehicles", order=1)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
-from typing import Any, ClassVar
+from typing import Any
 
 from ..demand import Trip
 from ..network_model import Junction, NetworkModel
@@ -68,14 +68,24 @@ class EventRuntime:
 
 
 class EventKind(ABC):
-    """One kind of unusual event; a module of ``event_kinds`` defining ``KIND`` adds it."""
+    """One kind of unusual event; a module of ``event_kinds`` defining ``KIND`` (an instance)
+    adds it."""
 
-    name: ClassVar[str]  # its part of a scenario name: "rbi" in "emv+rbi"
-    title: ClassVar[str]  # what it is, in a few words, for help texts and tables
-    json_key: ClassVar[str]  # its list's key in events.json
-    order: ClassVar[int]  # its place in listings and in each second's hooks
-    needs_driven: ClassVar[bool] = False  # placed on approaches the demand drives
-    prompt: ClassVar[str] = ""  # how the agent's prompt explains its facts (empty: no line)
+    def __init__(
+        self,
+        name: str,
+        title: str,
+        json_key: str,
+        order: int,
+        needs_driven: bool = False,
+        prompt: str = "",
+    ):
+        self.name = name  # its part of a scenario name: "rbi" in "emv+rbi"
+        self.title = title  # what it is, in a few words, for help texts and tables
+        self.json_key = json_key  # its list's key in events.json
+        self.order = order  # its place in listings and in each second's hooks
+        self.needs_driven = needs_driven  # placed on approaches the demand drives
+        self.prompt = prompt  # how the agent's prompt explains its facts (empty: no line)
 
     @abstractmethod
     def plan(self, inputs: PlanInputs) -> list[Any]:

@@ -48,12 +48,6 @@ def _durations(rng: np.random.Generator, budget: float) -> list[float]:
 
 
 class Roadblocks(EventKind):
-    name = "rbi"
-    title = "roadblocks"
-    json_key = "incidents"
-    order = 2
-    needs_driven = True
-
     def plan(self, inputs: PlanInputs) -> list[Incident]:
         """Non-overlapping incidents, one at a time, covering 10% of the horizon. Approaches
         with several lanes are chosen when the junction has any, so that an accident never
@@ -153,7 +147,7 @@ class RoadblockRuntime(EventRuntime):
             )
 
 
-KIND = Roadblocks()
+KIND = Roadblocks("rbi", "roadblocks", "incidents", order=2, needs_driven=True)
 
 
 def roadblocks(

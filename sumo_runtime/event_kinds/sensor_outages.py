@@ -25,12 +25,6 @@ class SensorOutage:
 
 
 class SensorOutages(EventKind):
-    name = "so"
-    title = "sensor outages"
-    json_key = "sensor_outages"
-    order = 3
-    needs_driven = True
-
     def plan(self, inputs: PlanInputs) -> list[SensorOutage]:
         """A two-state (working / failed) process per approach with stationary P(failed) =
         0.1."""
@@ -63,7 +57,7 @@ class SensorOutages(EventKind):
         return [o for o in outages if o.end > o.start and o.start < inputs.horizon]
 
 
-KIND = SensorOutages()
+KIND = SensorOutages("so", "sensor outages", "sensor_outages", order=3, needs_driven=True)
 
 
 def sensor_outages(
