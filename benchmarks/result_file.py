@@ -33,8 +33,13 @@ def recorded() -> dict[str, object]:
 
 
 def stamped(result: object) -> object:
-    """``result`` with its ``recorded`` stamp, when it is a JSON object."""
-    return {**result, "recorded": recorded()} if isinstance(result, dict) else result
+    """``result`` with its ``recorded`` stamp: a JSON object gets one, and so does each
+    object of a list of them (a record of several runs)."""
+    if isinstance(result, dict):
+        return {**result, "recorded": recorded()}
+    if isinstance(result, list):
+        return [stamped(item) if isinstance(item, dict) else item for item in result]
+    return result
 
 
 def report(result: object, out: str | None) -> int:
