@@ -27,7 +27,7 @@ from server.app import build_server
 from server.live_run import LiveRun
 from server.session import Session
 from server.settings import ServerSettings
-from sumo_runtime.episode import run_episode
+from sumo_runtime.controller_loop import run_to_horizon
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.simulation import Simulation
@@ -65,7 +65,7 @@ def max_pressure(network: str, seed: int, tmp: Path) -> WastedGreen:
     sim = prepared.simulation()
     counter = WastedGreen()
     sim.on_second.append(counter)
-    run_episode(sim, AdvisorController("max_pressure", prepared.network))
+    run_to_horizon(sim, AdvisorController("max_pressure", prepared.network))
     return counter
 
 

@@ -25,7 +25,7 @@ from advisors.controller import AdvisorController
 from benchmarks.result_file import report
 from server.app import build_server
 from server.settings import ServerSettings
-from sumo_runtime.episode import run_episode
+from sumo_runtime.controller_loop import run_to_horizon
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 
@@ -89,7 +89,7 @@ async def _driven_hour(target) -> tuple[float, dict]:
 def _in_process_hour(horizon: float, out: Path) -> tuple[float, dict]:
     prepared = prepare_run(RunSpec(horizon=horizon), out)
     started = time.perf_counter()
-    metrics = run_episode(
+    metrics = run_to_horizon(
         prepared.simulation(), AdvisorController("max_pressure", prepared.network)
     )
     return time.perf_counter() - started, metrics.as_dict()

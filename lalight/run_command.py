@@ -11,7 +11,7 @@ from pathlib import Path
 
 from advisors.controller import make_controller
 from client_examples.modes import MODES
-from sumo_runtime.episode import run_episode
+from sumo_runtime.controller_loop import run_to_horizon
 from sumo_runtime.errors import InputError
 from sumo_runtime.run_setup import check_inputs, check_run, clear_outputs, prepare_run
 from sumo_runtime.run_spec import RunSpec
@@ -55,7 +55,7 @@ def run_controller(
     prepared = prepare_run(spec, out, network=network)
     signals = make_controller(controller, prepared.network, spec.interval)
     if watching.view:
-        from server.watched_run import run_watched, watched  # loads the web server
+        from server.run_with_view import run_watched, watched  # loads the web server
     # what is loaded now lives as long as the process: spare the collector walking it in every
     # full collection of the run (the web server's modules made a --view hour 3.5% slower)
     gc.freeze()
@@ -65,7 +65,7 @@ def run_controller(
             view = stack.enter_context(watched(prepared, watching.gui))
             metrics = run_watched(view, signals, watching.pace)
         else:
-            metrics = run_episode(prepared.simulation(gui=watching.gui), signals, watching.pace)
+            metrics = run_to_horizon(prepared.simulation(gui=watching.gui), signals, watching.pace)
         wall = round(time.perf_counter() - started, 2)
         summary = RunSummary.of_run(prepared, controller, metrics, wall_seconds=wall)
         summary.write(out)

@@ -1,7 +1,7 @@
 """A loaded scenario as the MCP tools see it: one method per tool, named as the tool.
 
 Nothing here knows about MCP; methods gather what the simulation shows, leave the reasoning
-to ``server.evaluation``, return the pydantic models of the ``*_models`` modules and raise
+to ``server.decision_checks``, return the pydantic models of the ``*_models`` modules and raise
 ``UserError`` for caller mistakes (the MCP layer turns those into tool errors).
 All methods are synchronous and must be called from one thread at a time.
 """
@@ -28,9 +28,7 @@ from . import perception_models as pm
 from . import situation_models as sm
 from .autopilot import VEHICLE_HOLD_S, Autopilot, Hold
 from .consulted_advisors import ConsultedAdvisors
-from .decision_log import DecisionLog, LogEntry
-from .errors import UserError
-from .evaluation import (
+from .decision_checks import (
     DecisionContext,
     PhaseOption,
     feasibility,
@@ -39,6 +37,8 @@ from .evaluation import (
     phase_index,
     phase_options,
 )
+from .decision_log import DecisionLog, LogEntry
+from .errors import UserError
 from .junction_names import JunctionNames
 from .junction_picture import PictureParts, junction_drawing
 from .settings import ServerSettings

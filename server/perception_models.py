@@ -13,8 +13,8 @@ from advisors.base import phase_label
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
 from sumo_runtime.network_model import Junction
 
+from .decision_checks import lane_sharers
 from .decision_models import ActionOption, AvailableActions
-from .evaluation import lane_sharers
 from .junction_picture import PictureParts
 from .situation_models import JunctionSituation
 

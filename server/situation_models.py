@@ -12,7 +12,7 @@ from pydantic import BaseModel, Field
 from sumo_runtime.network_model import Junction
 from sumo_runtime.situation import ApproachingEmergency, SituationFacts
 
-from .evaluation import freeing_phases, serving_phase
+from .decision_checks import freeing_phases, serving_phase
 
 
 class NextLight(BaseModel):

@@ -20,7 +20,7 @@ import anyio.to_thread
 from starlette.requests import Request
 from starlette.responses import HTMLResponse, JSONResponse, Response
 
-from . import live_view
+from . import view_data
 from .errors import UserError
 from .http_transport import VIEW
 from .live_run import LiveRun
@@ -163,16 +163,16 @@ class _ViewHandlers:
             return JSONResponse({"error": str(exc)}, status_code=503)
 
     async def page(self, _: Request) -> Response:
-        return HTMLResponse(live_view.page())
+        return HTMLResponse(view_data.page())
 
     async def network(self, _: Request) -> Response:
-        geometry = live_view.network_geometry
+        geometry = view_data.network_geometry
         return await self.bounded(
             lambda: self.run_json("network", geometry, lambda g: g, lasting=True)
         )
 
     async def state(self, _: Request) -> Response:
-        facts, build = live_view.state_facts, live_view.state_json
+        facts, build = view_data.state_facts, view_data.state_json
         return await self.bounded(lambda: self.run_json("state", facts, build, lasting=False))
 
     async def history(self, _: Request) -> Response:
@@ -180,7 +180,7 @@ class _ViewHandlers:
         async def respond() -> Response:
             try:
                 holder = self.holder
-                past = await holder.call(lambda: live_view.view_history(holder.current()))
+                past = await holder.call(lambda: view_data.view_history(holder.current()))
                 return JSONResponse(past)
             except UserError as exc:
                 return JSONResponse({"error": str(exc)}, status_code=503)

@@ -21,7 +21,7 @@ from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.situation import ApproachingEmergency
 
 from .conftest import needs_shared, shared_config
-from .test_evaluation import JUNCTION
+from .test_decision_checks import JUNCTION
 
 CITY_LIMIT = 13.89  # m/s, 50 km/h
 ACCEL = 2.6  # m/s², SUMO's default passenger car

@@ -14,7 +14,7 @@ from advisors.registry import PER_NETWORK, RL_ADVISORS
 from advisors.rl.attention_model import PolicyHead
 from advisors.rl.baseline_models import build_network, shipped_weights
 from advisors.rl.weights_folders import SHIPPED as WEIGHTS
-from sumo_runtime.episode import run_episode
+from sumo_runtime.controller_loop import run_to_horizon
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import network_name
@@ -48,7 +48,7 @@ def test_weights_ship_small_with_the_record_that_made_them() -> None:
 def _short_run(network: str, controller: str, tmp_path: Path, horizon: float = 300.0):
     prepared = prepare_run(RunSpec(network=network, horizon=horizon), tmp_path)
     ctl = AdvisorController(controller, prepared.network)
-    return ctl, run_episode(prepared.simulation(), ctl)
+    return ctl, run_to_horizon(prepared.simulation(), ctl)
 
 
 @pytest.mark.slow

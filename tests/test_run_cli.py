@@ -187,7 +187,7 @@ def test_file_program_is_each_lights_program_as_sumo_runs_it(network: str, tmp_p
     import xml.etree.ElementTree as ET
 
     from advisors.controller import make_controller
-    from sumo_runtime.episode import run_episode
+    from sumo_runtime.controller_loop import run_to_horizon
     from sumo_runtime.run_setup import prepare_run
     from sumo_runtime.run_spec import RunSpec
 
@@ -204,7 +204,7 @@ def test_file_program_is_each_lights_program_as_sumo_runs_it(network: str, tmp_p
 
     sim = prepared.simulation()
     sim.on_second.append(watch)
-    metrics = run_episode(sim, make_controller("file_program", prepared.network))
+    metrics = run_to_horizon(sim, make_controller("file_program", prepared.network))
     assert metrics.vehicles > 0
     for jid, states in shown.items():
         runs, previous = [], None

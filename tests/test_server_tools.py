@@ -10,7 +10,7 @@ from mcp import Client
 from advisors.controller import AdvisorController
 from benchmarks.mcp_latency import follow_max_pressure
 from server.settings import ServerSettings
-from sumo_runtime.episode import run_episode
+from sumo_runtime.controller_loop import run_to_horizon
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
 
@@ -180,7 +180,9 @@ def test_mcp_driven_run_reproduces_in_process_run(tmp_path: Path) -> None:
 
     via_mcp = run_async(go)
     prepared = prepare_run(RunSpec(scenario="emv+so", seed=3, horizon=horizon), tmp_path / "direct")
-    direct = run_episode(prepared.simulation(), AdvisorController("max_pressure", prepared.network))
+    direct = run_to_horizon(
+        prepared.simulation(), AdvisorController("max_pressure", prepared.network)
+    )
     assert via_mcp.pop("final") is True and via_mcp.pop("time") == horizon
     assert via_mcp == direct.as_dict()
     assert srv.violations == []

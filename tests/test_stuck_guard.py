@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from server.control_models import MetricsReport
-from sumo_runtime.episode import run_episode
+from sumo_runtime.controller_loop import run_to_horizon
 from sumo_runtime.metrics import STUCK_AFTER, Metrics
 from sumo_runtime.run_setup import prepare_run
 from sumo_runtime.run_spec import RunSpec
@@ -69,7 +69,7 @@ def test_a_stuck_vehicle_is_placed_at_the_light_of_its_lane() -> None:
 
 def test_a_cycling_signal_leaves_none(tmp_path: Path) -> None:
     prepared = prepare_run(RunSpec(horizon=500), tmp_path)
-    metrics = run_episode(prepared.simulation(), StaticProgram(prepared.network))
+    metrics = run_to_horizon(prepared.simulation(), StaticProgram(prepared.network))
     assert metrics.stuck_vehicles == 0 and metrics.longest_stop == 0 and not metrics.deadlocked
 
 

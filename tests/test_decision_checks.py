@@ -5,8 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from server.errors import UserError
-from server.evaluation import (
+from server.decision_checks import (
     DecisionContext,
     PhaseOption,
     feasibility,
@@ -17,6 +16,7 @@ from server.evaluation import (
     phase_options,
     serving_phase,
 )
+from server.errors import UserError
 from server.situation_models import JunctionSituation
 from sumo_runtime.interlock import InterlockConfig, SignalInterlock, Stage
 from sumo_runtime.network_model import Junction, Movement, Phase

@@ -22,7 +22,7 @@ from starlette.applications import Starlette
 from starlette.routing import Route
 
 from advisors.base import phase_label
-from sumo_runtime.episode import Controller, Pace, check_interval
+from sumo_runtime.controller_loop import Controller, Pace, check_interval
 from sumo_runtime.interlock import RequestStatus
 from sumo_runtime.metrics import Metrics
 from sumo_runtime.run_setup import PreparedRun
@@ -129,7 +129,7 @@ def watched(prepared: PreparedRun, gui: bool = False) -> Iterator[WatchedRun]:
 
 
 def run_watched(holder: WatchedRun, controller: Controller, pace: float | None = None) -> Metrics:
-    """Run ``controller`` to the horizon as ``run_episode`` does, the page reading between
+    """Run ``controller`` to the horizon as ``run_to_horizon`` does, the page reading between
     decision intervals."""
     step = check_interval(controller.interval)
     run, pacer = holder.run, Pace(pace)

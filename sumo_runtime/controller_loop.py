@@ -39,7 +39,7 @@ class Pace:
             time.sleep(max(0.0, self.started + sim_seconds / self.rate - time.perf_counter()))
 
 
-def run_episode(sim: Simulation, controller: Controller, pace: float | None = None) -> Metrics:
+def run_to_horizon(sim: Simulation, controller: Controller, pace: float | None = None) -> Metrics:
     """Call the controller every ``interval`` seconds until the horizon, then close."""
     step = check_interval(controller.interval)
     pacer = Pace(pace)

@@ -20,14 +20,14 @@ VALIDATION_SEEDS = (1001, 1002)  # apart from the seeds results are reported on 
 def episode_att(advisor: str, weights: str | None, spec: RunSpec) -> float:
     """One hour's ATT under ``advisor`` (its own shipped weights, or none, when None)."""
     from advisors.controller import AdvisorController
-    from sumo_runtime.episode import run_episode
+    from sumo_runtime.controller_loop import run_to_horizon
     from sumo_runtime.run_setup import prepare_run
 
     with tempfile.TemporaryDirectory(prefix="lalight-eval-") as out:
         prepared = prepare_run(spec, Path(out))
         params = {"weights": weights} if weights is not None else None
         controller = AdvisorController(advisor, prepared.network, spec.interval, params=params)
-        return float(run_episode(prepared.simulation(), controller).att)
+        return float(run_to_horizon(prepared.simulation(), controller).att)
 
 
 def mean_att(
