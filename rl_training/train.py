@@ -39,11 +39,11 @@ from sumo_runtime.run_setup import check_run
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import file_sha256, network_name, resolve_network
 
-from .decision_checks import VALIDATION_SEEDS, mean_att
 from .encodings import BaselineEncoding, Encoding, UniTSAEncoding
 from .imitation import TEACHERS, dagger
 from .junction_env import JunctionEnv
 from .resume_point import ResumeError, ResumePoint
+from .validation import VALIDATION_SEEDS, mean_att
 
 
 class _NetworkExtractor(BaseFeaturesExtractor):

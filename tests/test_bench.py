@@ -219,21 +219,9 @@ def mtimes(out: Path) -> dict[str, int]:
     return {str(p): p.stat().st_mtime_ns for p in sorted(out.glob("runs/**/summary.json"))}
 
 
-@pytest.mark.slow
-def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
-    out = tmp_path / "sweep"
-    rows = run_sweep(**SWEEP, out_dir=out, progress=False)
-    assert [r["status"] for r in rows] == ["ran"] * 4
-
-    csv_rows = read_csv(out / "results.csv")
-    keys = [(r["controller"], int(r["seed"])) for r in csv_rows]
-    assert keys == [("max_pressure", 1), ("max_pressure", 2), ("static", 1), ("static", 2)]
-    assert all(float(r["att"]) > 0 and float(r["horizon"]) == 300 for r in csv_rows)
-    for r in csv_rows:
-        summary = out / "runs/four_way/normal" / r["controller"] / f"seed{r['seed']}"
-        assert json.loads((summary / "summary.json").read_text())["att"] == float(r["att"])
-
-    tables = (out / "tables.md").read_text()
+def _check_tables(tables: str, csv_rows: list[dict]) -> None:
+    """tables.md of the small sweep: its cells are the means of results.csv, the best in
+    bold, the second underlined, no emergency columns filled in normal."""
     assert "Seeds 1, 2 (n = 2), horizon 300 s" in tables
     section = tables.split("## Scenario: normal", 1)[1]
     table, counts = section.split("Unfinished trips and vehicles stuck", 1)
@@ -263,6 +251,23 @@ def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
         if round(cells[best].mean, 1) != round(cells[second].mean, 1):
             assert body[best][col].startswith("**") and body[second][col].startswith("<u>")
     assert all(body[c][2:4] == [DASH, DASH] for c in body)  # normal: no emergency vehicles
+
+
+@pytest.mark.slow
+def test_small_sweep_writes_outputs_and_resumes(tmp_path: Path) -> None:
+    out = tmp_path / "sweep"
+    rows = run_sweep(**SWEEP, out_dir=out, progress=False)
+    assert [r["status"] for r in rows] == ["ran"] * 4
+
+    csv_rows = read_csv(out / "results.csv")
+    keys = [(r["controller"], int(r["seed"])) for r in csv_rows]
+    assert keys == [("max_pressure", 1), ("max_pressure", 2), ("static", 1), ("static", 2)]
+    assert all(float(r["att"]) > 0 and float(r["horizon"]) == 300 for r in csv_rows)
+    for r in csv_rows:
+        summary = out / "runs/four_way/normal" / r["controller"] / f"seed{r['seed']}"
+        assert json.loads((summary / "summary.json").read_text())["att"] == float(r["att"])
+
+    _check_tables((out / "tables.md").read_text(), csv_rows)
 
     for metric in ("att", "awt"):
         png = out / f"normal_{metric}.png"

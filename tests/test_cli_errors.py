@@ -11,6 +11,7 @@ import shlex
 import socket
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import anyio
@@ -44,6 +45,39 @@ def _edges() -> str:
     return f"{into} {out}"
 
 
+def _route_files(write: Callable[[str, str], str]) -> dict[str, str]:
+    """The route files the cases name: malformed, empty of demand, or naming what SUMO would
+    mishandle."""
+    return {
+        "bad_xml": write("bad.rou.xml", "<routes><vehicle"),
+        "no_demand": write("vtypes.rou.xml", '<routes><vType id="car"/></routes>'),
+        # SUMO would write these ids into tripinfo.xml unescaped
+        "amp_id": write(
+            "amp.rou.xml", OWN_DEMAND.replace('"v0"', '"a&amp;b"').format(edges=_edges())
+        ),
+        "quote_type": write(
+            "quote.rou.xml",
+            '<routes><vType id="c&quot;1"/><vehicle id="v0" type="c&quot;1" depart="0">'
+            f'<route edges="{_edges()}"/></vehicle></routes>',
+        ),
+        # four_way has no U-turn: E3 does not follow -E3
+        "dead_end": write(
+            "dead_end.rou.xml",
+            '<routes><vehicle id="v1" depart="0"><route edges="E1 -E3 E3 -E1"/></vehicle></routes>',
+        ),
+        "ghost": write(
+            "ghost.rou.xml",
+            '<routes><vehicle id="v1" depart="0"><route edges="ghost1 ghost2"/></vehicle>'
+            '<trip id="t1" depart="1" from="ghostA" to="ghostB"/></routes>',
+        ),
+        "clashing_vtype": write(
+            "clash.rou.xml",
+            '<routes><vType id="lalight_car" vClass="bus"/>'
+            + OWN_DEMAND.format(edges=_edges()).removeprefix("<routes>"),
+        ),
+    }
+
+
 @pytest.fixture
 def files(tmp_path: Path) -> dict[str, str]:
     """The inputs the cases name, written into ``tmp_path``."""
@@ -74,32 +108,7 @@ def files(tmp_path: Path) -> dict[str, str]:
             additional_files="nothere.add.xml",
         ),
         "bad_begin_cfg": sumocfg("b.sumocfg", net_file=str(NET), begin="soon"),
-        "bad_xml": write("bad.rou.xml", "<routes><vehicle"),
-        "no_demand": write("vtypes.rou.xml", '<routes><vType id="car"/></routes>'),
-        # SUMO would write these ids into tripinfo.xml unescaped
-        "amp_id": write(
-            "amp.rou.xml", OWN_DEMAND.replace('"v0"', '"a&amp;b"').format(edges=_edges())
-        ),
-        "quote_type": write(
-            "quote.rou.xml",
-            '<routes><vType id="c&quot;1"/><vehicle id="v0" type="c&quot;1" depart="0">'
-            f'<route edges="{_edges()}"/></vehicle></routes>',
-        ),
-        # four_way has no U-turn: E3 does not follow -E3
-        "dead_end": write(
-            "dead_end.rou.xml",
-            '<routes><vehicle id="v1" depart="0"><route edges="E1 -E3 E3 -E1"/></vehicle></routes>',
-        ),
-        "ghost": write(
-            "ghost.rou.xml",
-            '<routes><vehicle id="v1" depart="0"><route edges="ghost1 ghost2"/></vehicle>'
-            '<trip id="t1" depart="1" from="ghostA" to="ghostB"/></routes>',
-        ),
-        "clashing_vtype": write(
-            "clash.rou.xml",
-            '<routes><vType id="lalight_car" vClass="bus"/>'
-            + OWN_DEMAND.format(edges=_edges()).removeprefix("<routes>"),
-        ),
+        **_route_files(write),
         "own_out": str(own_out),
         "own_demand": str(own_out / "demand.rou.xml"),
         "foreign_trace": write("foreign.jsonl", '{"time": 5, "latency": 1}\n'),

@@ -324,32 +324,26 @@ class _Planted:
         return (Path.touch, (self.marker,))
 
 
-@pytest.mark.slow
-def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
-    tmp_path: Path, interrupted: Path
-) -> None:
-    """--resume once unpickled the SB3 zip's ``:serialized:`` entries and the replay buffer,
-    so a planted file ran code; now neither is unpickled, and a damaged file is one error
-    naming it."""
-    import base64
-    import shutil
-    import zipfile
+class _ResumeCopies:
+    """Copies of an interrupted training's folder, one per damage done to it."""
 
-    import cloudpickle
+    def __init__(self, tmp_path: Path, interrupted: Path):
+        import shutil
 
-    from rl_training.resume_point import ResumeError
+        self.tmp_path = tmp_path
+        shutil.copytree(interrupted, tmp_path / "good")
 
-    spec = INTERRUPTED_SPEC
-    shutil.copytree(interrupted, tmp_path / "good")
-    marker = tmp_path / "code-ran"
-    planted = base64.b64encode(cloudpickle.dumps(_Planted(marker))).decode()
+    def damaged(self, name: str) -> Path:
+        import shutil
 
-    def damaged(name: str) -> Path:
-        folder = tmp_path / name
-        shutil.copytree(tmp_path / "good", folder)
+        folder = self.tmp_path / name
+        shutil.copytree(self.tmp_path / "good", folder)
         return folder
 
+    @staticmethod
     def rewrite_data(folder: Path, change) -> None:
+        import zipfile
+
         path = folder / "intellilight.resume.zip"
         with zipfile.ZipFile(path) as archive:
             entries = {n: archive.read(n) for n in archive.namelist()}
@@ -360,20 +354,39 @@ def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
             for n, content in entries.items():
                 archive.writestr(n, content)
 
+    @staticmethod
     def resumed(folder: Path):
+        spec = INTERRUPTED_SPEC
         return train("intellilight", 1_300, 1, spec, out_dir=folder, eval_every=600, resume=True)
 
+
+@pytest.mark.slow
+def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
+    tmp_path: Path, interrupted: Path
+) -> None:
+    """--resume once unpickled the SB3 zip's ``:serialized:`` entries and the replay buffer,
+    so a planted file ran code; now neither is unpickled, and a damaged file is one error
+    naming it."""
+    import base64
+
+    import cloudpickle
+
+    from rl_training.resume_point import ResumeError
+
+    copies = _ResumeCopies(tmp_path, interrupted)
+    marker = tmp_path / "code-ran"
+    planted = base64.b64encode(cloudpickle.dumps(_Planted(marker))).decode()
     # a pickle in place of a setting the recipe makes: never read, the recipe's own stands in
-    swapped = damaged("swapped")
-    rewrite_data(swapped, lambda d: d.update(lr_schedule={":serialized:": planted}))
+    swapped = copies.damaged("swapped")
+    copies.rewrite_data(swapped, lambda d: d.update(lr_schedule={":serialized:": planted}))
     (swapped / "intellilight.resume.buffer.pkl").write_bytes(pickle.dumps(_Planted(marker)))
-    record = resumed(swapped)
+    record = copies.resumed(swapped)
     assert record["resumed_at_steps"] == [600] and not marker.exists()
 
-    foreign = damaged("foreign")
-    rewrite_data(foreign, lambda d: d.update(evil={":serialized:": planted}))
+    foreign = copies.damaged("foreign")
+    copies.rewrite_data(foreign, lambda d: d.update(evil={":serialized:": planted}))
     with pytest.raises(ResumeError, match=r"holds pickled entries this training does not make"):
-        resumed(foreign)
+        copies.resumed(foreign)
     assert not marker.exists()
 
     for suffix, content in (
@@ -382,17 +395,17 @@ def test_a_resume_point_is_read_without_unpickling_and_damage_is_one_error(
         (".buffer.npz", b"not numpy"),
         (".json", b"{"),
     ):
-        folder = damaged("bad" + suffix)
+        folder = copies.damaged("bad" + suffix)
         (folder / f"intellilight.resume{suffix}").write_bytes(content)
         with pytest.raises(ResumeError) as error:
-            resumed(folder)
+            copies.resumed(folder)
         assert f"intellilight.resume{suffix} cannot be read" in str(error.value)
         assert "start afresh" in str(error.value)
-    objects = damaged("objects")
+    objects = copies.damaged("objects")
     np.savez(objects / "intellilight.resume.buffer.npz", meta=np.array([0, 0]),
              observations=np.array([object()], dtype=object))  # fmt: skip
     with pytest.raises(ResumeError, match="buffer.npz cannot be read"):
-        resumed(objects)
+        copies.resumed(objects)
     assert not marker.exists()
 
 

@@ -97,6 +97,36 @@ def random_prompt_args(rng: random.Random) -> dict:
     return args
 
 
+async def _fire(c: Client, batch: list, answered: dict[str, int]) -> None:
+    for name, args in batch:
+        with anyio.fail_after(60):  # a hang fails the test
+            r = await c.call_tool(name, args)
+        answered["error" if r.is_error else "ok"] += 1
+        if r.is_error:  # one line that says what was wrong: never the bare sanitized text
+            # an unexpected exception turns into, nor a dump
+            message = r.content[0].text
+            assert message.strip() != f"Error executing tool {name}"
+            assert "\n" not in message and "pydantic" not in message, message
+
+
+async def _stepper(c: Client) -> None:
+    for _ in range(20):
+        r = await c.call_tool("step", {"detail": True, "seconds": 30})
+        assert not r.is_error, r.content[0].text
+
+
+async def _run_to(c: Client, horizon: float) -> None:
+    while True:
+        t = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J"})
+        if t.is_error:
+            break
+        now = t.structured_content["time"]
+        if now >= horizon:
+            break
+        r = await c.call_tool("step", {"detail": True, "seconds": int(min(600, horizon - now))})
+        assert not r.is_error, r.content[0].text
+
+
 @pytest.mark.slow
 def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
     horizon = 1800
@@ -113,45 +143,17 @@ def test_fuzzed_calls_are_all_answered_and_safe(tmp_path: Path) -> None:
 
     async def go():
         async with Client(srv.server) as c:
-
-            async def fire(batch):
-                for name, args in batch:
-                    with anyio.fail_after(60):  # a hang fails the test
-                        r = await c.call_tool(name, args)
-                    answered["error" if r.is_error else "ok"] += 1
-                    if r.is_error:  # one line that says what was wrong: never the bare
-                        # sanitized text an unexpected exception turns into, nor a dump
-                        message = r.content[0].text
-                        assert message.strip() != f"Error executing tool {name}"
-                        assert "\n" not in message and "pydantic" not in message, message
-
-            async def stepper():
-                for _ in range(20):
-                    r = await c.call_tool("step", {"detail": True, "seconds": 30})
-                    assert not r.is_error, r.content[0].text
-
             async with anyio.create_task_group() as tg:
-                tg.start_soon(stepper)
+                tg.start_soon(_stepper, c)
                 for k in range(4):  # concurrent callers, interleaving with the steps
-                    tg.start_soon(fire, calls[k::4])
+                    tg.start_soon(_fire, c, calls[k::4], answered)
             for name, args in prompt_calls:  # a prompt mistake is invalid params, not -32603
                 try:
                     await c.get_prompt(name, args)
                 except MCPError as exc:
                     assert exc.error.code == INVALID_PARAMS, exc.error
                     assert "\n" not in exc.error.message and "pydantic" not in exc.error.message
-            # the simulation still runs to its horizon afterwards
-            while True:
-                t = await c.call_tool("get_phase_id", {"detail": True, "junction_id": "J"})
-                if t.is_error:
-                    break
-                now = t.structured_content["time"]
-                if now >= horizon:
-                    break
-                r = await c.call_tool(
-                    "step", {"detail": True, "seconds": int(min(600, horizon - now))}
-                )
-                assert not r.is_error, r.content[0].text
+            await _run_to(c, horizon)  # the simulation still runs to its horizon afterwards
             return (await c.call_tool("get_metrics", {"detail": True})).structured_content
 
     final = anyio.run(go)

@@ -49,6 +49,81 @@ def test_tool_list_is_complete_described_and_small(tmp_path: Path) -> None:
     assert '"maximum": 3600' in str(step_schema).replace("'", '"')
 
 
+class _Recorded:
+    """Calls a tool with detail, asserting it answers without error; keeps each result."""
+
+    def __init__(self, client: Client):
+        self.client = client
+        self.out: dict = {}
+
+    async def __call__(self, name: str, **args: object) -> dict:
+        r = await self.client.call_tool(name, {**args, "detail": True})
+        assert not r.is_error, (name, r.content[0].text)
+        self.out[name] = r
+        return r.structured_content
+
+
+async def _perceive_and_consult(call: _Recorded) -> None:
+    """The perception and decision-support tools, at t=700."""
+    layout = await call("get_intersection_layout", junction_id="J")
+    assert layout["movements"]["E1-s"] == {
+        "direction": "s",
+        "number_of_lanes": 2,
+        "lanes": ["E1_0", "E1_1"],
+        "feeds": ["-E3"],
+        "permissive": False,
+        "shares_lane_with": ["E1-r"],  # the right turn uses its outer lane
+    }
+    phases = await call("get_signal_phase_structure", junction_id="J")
+    assert phases["phases"]["P2"] == ["E1-l", "E3-l"]
+    await call("step", seconds=700)
+    occ = await call("get_occupancy", junction_id="J")
+    assert set(occ["occupancy"]) == set(layout["movements"])
+    await call("get_queue_length", junction_id="J")
+    state = await call("get_phase_id", junction_id="J")
+    assert state["phase_id"] in phases["phases"]
+    sit = await call("get_junction_situation", junction_id="J")
+    assert sit["time"] == 700
+    aux = await call("get_auxiliary_decision", junction_id="J", advisor="webster")
+    assert aux["phase_id"] in phases["phases"] and aux["rationale"]
+    acts = await call("get_available_actions", junction_id="J")
+    assert [a["phase_id"] for a in acts["actions"]] == ["P1", "P2", "P3", "P4"]
+
+
+async def _check_decide_and_control(call: _Recorded) -> None:
+    """The evaluation and control tools, the decision log, the prompt and the metrics."""
+    ok = await call(
+        "evaluate_action_feasibility",
+        junction_id="J",
+        decision='Decision: {"phase_id": "P3", "explanation": "queue"}',
+    )
+    assert ok["feasible"] and ok["phase_id"] == "P3"
+    bad = await call("evaluate_action_feasibility", junction_id="J", decision='{"phase_id": "P7"}')
+    assert not bad["feasible"] and len(bad["problems"]) == 1 and bad["warnings"]
+    just = await call(
+        "justify_decision_logic",
+        junction_id="J",
+        phase_id="P3",
+        explanation="E2 through queue is longest",
+    )
+    assert just["serves"] == ["E2-s", "E4-s"] and just["recorded"]
+    res = await call("set_phase", junction_id="J", phase_id=3)
+    assert res["status"] in ("applied", "kept", "deferred") and res["phase_id"] == "P3"
+    snap = await call("get_junction_snapshot", junction_id="J")
+    assert snap["phase"]["phase_id"] == "P3"
+    await call("step")
+    live = await call("get_metrics")
+    assert not live["final"] and live["vehicles"] > 100
+    log = (await call.client.read_resource("lalight://decision-log")).contents[0].text
+    assert '"source": "justify"' in log and '"source": "set_phase"' in log
+    prompt = (await call.client.get_prompt("la_light", {"junction_id": "J"})).messages[0]
+    for part in (*PROMPT_SECTIONS, "P1: E1-s + E3-s"):
+        assert part in prompt.content.text
+    await call("step", seconds=195)
+    final = await call("get_metrics")
+    assert final["final"] and final["emergency_vehicles"] >= 1
+
+
 @pytest.mark.slow
 def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
     srv = MonitoredServer(
@@ -56,71 +131,11 @@ def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
     )
 
     async def go():
-        out = {}
         async with Client(srv.server) as c:
-
-            async def call(name, **args):
-                r = await c.call_tool(name, {**args, "detail": True})
-                assert not r.is_error, (name, r.content[0].text)
-                out[name] = r
-                return r.structured_content
-
-            layout = await call("get_intersection_layout", junction_id="J")
-            assert layout["movements"]["E1-s"] == {
-                "direction": "s",
-                "number_of_lanes": 2,
-                "lanes": ["E1_0", "E1_1"],
-                "feeds": ["-E3"],
-                "permissive": False,
-                "shares_lane_with": ["E1-r"],  # the right turn uses its outer lane
-            }
-            phases = await call("get_signal_phase_structure", junction_id="J")
-            assert phases["phases"]["P2"] == ["E1-l", "E3-l"]
-            await call("step", seconds=700)
-            occ = await call("get_occupancy", junction_id="J")
-            assert set(occ["occupancy"]) == set(layout["movements"])
-            await call("get_queue_length", junction_id="J")
-            state = await call("get_phase_id", junction_id="J")
-            assert state["phase_id"] in phases["phases"]
-            sit = await call("get_junction_situation", junction_id="J")
-            assert sit["time"] == 700
-            aux = await call("get_auxiliary_decision", junction_id="J", advisor="webster")
-            assert aux["phase_id"] in phases["phases"] and aux["rationale"]
-            acts = await call("get_available_actions", junction_id="J")
-            assert [a["phase_id"] for a in acts["actions"]] == ["P1", "P2", "P3", "P4"]
-            ok = await call(
-                "evaluate_action_feasibility",
-                junction_id="J",
-                decision='Decision: {"phase_id": "P3", "explanation": "queue"}',
-            )
-            assert ok["feasible"] and ok["phase_id"] == "P3"
-            bad = await call(
-                "evaluate_action_feasibility", junction_id="J", decision='{"phase_id": "P7"}'
-            )
-            assert not bad["feasible"] and len(bad["problems"]) == 1 and bad["warnings"]
-            just = await call(
-                "justify_decision_logic",
-                junction_id="J",
-                phase_id="P3",
-                explanation="E2 through queue is longest",
-            )
-            assert just["serves"] == ["E2-s", "E4-s"] and just["recorded"]
-            res = await call("set_phase", junction_id="J", phase_id=3)
-            assert res["status"] in ("applied", "kept", "deferred") and res["phase_id"] == "P3"
-            snap = await call("get_junction_snapshot", junction_id="J")
-            assert snap["phase"]["phase_id"] == "P3"
-            await call("step")
-            live = await call("get_metrics")
-            assert not live["final"] and live["vehicles"] > 100
-            log = (await c.read_resource("lalight://decision-log")).contents[0].text
-            assert '"source": "justify"' in log and '"source": "set_phase"' in log
-            prompt = (await c.get_prompt("la_light", {"junction_id": "J"})).messages[0]
-            for part in (*PROMPT_SECTIONS, "P1: E1-s + E3-s"):
-                assert part in prompt.content.text
-            await call("step", seconds=195)
-            final = await call("get_metrics")
-            assert final["final"] and final["emergency_vehicles"] >= 1
-        return out
+            call = _Recorded(c)
+            await _perceive_and_consult(call)
+            await _check_decide_and_control(call)
+        return call.out
 
     out = run_async(go)
     # compact text renderings, not JSON dumps
