@@ -16,6 +16,7 @@ from mcp.shared.exceptions import MCPError
 from mcp.types import INVALID_PARAMS
 
 from advisors.registry import usable_advisor_names
+from sumo_runtime.events import parse_scenario
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.sources import network_name
 
@@ -210,6 +211,7 @@ def _add_prompts(server: ToolServer, session: Session) -> None:
                 run.get_signal_phase_structure(jid),
                 run.get_intersection_layout(jid),
                 run.autopilot_name,
+                parse_scenario(run.spec.scenario),
             )
 
         return await _invalid_params(session.call(work))
@@ -226,7 +228,8 @@ def _add_prompts(server: ToolServer, session: Session) -> None:
         def work() -> str:
             run = session.current()
             names = list(run.names.name.values())
-            return network_prompt(names, run.spec.interlock, run.autopilot_name)
+            kinds = parse_scenario(run.spec.scenario)
+            return network_prompt(names, run.spec.interlock, run.autopilot_name, kinds)
 
         return await _invalid_params(session.call(work))
 

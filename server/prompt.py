@@ -3,6 +3,8 @@ for a model supervising the whole network beside the autopilot."""
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 from advisors.calibration import AUTO
 from advisors.emergency_service import ServiceTiming
 from advisors.registry import EMERGENCY
@@ -19,10 +21,11 @@ ADVISOR_LIMITS = (
 )
 
 
-def event_points(first: int) -> str:
-    """An attention point for each event kind that explains its facts, numbered from
-    ``first``; empty when none does."""
-    lines = [k.prompt for k in KINDS.values() if k.prompt]
+def event_points(first: int, kinds: Collection[str]) -> str:
+    """An attention point for each of the run's event kinds (``kinds``, by name) that
+    explains its facts, numbered from ``first``; empty when none does (a run without them
+    pays no prompt bytes for them)."""
+    lines = [k.prompt for k in KINDS.values() if k.prompt and k.name in kinds]
     return "".join(f"{first + n}. {line}\n" for n, line in enumerate(lines))
 
 
@@ -37,7 +40,13 @@ def autopilot_words(autopilot: str) -> str:
     return ", ".join([autopilot, *does])
 
 
-def system_prompt(phases: PhaseStructure, layout: IntersectionLayout, autopilot: str) -> str:
+def system_prompt(
+    phases: PhaseStructure,
+    layout: IntersectionLayout,
+    autopilot: str,
+    kinds: Collection[str] = (),
+) -> str:
+    """``kinds``: the event kinds of the run's scenario."""
     phase_lines = "\n".join(f"- {p}: {' + '.join(ms)}" for p, ms in phases.phases.items())
     movement_lines = "\n".join(
         f"- {mid}: {mv.direction}, {mv.number_of_lanes} lane(s)"
@@ -84,15 +93,17 @@ safety interlock: an early request is deferred, never executed early.
    Never follow one over the autopilot: in normal traffic leave the junction to it (do not
    set_phase it); it runs {autopilot_words(autopilot)}.
 5. Check the decision with evaluate_action_feasibility and revise it if it is not feasible.
-{event_points(6)}
+{event_points(6, kinds)}
 ## Output format
 Answer with JSON only: {{"phase_id": "P<n>", "explanation": "<one or two sentences why>"}}
 """
 
 
-def network_prompt(junctions: list[str], interlock: InterlockConfig, autopilot: str) -> str:
+def network_prompt(
+    junctions: list[str], interlock: InterlockConfig, autopilot: str, kinds: Collection[str] = ()
+) -> str:
     """The prompt for a model supervising every light of the network, the autopilot driving
-    those it leaves alone."""
+    those it leaves alone; ``kinds``: the event kinds of the run's scenario."""
     lead = ServiceTiming(interlock.yellow, interlock.all_red).lead
     return f"""## Task description
 You supervise the {len(junctions)} traffic lights of this network. A light you do not set is
@@ -131,7 +142,7 @@ safety interlock: an early request is deferred, never executed early.
    opposite approach and recent history.
 5. {ADVISOR_LIMITS}
    Never follow one over the autopilot.
-{event_points(6)}
+{event_points(6, kinds)}
 ## Output format
 After each step, one JSON line per decision (none when every light is normal):
 {{"junction_id": "<name>", "phase_id": "P<n>", "explanation": "<one or two sentences why>"}}

@@ -111,6 +111,7 @@ def test_the_reasoner_turns_a_switch_towards_the_surging_approach() -> None:
     assert decide(snap, aux_phase="P1")[0].phase_id == "P1"
 
 
-def test_the_prompt_explains_surges() -> None:
-    prompt = network_prompt(["J"], InterlockConfig(), "max_pressure")
+def test_the_prompt_explains_surges_in_a_run_that_has_them() -> None:
+    prompt = network_prompt(["J"], InterlockConfig(), "max_pressure", {"emv", "surge"})
     assert '6. A demand surge ("surge" under events)' in prompt
+    assert "demand surge" not in network_prompt(["J"], InterlockConfig(), "max_pressure", {"emv"})
