@@ -19,7 +19,12 @@ It follows the reasoning of the paper's case studies:
    ``UNSEEN_RED`` s (an advisor reading the failure as an empty road never would);
 4. otherwise it follows the auxiliary decision (the advisor), which sees downstream queues:
    measured, the reasoner's own queue-only choice under incidents and outages lost to it
-   (four_way ``so`` 96.3 s against UniTSA's 94.3 s).
+   (four_way ``so`` 96.3 s against UniTSA's 94.3 s);
+5. events of the kinds without a field of their own (a demand surge) are named in the reason
+   and left to the advisor, whose queue readings grow with them: measured, turning the
+   advisor's switches towards the phase with the most vehicles weighted by the surge's factor
+   lost to it (surge, seeds 1-3: four_way ATT 162.0 s against SOTL's 155.7 s, cologne1 53.1
+   against 50.5).
 """
 
 from __future__ import annotations
@@ -185,31 +190,6 @@ def emergency_choice(
     return None, "; ".join(skipped)
 
 
-def event_choice(at: JunctionNow, phases: dict[str, list[str]], aux: str) -> tuple[str, str] | None:
-    """Events that raise some movements' demand (``weight`` over 1, e.g. a demand surge):
-    the phase with the most vehicles able to move, each counted ``weight`` times, when that
-    is not the advisor's phase (which sees queues only); None to follow the advisor."""
-    weight: dict[str, float] = {}
-    for note in at.situation.events:
-        for m in note.movements:
-            weight[m] = max(weight.get(m, 1.0), note.weight)
-    if aux == at.current or not any(w > 1.0 for w in weight.values()):
-        return None
-    score = {
-        p: sum(at.queued.get(m, 0.0) * weight.get(m, 1.0) for m in ms)
-        for p, ms in phases.items()
-        if p not in at.fully_blocked and p != at.current
-    }
-    if not score:
-        return None
-    best = max(score, key=lambda p: (score[p], p == aux))
-    if score[best] <= score.get(aux, 0.0):
-        return None
-    listing = ", ".join(f"{p} {v:.0f}" for p, v in score.items())
-    texts = "; ".join(n.text for n in at.situation.events)
-    return best, f"{texts}: {best} has the most vehicles weighted by expected demand ({listing})"
-
-
 @dataclass
 class RuleDecision:
     phase_id: str
@@ -317,13 +297,14 @@ class RuleReasoner:
         """Roadblocks, failed sensors and other events; the advisor's phase otherwise."""
         blocked, failed = at.situation.blocked, at.situation.failed
         advice = f"{aux['advisor']}: {aux['rationale']}"
+        events = "; ".join(n.text for n in at.situation.events)
+        if events:  # the advisor sees their queues as they grow (see the module's point 5)
+            events += ": left to the advisor, which sees their queues"
         if not blocked and not failed:
-            weighed = event_choice(at, mem.phases, aux["phase_id"])
-            if weighed is not None:
-                return RuleDecision(weighed[0], f"{emv_note}{weighed[1]}; {advice}")
-            kind = "no anomaly to act on" if emv_note else "normal traffic"
+            kind = events or ("no anomaly to act on" if emv_note else "normal traffic")
             return RuleDecision(aux["phase_id"], f"{emv_note}{kind}; {advice}")
         notes = [emv_note.removesuffix("; ")] if emv_note else []
+        notes += [events] if events else []
         if blocked:
             notes.append(
                 "blocked: "

@@ -97,18 +97,18 @@ def test_a_surge_copies_the_vehicles_passing_its_approach_and_is_told(tmp_path: 
     ]
 
 
-def test_the_reasoner_turns_a_switch_towards_the_surging_approach() -> None:
+def test_the_reasoner_names_a_surge_and_leaves_it_to_the_advisor() -> None:
     surge = {"kind": "surge", "text": "demand surge on E1", "movements": ["E1-s", "E1-l"]}
     snap = snapshot({"E1-l": 4, "E2-s": 6}, phase="P1")
     snap["situation"]["events"] = [{**surge, "weight": 2.0}]
-    # the advisor switches from P1 to P3 (6 vehicles); P2 holds 4 of the surging approach
-    decision, _ = decide(snap, aux_phase="P3")
-    assert decision.phase_id == "P2" and "demand surge on E1" in decision.explanation
-    # a weight of 1 changes nothing; nor does a surge when the advisor keeps its green
-    snap["situation"]["events"] = [{**surge, "weight": 1.0}]
-    assert decide(snap, aux_phase="P3")[0].phase_id == "P3"
-    snap["situation"]["events"] = [{**surge, "weight": 2.0}]
-    assert decide(snap, aux_phase="P1")[0].phase_id == "P1"
+    for advised in ("P3", "P1"):  # a switch or a hold of the advisor's
+        decision, _ = decide(snap, aux_phase=advised)
+        assert decision.phase_id == advised
+        assert decision.explanation.startswith("demand surge on E1: left to the advisor")
+    # beside a failed sensor it is named too
+    failing = snapshot({"E1-l": 4, "E2-s": 6}, phase="P1", failed=("E4-s",))
+    failing["situation"]["events"] = [{**surge, "weight": 2.0}]
+    assert "demand surge on E1" in decide(failing, aux_phase="P3")[0].explanation
 
 
 def test_the_prompt_explains_surges_in_a_run_that_has_them() -> None:

@@ -6,7 +6,7 @@ the approach's arrivals grow ``factor`` times, a travel time after the demand's 
 
 One surge per half hour of the horizon, at most one at a time, each at a light and approach
 drawn from those the demand drives. The situation of that light lists it under ``events``,
-with its movements' demand ``weight`` = the factor: their queues grow faster than they show.
+with its movements' demand ``weight`` = the factor.
 """
 
 from __future__ import annotations
@@ -142,6 +142,6 @@ class SurgeRuntime(EventRuntime):
 
 PROMPT = (
     'A demand surge ("surge" under events) multiplies arrivals on an approach for a while\n'
-    "   (its weight): its queues grow faster than they show; serve them a little sooner."
+    "   (its weight): its queues keep growing while it lasts; serve them as they demand."
 )
 KIND = DemandSurges("surge", "demand surges", "demand_surges", 4, needs_driven=True, prompt=PROMPT)
