@@ -31,6 +31,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from sumo_runtime.child_process import ctrl_c_held_from_children, end_workers
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_spec import RunSpec
 from sumo_runtime.run_summary import SUMMARY_FILE, RunSummary
 from sumo_runtime.sources import network_name
@@ -56,20 +57,20 @@ def check_networks(networks: Sequence[str]) -> None:
     from sumo_runtime.scenarios import bundled_names
 
     if not networks:
-        raise ValueError("no network given")
+        raise InputError("no network given")
     bundled = bundled_names()
     for n in networks:
         if n in bundled:
             continue
         if not n.endswith(".sumocfg"):
-            raise ValueError(
+            raise InputError(
                 f"unknown network {n!r}; valid: {', '.join(bundled)} or a .sumocfg file"
             )
         if not Path(n).is_file():
-            raise ValueError(f"network configuration not found: {n}")
+            raise InputError(f"network configuration not found: {n}")
     labels = [network_name(n) for n in networks]
     if len(set(labels)) != len(labels):
-        raise ValueError(f"two networks share a name, their run folders would clash: {labels}")
+        raise InputError(f"two networks share a name, their run folders would clash: {labels}")
 
 
 def plan(
@@ -83,7 +84,7 @@ def plan(
     or seed."""
     for label, values in (("scenario", scenarios), ("controller", controllers), ("seed", seeds)):
         if not values:
-            raise ValueError(f"no {label} given")
+            raise InputError(f"no {label} given")
     return [
         BenchRun(replace(base, network=n, routes=(), scenario=s, seed=int(k)), c)
         for n in networks
@@ -235,9 +236,9 @@ def run_sweep(
     decide the exit status from them (see ``failed_rows``).
     """
     if jobs < 1:
-        raise ValueError(f"jobs must be >= 1, got {jobs}")
+        raise InputError(f"jobs must be >= 1, got {jobs}")
     if executor not in EXECUTORS:
-        raise ValueError(f"unknown executor {executor!r}; valid: {', '.join(EXECUTORS)}")
+        raise InputError(f"unknown executor {executor!r}; valid: {', '.join(EXECUTORS)}")
     check_networks(networks)
     runs = plan(networks, scenarios, controllers, seeds, base)
     sweep = {
@@ -282,7 +283,7 @@ def sweep_lock(out: Path) -> Iterator[None]:
         except BlockingIOError:
             owner = os.pread(fd, 32, 0).decode(errors="replace").strip() or "another process"
             os.close(fd)
-            raise ValueError(
+            raise InputError(
                 f"the sweep folder {out} is in use by process {owner}; wait for it to finish "
                 "or choose another --out"
             ) from None

@@ -23,6 +23,7 @@ from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from typing import Any, TypeVar
 
+from sumo_runtime.errors import InputError
 from sumo_runtime.run_summary import SUMMARY_FILE
 
 from .bench_run import BenchRun, Runner, RunProcessDied, run_in_child
@@ -37,7 +38,7 @@ def ray_module() -> Any:
     try:
         import ray
     except ImportError:
-        raise ValueError(f"--executor ray needs Ray, which is not installed: {EXTRA}") from None
+        raise InputError(f"--executor ray needs Ray, which is not installed: {EXTRA}") from None
     return ray
 
 

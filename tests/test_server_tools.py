@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -124,20 +125,19 @@ async def _check_decide_and_control(call: _Recorded) -> None:
     assert final["final"] and final["emergency_vehicles"] >= 1
 
 
+async def _every_tool(srv: MonitoredServer) -> dict:
+    async with Client(srv.server) as c:
+        call = _Recorded(c)
+        await _perceive_and_consult(call)
+        await _check_decide_and_control(call)
+    return call.out
+
+
 @pytest.mark.slow
 def test_every_tool_answers_on_four_way(tmp_path: Path) -> None:
-    srv = MonitoredServer(
-        RunSpec(scenario="emv+rbi+so", horizon=900), ServerSettings(out_dir=tmp_path)
-    )
-
-    async def go():
-        async with Client(srv.server) as c:
-            call = _Recorded(c)
-            await _perceive_and_consult(call)
-            await _check_decide_and_control(call)
-        return call.out
-
-    out = run_async(go)
+    spec = RunSpec(scenario="emv+rbi+so", horizon=900)
+    srv = MonitoredServer(spec, ServerSettings(out_dir=tmp_path))
+    out = run_async(functools.partial(_every_tool, srv))
     # compact text renderings, not JSON dumps
     assert out["get_occupancy"].content[0].text.startswith("E1-r: ")
     occupancy = out["get_occupancy"]
