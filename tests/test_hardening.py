@@ -486,6 +486,9 @@ def test_ctrl_c_of_train_and_bench_is_one_line_and_kill_9_leaves_no_worker(tmp_p
             stderr=subprocess.PIPE,
             text=True,
             start_new_session=True,  # a group of its own, as a terminal's Ctrl-C reaches it
+            # as from a terminal: a shell's background job (CI's, say) ignores SIGINT, and
+            # that disposition is inherited over exec
+            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
         )
 
     def until_workers(proc: subprocess.Popen) -> list[int]:
