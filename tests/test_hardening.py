@@ -140,12 +140,18 @@ def _serve_folders() -> set[str]:
 
 
 @pytest.mark.slow
-def test_reloads_leave_no_temporary_folders_and_the_decision_log_is_capped(monkeypatch) -> None:
+def test_reloads_leave_no_temporary_folders_and_the_decision_log_is_capped(
+    monkeypatch, tmp_path
+) -> None:
+    import tempfile
+
     from server import decision_log
     from server.app import build_server
     from sumo_runtime.run_spec import RunSpec
 
     monkeypatch.setattr(decision_log, "DECISION_LOG_CAP", 30)
+    # a temporary folder of its own: no other test's server (on the other worker) counts
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     before = _serve_folders()
     server = build_server(RunSpec(horizon=600), log_level="WARNING")  # no --out: temp folders
 

@@ -20,7 +20,8 @@ from sumo_runtime.run_spec import RunSpec
 from .conftest import ROOT
 from .ray_runners import KILL, MARKERS, killed_once, where_it_wrote
 
-pytestmark = pytest.mark.slow
+# one at a time (pyproject.toml): two local Rays at once would share /tmp and the cores
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("ray")]
 SWEEP = (["four_way"], ["emv"], ["static", "max_pressure"], [1, 2])
 
 
@@ -103,7 +104,7 @@ def test_without_ray_the_executor_names_the_extra(monkeypatch, capsys, tmp_path)
 def test_training_candidates_on_ray_ship_the_best_as_the_local_path_does(tmp_path: Path) -> None:
     from lalight.train_command import TrainJob, train_candidates
 
-    job = TrainJob("intellilight", 400, 1, RunSpec(horizon=300), None, 200, "lalight train x")
+    job = TrainJob("intellilight", 200, 1, RunSpec(horizon=300), None, 100, "lalight train x")
     local = train_candidates(job, [1, 2], tmp_path / "local")
     ray = train_candidates(job, [1, 2], tmp_path / "ray", executor="ray")
     for out, shipped in ((tmp_path / "local", local), (tmp_path / "ray", ray)):

@@ -78,7 +78,7 @@ def test_baseline_states_describe_the_phases() -> None:
 
 @pytest.mark.slow
 def test_training_runs_end_to_end(tmp_path: Path) -> None:
-    record = train("intellilight", 1_100, 1, RunSpec(seed=5), out_dir=tmp_path)
+    record = train("intellilight", 1_100, 1, RunSpec(seed=5, horizon=900), out_dir=tmp_path)
     assert record["steps"] == 1_100 and record["weights_bytes"] > 0
     policy = ShippedPolicy("intellilight", tmp_path / "intellilight.pt")
     # IntelliLight keeps or moves on in program order: from P3 of four, only P3 or P4
