@@ -176,7 +176,10 @@ def test_a_calibration_under_a_regime_is_found_only_under_it(tmp_path: Path, mon
 @pytest.mark.parametrize("name", ["three_way", "four_way", "shanghai", *REAL_NETWORKS])
 def test_shipped_records_match_their_network_files(name: str) -> None:
     record = json.loads((SHIPPED / f"{name}.json").read_text())
-    assert record["chosen"] in CANDIDATES and record["chosen"] == choose(record["att"])
+    # every candidate ranked: records made before max_wave kept grid4x4 and shanghai on
+    # unitsa, 13% and 2% slower there in the calibration hours
+    assert set(record["att"]) == set(CANDIDATES)
+    assert record["chosen"] == choose(record["att"])
     assert set(record["seeds"]).isdisjoint({1, 2, 3})  # never the reported seeds
     if name in REAL_NETWORKS:
         if not shared_config(name).is_file():
