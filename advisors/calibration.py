@@ -1,16 +1,17 @@
 """The ``auto`` advisor: on each network, the candidate with the lowest ATT in a calibration.
 
 No one advisor is best everywhere (MaxPressure on ingolstadt21 and arterial4x4, SOTL on
-cologne1, UniTSA on grid4x4 and the bundled maps; docs/results.md), so ``lalight calibrate``
-runs each candidate on the network's own demand under ``normal``, on seeds that are never
-reported (1001, 1002), and records the one with the lowest mean ATT. The record is kept by the
-network's name and checked against the network file's SHA-256, so another file of the same
-name is not taken for it. Records ship for the bundled and the shared benchmark maps; a user's
-own ``lalight calibrate`` writes to ``$LALIGHT_CALIBRATION_DIR`` (default
-``~/.cache/lalight/calibration``), which is read first. A run under RESCO's timing or the
-``pairs`` phase set has a record of its own (``<network>.<regime>.json``): under RESCO's timing
-ranked by RESCO's delay, the figure RESCO's tables compare. A network with no record runs
-``FALLBACK``, the best on the most maps, and says so.
+cologne1 and four_way, UniTSA on three_way, MaxWave on grid4x4 and shanghai; docs/results.md),
+so ``lalight calibrate`` runs each candidate on the network's own demand under ``normal``, on
+seeds that are never reported (1001-1004: two seeds once chose wrong on ingolstadt21), and
+records the one with the lowest mean ATT. The record is kept by the network's name and checked
+against the network file's SHA-256, so another file of the same name is not taken for it.
+Records ship for the bundled and the shared benchmark maps; a user's own ``lalight calibrate``
+writes to ``$LALIGHT_CALIBRATION_DIR`` (default ``~/.cache/lalight/calibration``), which is
+read first. A run under RESCO's timing or the ``pairs`` phase set has a record of its own
+(``<network>.<regime>.json``): under RESCO's timing ranked by RESCO's delay, the figure RESCO's
+tables compare. A network with no record runs ``FALLBACK`` (MaxPressure, which needs neither
+training nor a parameter fitted to the map) and says so.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from sumo_runtime.sources import file_sha256
 
 AUTO = "auto"
 CANDIDATES = ("max_pressure", "sotl", "unitsa", "max_wave")
-SEEDS = (1001, 1002)
+SEEDS = (1001, 1002, 1003, 1004)
 FALLBACK = "max_pressure"
 SHIPPED = Path(__file__).parent / "calibrations"
 FOLDER_ENV = "LALIGHT_CALIBRATION_DIR"
