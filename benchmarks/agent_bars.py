@@ -5,7 +5,7 @@ emergency waiting from entering the network their ``tripinfo.xml``).
     python -m benchmarks.agent_bars runs/real27 runs/bundled27 runs/normal26 ... \
         [--agent la-light] [--autopilot max_pressure+emergency] [--plain max_pressure]
 
-"Best" is the lowest mean among static, sotl, max_pressure and unitsa on that map and
+"Best" is the lowest mean among static, sotl, max_pressure, unitsa and max_wave on that map and
 scenario (ATT and AEWT each on its own). A run in a later folder replaces the same run of an
 earlier one. Prints two markdown tables; a missing run shows n/a.
 """
@@ -21,7 +21,7 @@ from .emergency_waiting import run_waiting
 from .real_network_checks import _num, _ratio
 from .sweep_csv import read_sweeps
 
-PLAIN = ("static", "sotl", "max_pressure", "unitsa")
+PLAIN = ("static", "sotl", "max_pressure", "unitsa", "max_wave")
 
 
 def _mean(values: list[float]) -> float:
