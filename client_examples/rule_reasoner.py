@@ -298,10 +298,11 @@ class RuleReasoner:
         blocked, failed = at.situation.blocked, at.situation.failed
         advice = f"{aux['advisor']}: {aux['rationale']}"
         events = "; ".join(n.text for n in at.situation.events)
-        if events:  # the advisor sees their queues as they grow (see the module's point 5)
-            events += ": left to the advisor, which sees their queues"
         if not blocked and not failed:
-            kind = events or ("no anomaly to act on" if emv_note else "normal traffic")
+            if events:  # the advisor sees their queues as they grow (the module's point 5)
+                kind = f"{events}: left to the advisor, which sees their queues"
+            else:
+                kind = "no anomaly to act on" if emv_note else "normal traffic"
             return RuleDecision(aux["phase_id"], f"{emv_note}{kind}; {advice}")
         notes = [emv_note.removesuffix("; ")] if emv_note else []
         notes += [events] if events else []

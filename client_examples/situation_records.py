@@ -59,17 +59,15 @@ class BlockedFact:
 
 @dataclass(frozen=True)
 class EventNote:
-    """An event of a kind without a field of its own: ``weight`` times the demand its
-    queues show is to be expected on ``movements``."""
+    """An event of a kind without a field of its own, as the reasoner names it (its
+    movements and weight are for a model; the reasoner leaves them to the advisor)."""
 
     kind: str
     text: str
-    movements: tuple[str, ...]
-    weight: float
 
     @classmethod
     def of(cls, d: dict[str, Any]) -> EventNote:
-        return cls(d["kind"], d["text"], tuple(d["movements"]), float(d.get("weight", 1.0)))
+        return cls(d["kind"], d["text"])
 
 
 @dataclass(frozen=True)

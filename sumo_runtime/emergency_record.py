@@ -4,7 +4,7 @@ and waiting give AETT and AEWT while the run goes on (``Simulation.live_metrics`
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 from .demand import EMERGENCY_TYPE
 from .emergency_tracking import EmergencyTracker
@@ -26,9 +26,9 @@ class EmergencyRecord(EventRuntime):
         self._wait: dict[str, float] = {}
         self.done: list[tuple[float, float]] = []  # (travel, waiting) of the arrived
 
-    def after_step(self, time: float) -> None:
+    def after_step(self, time: float, departed: Sequence[str]) -> None:
         vehicle = self._sumo.vehicle
-        for v in self._sumo.simulation.getDepartedIDList():
+        for v in departed:
             if v in self.ids:
                 own = vehicle.getTypeID(v)
                 if not own.startswith(EMERGENCY_TYPE):

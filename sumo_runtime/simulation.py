@@ -208,13 +208,13 @@ class Simulation:
         self.sumo.simulationStep()
         self.time += 1.0
         arrived = self.sumo.simulation.getArrivedNumber()
-        departed = self.sumo.simulation.getDepartedNumber()
+        departed = self.sumo.simulation.getDepartedIDList()  # read once for every runtime
         self.arrived += arrived
-        self.departed += departed
+        self.departed += len(departed)
         report.arrived += arrived
-        report.departed += departed
+        report.departed += len(departed)
         for runtime in self._runtimes:
-            runtime.after_step(self.time)
+            runtime.after_step(self.time, departed)
         self.sensors.tick(self.time)
         self.standstills.tick(self.time)
         for hook in self.on_second:

@@ -108,13 +108,13 @@ class SurgeRuntime(EventRuntime):
                     self._told.add((s.id, what))
                     report.notes.append((s.junction, f"demand surge {s.id} {what} on {s.edge}"))
 
-    def after_step(self, time: float) -> None:
-        # the vehicles that departed in the second before ``time``
+    def after_step(self, time: float, departed: Sequence[str]) -> None:
+        # the vehicles ``departed`` left in the second before ``time``
         active = [s for s in self._surges if s.active(time - 1)]
         if not active:
             return
         vehicle = self._sumo.vehicle
-        for v in self._sumo.simulation.getDepartedIDList():
+        for v in departed:
             if v in self._emergency or v in self._made:
                 continue
             vtype = vehicle.getTypeID(v)

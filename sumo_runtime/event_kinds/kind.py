@@ -63,8 +63,9 @@ class EventRuntime:
         first step and at the end of every second, so a step's report matches the
         situation at its end."""
 
-    def after_step(self, time: float) -> None:
-        """Read or act on SUMO right after the simulation step that reached ``time``."""
+    def after_step(self, time: float, departed: Sequence[str]) -> None:
+        """Read or act on SUMO right after the simulation step that reached ``time``, in
+        which the vehicles ``departed`` departed."""
 
 
 class EventKind(ABC):
